@@ -1,0 +1,43 @@
+"""probepath's planner: collision-free, time-optimal CMM probe paths.
+
+The pure library: geometry, collision tests, local paths, the time matrix.
+It never imports the web service.
+"""
+
+from planner.body import Body, body_from_arrays, load_body
+from planner.collision import CollisionChecker
+from planner.config import CollisionMode, PlanConfig, ProbeConfig
+from planner.errors import InputError
+from planner.example import example, write_example
+from planner.localpath import LocalPath, LocalPathSearch, PathRule
+from planner.matrix import HOME, MatrixStats, TimeMatrix, build_time_matrix, prepare
+from planner.points import MeasuringPoint, MPSet, MPType, read_mps_csv, write_mps_csv
+from planner.pose import Pose, choose_poses
+
+__all__ = [
+    "HOME",
+    "Body",
+    "CollisionChecker",
+    "CollisionMode",
+    "InputError",
+    "LocalPath",
+    "LocalPathSearch",
+    "MPSet",
+    "MPType",
+    "MatrixStats",
+    "MeasuringPoint",
+    "PathRule",
+    "PlanConfig",
+    "Pose",
+    "ProbeConfig",
+    "TimeMatrix",
+    "body_from_arrays",
+    "build_time_matrix",
+    "choose_poses",
+    "example",
+    "load_body",
+    "prepare",
+    "read_mps_csv",
+    "write_example",
+    "write_mps_csv",
+]

@@ -1,0 +1,127 @@
+"""Plan configuration: the paper's Table 1 parameters and the probe, typed and validated."""
+
+from __future__ import annotations
+
+import json
+import tomllib
+from enum import StrEnum
+from pathlib import Path
+from typing import Self
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from planner.errors import InputError
+
+
+class CollisionMode(StrEnum):
+    """Which test decides whether a straight move is free."""
+
+    DSV = "dsv"
+    """Body nodes against the segment (the paper's dynamic searching volume)."""
+    FCL = "fcl"
+    """A swept capsule against the body's triangles (python-fcl)."""
+    BOTH = "both"
+    """Free only when both tests say so."""
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+class ProbeConfig(_Model):
+    """An indexing head (PH10M-like) carrying a touch probe and a straight stylus.
+
+    Lengths in mm, angles in degrees. The stylus direction of head angles (A, B)
+    is ``(sin A sin B, -sin A cos B, -cos A)``: A0 points down (-Z), A90B0 points
+    to -Y, A90B90 to +X.
+    """
+
+    a_min: float = Field(0.0, ge=0, le=180)
+    a_max: float = Field(105.0, ge=0, le=180)
+    b_min: float = Field(-180.0, ge=-180, le=180)
+    b_max: float = Field(180.0, ge=-180, le=180)
+    index_step: float = Field(7.5, gt=0, le=90)
+    stylus_length: float = Field(50.0, gt=0, description="tip centre to probe body")
+    tip_diameter: float = Field(4.0, gt=0)
+    stylus_diameter: float = Field(2.5, gt=0, description="stem diameter")
+    body_diameter: float = Field(13.5, gt=0, description="probe body (e.g. TP20)")
+    body_length: float = Field(40.0, gt=0)
+    head_diameter: float = Field(48.0, gt=0, description="indexing head housing")
+    head_length: float = Field(60.0, ge=0)
+    max_touch_angle: float = Field(45.0, ge=0, lt=90,
+                                   description="largest angle between stylus and -normal")
+    pose_clearance: float = Field(1.0, ge=0, description="gap kept between probe and body")
+
+    @model_validator(mode="after")
+    def _check_ranges(self) -> Self:
+        if self.a_max < self.a_min:
+            raise ValueError("a_max is smaller than a_min")
+        if self.b_max < self.b_min:
+            raise ValueError("b_max is smaller than b_min")
+        if self.stylus_diameter > self.tip_diameter:
+            raise ValueError("stylus_diameter is larger than tip_diameter")
+        return self
+
+
+class PlanConfig(_Model):
+    """Everything the planner needs besides the body and the MPs.
+
+    Defaults are the paper's Table 1 (lengths mm, times s, angles degrees).
+    """
+
+    node_spacing: float = Field(4.0, gt=0, description="l: largest edge between body nodes")
+    clearance: float = Field(4.0, gt=0, description="D0: smallest node-to-path distance")
+    safety_distance: float = Field(5.0, gt=0, description="d: approach point offset")
+    dummy_step: float = Field(10.0, gt=0, description="h: dummy-point step")
+    max_steps: int = Field(10, ge=1, le=1000, description="k0: most dummy-point steps")
+    angular_speed: float = Field(1.0, gt=0, description="omega: head rotation, deg/s")
+    rotation_pause: float = Field(0.3, ge=0, description="t_s: pause per rotation, s")
+    speed: float = Field(85.0, gt=0, description="v: probe translation, mm/s")
+    max_local_time: float = Field(200.0, gt=0, description="local path cap, s (else A_inf)")
+    search_margin: float = Field(4.0, gt=0, description="epsilon: growth of the DSV box, mm")
+    home: tuple[float, float, float] = Field((0.0, 0.0, 2000.0), description="home point, mm")
+    home_normal: tuple[float, float, float] = Field(
+        (0.0, 0.0, 1.0), description="direction treated as the home point's normal")
+    home_angles: tuple[float, float] = Field((0.0, 0.0), description="head (A, B) at home")
+    collision_mode: CollisionMode = CollisionMode.BOTH
+    probe: ProbeConfig = ProbeConfig()
+
+    @model_validator(mode="after")
+    def _check(self) -> Self:
+        if self.search_margin < self.clearance:
+            raise ValueError("search_margin (epsilon) must be at least clearance (D0), or the "
+                             "DSV box misses nodes that are within D0 of the segment")
+        if sum(c * c for c in self.home_normal) == 0:
+            raise ValueError("home_normal is zero")
+        return self
+
+    @classmethod
+    def from_file(cls, path: str | Path) -> PlanConfig:
+        """Load a configuration from a JSON or TOML file; missing fields keep their defaults.
+
+        Raises
+        ------
+        InputError
+            Naming the field and the reason.
+        """
+        p = Path(path)
+        text = p.read_text(encoding="utf-8")
+        data = tomllib.loads(text) if p.suffix.lower() == ".toml" else json.loads(text)
+        return cls.from_dict(data)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, object]) -> PlanConfig:
+        """Validate a configuration given as a mapping (unknown keys are refused).
+
+        Raises
+        ------
+        InputError
+            Naming the field and the reason.
+        """
+        try:
+            return cls.model_validate(data)
+        except ValidationError as exc:
+            err = exc.errors()[0]
+            field = ".".join(str(x) for x in err["loc"]) or "config"
+            raise InputError(f"config.{field}" if field != "config" else field,
+                             str(err["msg"]).removeprefix("Value error, ")) from exc

@@ -1,0 +1,72 @@
+"""Analytic test bodies: plates and walls at known places, and independent brute-force checks."""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+
+from planner.body import Body, body_from_arrays
+from planner.points import MPSet
+
+FloatArray = npt.NDArray[np.float64]
+
+
+def rectangle(corner: tuple[float, float, float], edge_u: tuple[float, float, float],
+              edge_v: tuple[float, float, float]) -> tuple[FloatArray, npt.NDArray[np.int64]]:
+    """Two triangles spanning corner + s*edge_u + t*edge_v, s, t in [0, 1]."""
+    c, u, v = (np.asarray(x, dtype=np.float64) for x in (corner, edge_u, edge_v))
+    verts = np.array([c, c + u, c + u + v, c + v])
+    return verts, np.array([[0, 1, 2], [0, 2, 3]], dtype=np.int64)
+
+
+def combine(*parts: tuple[FloatArray, npt.NDArray[np.int64]]) -> Body:
+    """One body from several (vertices, faces) parts."""
+    verts, faces, off = [], [], 0
+    for v, f in parts:
+        verts.append(v)
+        faces.append(f + off)
+        off += len(v)
+    return body_from_arrays(np.vstack(verts), np.vstack(faces))
+
+
+def plate_with_wall(wall_height: float = 30.0) -> Body:
+    """Plate z = 0 over x in [0, 200], y in [-50, 50], with a wall at x = 100 up to wall_height."""
+    return combine(rectangle((0, -50, 0), (200, 0, 0), (0, 100, 0)),
+                   rectangle((100, -50, 0), (0, 100, 0), (0, 0, wall_height)))
+
+
+def sheet(size: float = 100.0) -> Body:
+    """A square sheet z = 0 over x in [0, size], y in [-size/2, size/2]."""
+    return combine(rectangle((0, -size / 2, 0), (size, 0, 0), (0, size, 0)))
+
+
+def mp(id_: str, pos: tuple[float, float, float], normal: tuple[float, float, float],
+       type_: str = "surface") -> dict[str, object]:
+    """An MP record."""
+    return {"id": id_, "type": type_, "x": pos[0], "y": pos[1], "z": pos[2],
+            "i": normal[0], "j": normal[1], "k": normal[2]}
+
+
+def mpset(*records: dict[str, object]) -> MPSet:
+    """An MPSet from records."""
+    return MPSet(records)
+
+
+def surface_samples(body: Body, spacing: float) -> FloatArray:
+    """Points on every triangle at about ``spacing`` (an independent stand-in for the surface)."""
+    out = []
+    for tri in body.vertices[body.faces]:
+        e1, e2 = tri[1] - tri[0], tri[2] - tri[0]
+        n = max(2, int(np.ceil(max(np.linalg.norm(e1), np.linalg.norm(e2)) / spacing)) + 1)
+        s, t = np.meshgrid(np.linspace(0, 1, n), np.linspace(0, 1, n), indexing="ij")
+        keep = s + t <= 1 + 1e-12
+        out.append(tri[0] + s[keep][:, None] * e1 + t[keep][:, None] * e2)
+    return np.vstack(out)
+
+
+def segment_distance(points: FloatArray, a: FloatArray, b: FloatArray) -> float:
+    """Smallest distance from the points to segment ab, by brute force."""
+    d = b - a
+    dd = float(d @ d)
+    t = np.clip((points - a) @ d / dd, 0, 1) if dd > 0 else np.zeros(len(points))
+    return float(np.linalg.norm(points - a - t[:, None] * d, axis=1).min())
