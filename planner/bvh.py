@@ -7,6 +7,7 @@ between two sparse nodes), and does the probe in a given pose touch the body.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import fcl
@@ -51,6 +52,21 @@ def rotation_z_to(u: FloatArray) -> FloatArray:
     ])
 
 
+def quaternion_z_to(ux: float, uy: float, uz: float) -> npt.NDArray[np.float64]:
+    """Unit quaternion (w, x, y, z), FCL's order, that turns +Z onto the unit vector u.
+
+    Examples
+    --------
+    >>> quaternion_z_to(0.0, 0.0, -1.0).tolist()
+    [0.0, 1.0, 0.0, 0.0]
+    """
+    w = 1.0 + uz
+    if w < 1e-12:
+        return np.array([0.0, 1.0, 0.0, 0.0])
+    s = math.sqrt(w * w + ux * ux + uy * uy)
+    return np.array([w / s, -uy / s, ux / s, 0.0])
+
+
 class BodyBVH:
     """An FCL BVH of the body's triangles with one reusable swept capsule.
 
@@ -87,14 +103,18 @@ class BodyBVH:
         -------
         bool
         """
-        d = b - a
-        length = float(np.sqrt(d @ d))
+        ax, ay, az = a.tolist()
+        bx, by, bz = b.tolist()
+        dx, dy, dz = bx - ax, by - ay, bz - az
+        length = math.sqrt(dx * dx + dy * dy + dz * dz)
         if length <= tol.zero_length:
-            self._sphere_obj.setTransform(fcl.Transform(np.eye(3), a))
+            self._sphere_obj.setTranslation(a)
             return not self._collides(self._sphere_obj)
         self._capsule.lz = length
         self._capsule.computeLocalAABB()
-        self._capsule_obj.setTransform(fcl.Transform(rotation_z_to(d / length), 0.5 * (a + b)))
+        self._capsule_obj.setTransform(fcl.Transform(
+            quaternion_z_to(dx / length, dy / length, dz / length),
+            np.array([ax + bx, ay + by, az + bz]) * 0.5))
         return not self._collides(self._capsule_obj)
 
     def path_is_free(self, points: FloatArray) -> bool:

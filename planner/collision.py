@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -14,6 +15,16 @@ from planner.dsv import NodeClearance
 from planner.nodes import refine_nodes
 
 FloatArray = npt.NDArray[np.float64]
+
+
+class NodeTest(Protocol):
+    """What the collision checker asks of a node test."""
+
+    def segment_is_free(self, a: FloatArray, b: FloatArray) -> bool: ...
+
+    def segments_free(self, a: FloatArray, b: FloatArray) -> npt.NDArray[np.bool_]: ...
+
+    def path_is_free(self, points: FloatArray) -> bool: ...
 
 
 @dataclass
@@ -58,12 +69,9 @@ class CollisionChecker:
 
     Notes
     -----
-    Nodes refined from the body lie on its triangles, so a move the capsule
-    test lets through cannot come within D0 of a node: in mode ``both`` the
-    node test then only needs to run on moves the capsule test blocks, to count
-    where the two disagree. :meth:`verdicts` runs both tests on every move
-    regardless; :meth:`segment_is_free` and :meth:`path_is_free` (the dummy-point
-    legs) use the implication, unless the nodes were given from elsewhere.
+    In mode ``both`` a move is free only when both tests say so. The node test
+    runs first on each move (it is the cheaper one, and rejects most colliding
+    moves); the capsule test runs on what the node test lets through.
     """
 
     def __init__(self, body: Body, config: PlanConfig, nodes: FloatArray | None = None) -> None:
@@ -71,16 +79,16 @@ class CollisionChecker:
         self.clearance = config.clearance
         self.body = body
         need_dsv = self.mode in (CollisionMode.DSV, CollisionMode.BOTH)
-        self.nodes_on_triangles = nodes is None
         if need_dsv and nodes is None:
             nodes = refine_nodes(body, config.node_spacing)
-        self.dsv = None if nodes is None or not need_dsv else NodeClearance(nodes, config.clearance)
+        self.dsv: NodeTest | None = (None if nodes is None or not need_dsv
+                                     else NodeClearance(nodes, config.clearance))
         self.bvh = BodyBVH(body, config.clearance)
 
     @property
     def node_count(self) -> int:
         """Number of DSV nodes (0 when the DSV test is off)."""
-        return 0 if self.dsv is None else len(self.dsv.nodes)
+        return 0 if not isinstance(self.dsv, NodeClearance) else len(self.dsv.nodes)
 
     def verdicts(self, a: FloatArray, b: FloatArray) -> SegmentVerdicts:
         """Run every test the mode asks for on each segment a[k] b[k], without short-cuts.
@@ -103,24 +111,18 @@ class CollisionChecker:
     def segment_is_free(self, a: FloatArray, b: FloatArray) -> bool:
         """True when the move ab is free; stops at the first test that says no.
 
-        The capsule test runs first: it rejects a colliding move fastest.
+        The node test runs first: it rejects a colliding move fastest.
         """
-        if self.mode != CollisionMode.DSV:
-            if not self.bvh.segment_is_free(a, b):
-                return False
-            if self.nodes_on_triangles:
-                return True
-        return self.dsv is None or self.dsv.segment_is_free(a, b)
+        if self.dsv is not None and not self.dsv.segment_is_free(a, b):
+            return False
+        return self.mode == CollisionMode.DSV or self.bvh.segment_is_free(a, b)
 
     def path_is_free(self, points: FloatArray) -> bool:
         """True when every leg of the polyline ``points`` is free.
 
-        Every leg meets the capsule test first; the node test then checks all
-        legs in one batch.
+        The node test checks all legs in one batch first; the capsule test then
+        checks them one by one.
         """
-        if self.mode != CollisionMode.DSV:
-            if not self.bvh.path_is_free(points):
-                return False
-            if self.nodes_on_triangles:
-                return True
-        return self.dsv is None or self.dsv.path_is_free(points)
+        if self.dsv is not None and not self.dsv.path_is_free(points):
+            return False
+        return self.mode == CollisionMode.DSV or self.bvh.path_is_free(points)

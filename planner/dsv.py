@@ -1,19 +1,19 @@
 """The dynamic-searching-volume (DSV) node test of the paper (eqs. 1-2), with a spatial index.
 
 A move between two points is free when every body node is farther than D0 from
-the segment between them. :class:`NodeClearance` answers that with a k-d tree,
-walking along the segment with nearest-node distances, so a check touches only
-nodes near the segment; :func:`naive_segment_is_free` is the paper's procedure
-without an index (every node in the segment's box grown by epsilon), kept as
-the reference the benchmark compares against.
+the segment between them. :class:`NodeClearance` answers that with a box tree
+over the nodes, so a check touches only nodes near the segment;
+:func:`naive_segment_is_free` is the paper's procedure without an index (every
+node in the segment's box grown by epsilon), kept as the reference the
+benchmark compares against.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import numpy.typing as npt
-from scipy.spatial import cKDTree
 
+from planner.nodetree import PointTree
 from planner.tolerances import tol
 
 FloatArray = npt.NDArray[np.float64]
@@ -51,13 +51,12 @@ def point_segment_distance(points: FloatArray, a: FloatArray, b: FloatArray) -> 
 
 
 class NodeClearance:
-    """Answers "is every node farther than D0 from this segment?" with a k-d tree.
+    """Answers "is every node farther than D0 from this segment?" with a spatial index.
 
-    The walk samples the segment with nearest-node queries, each clearing a
-    stretch of the tube of radius D0 around it (see :meth:`segments_free`), so
-    a check only ever looks at nodes near the segment. Where the clearance
-    gets tight it checks a window of the segment at once, with every node in a
-    ball that holds the window's capsule.
+    The nodes sit in a :class:`~planner.nodetree.PointTree`: a query only opens
+    the boxes the segment passes within D0 of, and measures exact
+    point-to-segment distances in the few leaves it reaches, so a check never
+    scans all nodes.
 
     Parameters
     ----------
@@ -65,19 +64,18 @@ class NodeClearance:
         Body nodes in mm.
     clearance : float
         D0 in mm.
-    window : float, optional
-        Length of the exactly checked window; defaults to 2 * D0.
     """
 
-    def __init__(self, nodes: FloatArray, clearance: float, window: float | None = None) -> None:
+    def __init__(self, nodes: FloatArray, clearance: float) -> None:
         if clearance <= 0:
             raise ValueError("clearance must be positive")
-        self.nodes = np.ascontiguousarray(nodes, dtype=np.float64)
         self.clearance = float(clearance)
-        self.window = float(window if window is not None else 2.0 * clearance)
-        self.window_neighbours = 48
-        self.min_step = 0.25 * clearance
-        self.tree = cKDTree(self.nodes, balanced_tree=False, compact_nodes=False)
+        self.tree = PointTree(nodes)
+
+    @property
+    def nodes(self) -> FloatArray:
+        """(n, 3) float: the nodes (in the index's order)."""
+        return self.tree.points
 
     def segment_is_free(self, a: FloatArray, b: FloatArray) -> bool:
         """True when no node lies within D0 of the segment ab.
@@ -90,12 +88,10 @@ class NodeClearance:
         -------
         bool
         """
-        return bool(self.segments_free(a[None, :], b[None, :])[0])
+        return bool(self.tree.segments_clear(a, b, self.clearance)[0])
 
     def segments_free(self, a: FloatArray, b: FloatArray) -> npt.NDArray[np.bool_]:
         """For each segment a[k] b[k], True when no node lies within D0 of it.
-
-        All segments walk together, one batched k-d tree query per step.
 
         Parameters
         ----------
@@ -104,76 +100,8 @@ class NodeClearance:
         Returns
         -------
         (m,) bool
-
-        Notes
-        -----
-        A sample x of the segment whose nearest node lies at r > D0 clears the
-        tube of radius D0 around the segment up to h = sqrt(r^2 - D0^2) on either
-        side of x. Two consecutive samples at distance s clear the tube between
-        them when h1 + h2 >= s, and the first and last samples (the end points)
-        clear the end caps. The walk proposes s = 2 h, halves it when the next
-        sample's h falls short, and checks a window exactly where h gets tiny.
         """
-        d0, w = self.clearance, self.window
-        a = np.asarray(a, dtype=np.float64).reshape(-1, 3)
-        d = np.asarray(b, dtype=np.float64).reshape(-1, 3) - a
-        length = np.sqrt(np.einsum("ij,ij->i", d, d))
-        u = np.divide(d, length[:, None], out=np.zeros_like(d),
-                      where=length[:, None] > tol.zero_length)
-        n = len(a)
-        free = np.ones(n, dtype=bool)
-        t = np.zeros(n)  # last cleared position along the segment
-        h_prev = np.zeros(n)  # half-width of the tube cleared around t
-        step = np.zeros(n)  # proposed distance of the next sample
-        started = np.zeros(n, dtype=bool)  # the first sample is the start point itself
-        min_step = self.min_step
-        live = np.arange(n)
-        while len(live):
-            window = (step[live] < min_step) & started[live]
-            started[live] = True
-            rows = live[window]
-            if len(rows):
-                end = np.minimum(t[rows] + w, length[rows])
-                ok = self._windows_free(a[rows], u[rows], length[rows], t[rows], end)
-                free[rows[~ok]] = False
-                t[rows], h_prev[rows] = end, 0.0
-                step[rows] = np.where(end >= length[rows], -1.0, 0.5 * w)
-            rows = live[~window]
-            if len(rows):
-                pos = np.minimum(t[rows] + step[rows], length[rows])
-                r = self.tree.query(a[rows] + pos[:, None] * u[rows])[0]
-                hit = r <= d0
-                free[rows[hit]] = False
-                h = np.sqrt(np.maximum(r * r - d0 * d0, 0.0))
-                covered = ~hit & (h_prev[rows] + h >= pos - t[rows])
-                acc = rows[covered]
-                t[acc], h_prev[acc] = pos[covered], h[covered]
-                step[acc] = np.where(pos[covered] >= length[acc], -1.0, 2.0 * h[covered])
-                rej = rows[~covered & ~hit]
-                step[rej] = 0.5 * (pos[~covered & ~hit] - t[rej])
-            live = live[free[live] & (step[live] >= 0.0)]
-        return free
-
-    def _windows_free(self, a: FloatArray, u: FloatArray, length: FloatArray,
-                      t0: FloatArray, t1: FloatArray) -> npt.NDArray[np.bool_]:
-        """Exact check of the windows [t0, t1] of the segments, with every node in a ball
-        of radius half-window + D0 around the window's middle."""
-        centre = a + (0.5 * (t0 + t1))[:, None] * u
-        radius = 0.5 * (t1 - t0) + self.clearance
-        k = self.window_neighbours
-        dist, idx = self.tree.query(centre, k=k, distance_upper_bound=float(radius.max()))
-        inside = dist <= radius[:, None]
-        idx = np.where(inside, idx, 0)
-        rel = self.nodes[idx] - a[:, None, :]
-        s = np.clip(np.einsum("mkj,mj->mk", rel, u), 0.0, length[:, None])
-        gap = np.linalg.norm(rel - s[..., None] * u[:, None, :], axis=2)
-        ok: npt.NDArray[np.bool_] = ~np.any(inside & (gap <= self.clearance), axis=1)
-        full = inside[:, -1]  # the ball may hold more nodes than were returned
-        for m in np.flatnonzero(full & ok):
-            ball = self.tree.query_ball_point(centre[m], radius[m])
-            ok[m] = bool(point_segment_distance(self.nodes[ball], a[m],
-                                                a[m] + length[m] * u[m]).min() > self.clearance)
-        return ok
+        return self.tree.segments_clear(a, b, self.clearance)
 
     def path_is_free(self, points: FloatArray) -> bool:
         """True when every leg of the polyline is free.
@@ -187,6 +115,42 @@ class NodeClearance:
         bool
         """
         return bool(self.segments_free(points[:-1], points[1:]).all())
+
+
+class NaiveNodeScan:
+    """The node test without an index, with the interface of :class:`NodeClearance`.
+
+    Every check scans all nodes (the paper's procedure); the benchmark builds the
+    matrix with it on a sample of pairs to measure what the index saves.
+    """
+
+    def __init__(self, nodes: FloatArray, clearance: float, margin: float) -> None:
+        self.nodes = np.ascontiguousarray(nodes, dtype=np.float64)
+        self.columns = [np.ascontiguousarray(self.nodes[:, c]) for c in range(3)]
+        self.clearance = float(clearance)
+        self.margin = float(margin)
+
+    def segment_is_free(self, a: FloatArray, b: FloatArray) -> bool:
+        """True when no node in the grown box lies within D0 of the segment."""
+        lo = np.minimum(a, b) - self.margin
+        hi = np.maximum(a, b) + self.margin
+        inside = (self.columns[0] >= lo[0]) & (self.columns[0] <= hi[0])
+        for c in (1, 2):
+            inside &= self.columns[c] >= lo[c]
+            inside &= self.columns[c] <= hi[c]
+        candidates = self.nodes[inside]
+        if len(candidates) == 0:
+            return True
+        return bool(point_segment_distance(candidates, a, b).min() > self.clearance)
+
+    def segments_free(self, a: FloatArray, b: FloatArray) -> npt.NDArray[np.bool_]:
+        """One full scan per segment."""
+        return np.array([self.segment_is_free(p, q) for p, q in zip(a, b, strict=True)],
+                        dtype=bool)
+
+    def path_is_free(self, points: FloatArray) -> bool:
+        """True when every leg is free."""
+        return all(self.segment_is_free(points[i], points[i + 1]) for i in range(len(points) - 1))
 
 
 def naive_segment_is_free(nodes: FloatArray, a: FloatArray, b: FloatArray,

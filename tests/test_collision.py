@@ -63,7 +63,7 @@ def test_dsv_and_fcl_agree_on_a_dense_mesh_away_from_the_d0_band() -> None:
 
 def test_nodes_refined_from_the_body_never_block_what_the_capsule_frees() -> None:
     """Every node lies on a triangle, so the node test never blocks a move the capsule
-    test frees (the implication mode both relies on for dummy-point legs)."""
+    test frees; the capsule test alone catches moves between nodes."""
     body = sheet(60.0)
     checker = CollisionChecker(body, PlanConfig(node_spacing=2.0))
     rng = np.random.default_rng(8)

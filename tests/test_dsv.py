@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from planner.dsv import NodeClearance, naive_segment_is_free, point_segment_distance
+from planner.dsv import NaiveNodeScan, NodeClearance, naive_segment_is_free, point_segment_distance
 from planner.nodes import refine_nodes
 from tests.scenes import plate_with_wall
 
@@ -31,7 +31,7 @@ def test_distance_is_to_the_segment_not_the_line() -> None:
     assert not test.segment_is_free(np.array([3.9, 0, 0]), np.array([100.0, 0, 0]))
 
 
-def test_long_segment_close_to_a_dense_plate_uses_windows_and_stays_exact() -> None:
+def test_long_segment_close_to_a_dense_plate_stays_exact() -> None:
     """A segment running 4.5 mm above a dense plate is free; at 3.5 mm blocked."""
     xs, ys = np.meshgrid(np.arange(0, 1000, 2.0), np.arange(-20, 20, 2.0))
     nodes = np.stack([xs.ravel(), ys.ravel(), np.zeros(xs.size)], axis=1)
@@ -55,8 +55,8 @@ height = st.floats(-10, 45, allow_nan=False)
 
 @settings(max_examples=300, deadline=None)
 @given(st.tuples(coord, st.floats(-60, 60), height), st.tuples(coord, st.floats(-60, 60), height))
-def test_indexed_walk_agrees_with_the_naive_scan(a, b) -> None:
-    """On the plate with a wall, the k-d tree walk and the full scan agree on every segment."""
+def test_index_agrees_with_the_naive_scan(a, b) -> None:
+    """On the plate with a wall, the indexed test and the full scan agree on every segment."""
     pa, pb = np.array(a), np.array(b)
     assert _TEST.segment_is_free(pa, pb) == naive_segment_is_free(_NODES, pa, pb, D0, D0)
 
@@ -76,3 +76,13 @@ def test_point_segment_distance_handles_a_degenerate_segment() -> None:
     """A zero-length segment measures distance to its point."""
     d = point_segment_distance(np.array([[3.0, 4, 0]]), np.zeros(3), np.zeros(3))
     assert d.tolist() == [5.0]
+
+
+def test_full_scan_reference_matches_its_one_line_definition() -> None:
+    """The benchmark's full-scan node test answers as naive_segment_is_free does."""
+    scan = NaiveNodeScan(_NODES, D0, D0)
+    rng = np.random.default_rng(5)
+    a = rng.uniform([-20, -60, -10], [220, 60, 45], size=(100, 3))
+    b = rng.uniform([-20, -60, -10], [220, 60, 45], size=(100, 3))
+    expect = [naive_segment_is_free(_NODES, p, q, D0, D0) for p, q in zip(a, b, strict=True)]
+    assert scan.segments_free(a, b).tolist() == expect

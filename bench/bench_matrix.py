@@ -1,0 +1,139 @@
+"""Benchmark of the inspection-time matrix on the 543-MP example body (about 1M nodes).
+
+Prints mesh preparation time, the matrix build time in modes dsv, fcl and both, the pairs
+needing dummy points, the peak resident memory of all processes during each build, and the
+naive per-segment scan of all nodes (the paper's procedure without an index) on a sample of
+pairs, extrapolated to the whole matrix, with the ratio. Run: ``make bench`` or
+``.venv/bin/python bench/bench_matrix.py [--modes both,fcl,dsv] [--workers 2] [--sample 150]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing as mp
+import os
+import threading
+import time
+from collections.abc import Callable
+from typing import TypeVar
+
+import numpy as np
+
+from planner.collision import CollisionChecker
+from planner.config import CollisionMode, PlanConfig
+from planner.dsv import NaiveNodeScan
+from planner.example import example
+from planner.localpath import LocalPathSearch
+from planner.matrix import approach_points, build_time_matrix
+from planner.nodes import refine_nodes
+
+T = TypeVar("T")
+HOME = (2300.0, -2500.0, 1900.0)
+
+
+def _rss_kib(pid: int) -> int:
+    try:
+        with open(f"/proc/{pid}/status") as fh:
+            for line in fh:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1])
+    except OSError:
+        pass
+    return 0
+
+
+class PeakMemory:
+    """Samples the summed RSS of this process and its children (shared pages count twice)."""
+
+    def __init__(self) -> None:
+        self.peak_kib = 0
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def _run(self) -> None:
+        while not self._stop.is_set():
+            pids = [os.getpid(), *(c.pid for c in mp.active_children() if c.pid)]
+            self.peak_kib = max(self.peak_kib, sum(_rss_kib(p) for p in pids))
+            self._stop.wait(0.05)
+
+    def __enter__(self) -> PeakMemory:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join()
+
+
+def timed(fn: Callable[[], T]) -> tuple[T, float]:
+    t = time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - t
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--modes", default="both,fcl,dsv")
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--sample", type=int, default=60, help="pairs for the naive scan")
+    ap.add_argument("--mps", type=int, default=0, help="use only the first N MPs (0: all)")
+    args = ap.parse_args()
+
+    (body, mps), t_gen = timed(example)
+    if args.mps:
+        from planner.points import MPSet
+        mps = MPSet(list(mps)[: args.mps])
+    print(f"example: {len(body.faces)} triangles, {len(mps)} MPs, generated in {t_gen:.1f} s")
+    base = PlanConfig(home=HOME)
+    nodes, t_nodes = timed(lambda: refine_nodes(body, base.node_spacing))
+    print(f"mesh preparation: refine to l = {base.node_spacing} mm -> {len(nodes)} nodes "
+          f"in {t_nodes:.1f} s")
+    timings: dict[str, float] = {}
+    for mode in args.modes.split(","):
+        cfg = base.model_copy(update={"collision_mode": CollisionMode(mode)})
+        checker, t_prep = timed(lambda cfg=cfg: CollisionChecker(body, cfg, nodes=nodes)
+                                if cfg.collision_mode != CollisionMode.FCL
+                                else CollisionChecker(body, cfg))
+        with PeakMemory() as mem:
+            tm, t_build = timed(lambda cfg=cfg, checker=checker: build_time_matrix(
+                checker, mps, cfg, workers=args.workers))
+        timings[mode] = t_build
+        s = tm.stats
+        print(f"mode {mode:4s}: index/BVH {t_prep:5.1f} s, matrix {t_build:6.1f} s on "
+              f"{args.workers} workers ({s.pairs} pairs: {s.direct} direct, {s.with_dummies} "
+              f"with dummy points, {s.infeasible} A_inf; disagreements dsv-only "
+              f"{s.dsv_only_blocked}, fcl-only {s.fcl_only_blocked}; "
+              f"{int((~tm.accessible).sum())} inaccessible MPs); "
+              f"peak RSS all processes {mem.peak_kib / 1024**2:.2f} GiB")
+
+    # the paper's procedure without an index, on a sample of pairs, extrapolated
+    cfg = base.model_copy(update={"collision_mode": CollisionMode.DSV})
+    naive = CollisionChecker(body, cfg, nodes=nodes)
+    naive.dsv = NaiveNodeScan(nodes, cfg.clearance, cfg.search_margin)
+    indexed = CollisionChecker(body, cfg, nodes=nodes)
+    q = np.vstack([HOME, approach_points(mps, cfg)])
+    n = np.vstack([[0, 0, 1.0], mps.normals])
+    rng = np.random.default_rng(0)
+    pairs = [tuple(rng.choice(len(q), 2, replace=False)) for _ in range(args.sample)]
+
+    def run(checker: CollisionChecker) -> list[object]:
+        search = LocalPathSearch(checker, cfg)
+        return [search.find(q[i], n[i], q[j], n[j]) for i, j in pairs]
+
+    got_naive, t_naive = timed(lambda: run(naive))
+    got_index, t_index = timed(lambda: run(indexed))
+    same = all((a is None) == (b is None) for a, b in zip(got_naive, got_index, strict=True))
+    total_pairs = len(q) * (len(q) - 1) // 2
+    per_pair = t_naive / len(pairs)
+    extrapolated = per_pair * total_pairs
+    print(f"naive scan: {per_pair * 1e3:.1f} ms per pair on one core over {len(pairs)} sampled "
+          f"pairs (indexed: {t_index / len(pairs) * 1e3:.2f} ms; same verdicts: {same}); "
+          f"extrapolated to {total_pairs} pairs: {extrapolated:.0f} s on one core, "
+          f"{extrapolated / args.workers:.0f} s on {args.workers}")
+    for mode, t in timings.items():
+        print(f"ratio naive / {mode}: {extrapolated / args.workers / t:.0f}x "
+              f"(both on {args.workers} workers)")
+
+
+if __name__ == "__main__":
+    main()
