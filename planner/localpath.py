@@ -100,6 +100,12 @@ class LocalPathSearch:
     checker: CollisionChecker
     config: PlanConfig
     _rays: dict[tuple[int, int], _Ray] = field(default_factory=dict, repr=False)
+    _stack: npt.NDArray[np.int64] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        dsv = self.checker.dsv
+        self._stack = (dsv.tree.scratch() if isinstance(dsv, NodeClearance)
+                       else np.empty(0, dtype=np.int64))
 
     def find(self, qa: FloatArray, na: FloatArray, qb: FloatArray, nb: FloatArray,
              ida: int = -1, idb: int = -1) -> LocalPath | None:
@@ -148,7 +154,7 @@ class LocalPathSearch:
                 tree = dsv.tree
                 pos = _first_clear_candidate(tree.lo, tree.hi, tree.points, tree.n_pad,
                                              tree.leaf_size, dsv.clearance, qa, qb, rule1,
-                                             offsets, order, pos, stop, _STACK)
+                                             offsets, order, pos, stop, self._stack)
                 if pos < 0:
                     return None
             rule, rest = divmod(int(order[pos]), nd * nk)
@@ -209,9 +215,6 @@ class LocalPathSearch:
             else:
                 ray.blocked = probe
         return steps <= ray.free
-
-
-_STACK = np.empty(256, dtype=np.int64)
 
 
 @numba.njit(cache=True, nogil=True)

@@ -67,7 +67,8 @@ class PointTree:
         self.points = np.ascontiguousarray(pts[morton_order(pts)])
         self.leaf_size = int(leaf_size)
         n_leaves = -(-len(pts) // self.leaf_size)
-        self.n_pad = 1 << max(0, int(np.ceil(np.log2(n_leaves))))
+        self.depth = max(0, int(np.ceil(np.log2(n_leaves))))
+        self.n_pad = 1 << self.depth
         lo = np.full((2 * self.n_pad - 1, 3), np.inf)
         hi = np.full((2 * self.n_pad - 1, 3), -np.inf)
         starts = np.arange(0, len(pts), self.leaf_size)
@@ -81,6 +82,10 @@ class PointTree:
             hi[parents] = np.maximum(hi[2 * parents + 1], hi[2 * parents + 2])
             level = (level - 1) // 2
         self.lo, self.hi = lo, hi
+
+    def scratch(self) -> npt.NDArray[np.int64]:
+        """A traversal stack deep enough for this tree (one per thread)."""
+        return np.empty(2 * self.depth + 4, dtype=np.int64)
 
     def segments_clear(self, a: FloatArray, b: FloatArray, radius: float) -> BoolArray:
         """For each segment a[k] b[k], True when every point is farther than ``radius``.
@@ -98,7 +103,7 @@ class PointTree:
         b = np.ascontiguousarray(b, dtype=np.float64).reshape(-1, 3)
         out = np.empty(len(a), dtype=np.bool_)
         _segments_clear(self.lo, self.hi, self.points, self.n_pad, self.leaf_size,
-                        a, b, float(radius), out)
+                        a, b, float(radius), out, self.scratch())
         return out
 
 
@@ -163,8 +168,7 @@ def segment_clear(lo: FloatArray, hi: FloatArray, pts: FloatArray, n_pad: int, l
 @numba.njit(cache=True, nogil=True)
 def _segments_clear(lo: FloatArray, hi: FloatArray, pts: FloatArray, n_pad: int, leaf: int,
                     a: FloatArray, b: FloatArray, radius: float,
-                    out: BoolArray) -> None:  # pragma: no cover
-    stack = np.empty(128, dtype=np.int64)
+                    out: BoolArray, stack: npt.NDArray[np.int64]) -> None:  # pragma: no cover
     for s in range(a.shape[0]):
         out[s] = segment_clear(lo, hi, pts, n_pad, leaf, a[s, 0], a[s, 1], a[s, 2],
                                b[s, 0], b[s, 1], b[s, 2], radius, stack)
