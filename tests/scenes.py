@@ -70,3 +70,47 @@ def segment_distance(points: FloatArray, a: FloatArray, b: FloatArray) -> float:
     dd = float(d @ d)
     t = np.clip((points - a) @ d / dd, 0, 1) if dd > 0 else np.zeros(len(points))
     return float(np.linalg.norm(points - a - t[:, None] * d, axis=1).min())
+
+
+def point_triangle_distance(points: FloatArray, tris: FloatArray) -> FloatArray:
+    """Exact distance from each point to the nearest of the triangles (Ericson's regions).
+
+    Parameters
+    ----------
+    points : (p, 3) float
+    tris : (t, 3, 3) float
+
+    Returns
+    -------
+    (p,) float
+    """
+    p = points[:, None, :]
+    a, b, c = (tris[None, :, k, :] for k in range(3))
+    ab, ac, ap = b - a, c - a, p - a
+
+    def dot(x: FloatArray, y: FloatArray) -> FloatArray:
+        return np.einsum("ijk,ijk->ij", x, y)
+
+    d1, d2 = dot(ab, ap), dot(ac, ap)
+    bp, cp = p - b, p - c
+    d3, d4 = dot(ab, bp), dot(ac, bp)
+    d5, d6 = dot(ab, cp), dot(ac, cp)
+    va = d3 * d6 - d5 * d4
+    vb = d5 * d2 - d1 * d6
+    vc = d1 * d4 - d3 * d2
+    denom = va + vb + vc
+    with np.errstate(divide="ignore", invalid="ignore"):
+        v = vb / denom
+        w = vc / denom
+        closest = a + ab * v[..., None] + ac * w[..., None]  # inside the face
+        # edges
+        t_ab = np.clip(d1 / (d1 - d3), 0, 1)
+        t_ac = np.clip(d2 / (d2 - d6), 0, 1)
+        t_bc = np.clip((d4 - d3) / ((d4 - d3) + (d5 - d6)), 0, 1)
+    cand = [a, b, c, a + ab * t_ab[..., None], a + ac * t_ac[..., None],
+            b + (c - b) * t_bc[..., None]]
+    inside = (va >= 0) & (vb >= 0) & (vc >= 0) & (denom > 0)
+    dists = [np.linalg.norm(p - q, axis=2) for q in cand]
+    face = np.where(inside, np.linalg.norm(p - np.nan_to_num(closest), axis=2), np.inf)
+    best: FloatArray = np.minimum(np.min(np.stack(dists), axis=0), face).min(axis=1)
+    return best

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import collections
+import itertools
 
 import numpy as np
 import pytest
@@ -15,6 +16,7 @@ from planner.matrix import approach_points
 from planner.nodes import refine_nodes
 from planner.points import read_mps_csv
 from planner.pose import choose_poses
+from tests.scenes import point_triangle_distance
 
 
 @pytest.fixture(scope="module")
@@ -70,3 +72,34 @@ def test_written_files_load_back(tmp_path, example_side) -> None:
     back = read_mps_csv(csv_path)
     assert back.ids == mps.ids
     np.testing.assert_allclose(back.positions, mps.positions, atol=1e-5)
+
+
+def test_sampled_local_paths_on_the_example_clear_the_body_by_brute_force(example_side) -> None:
+    """On a 40-MP slice of the example, the legs of sampled paths with dummy points keep
+    every node (full scan) and the exact closest surface point farther than D0."""
+    from planner.dsv import naive_segment_is_free, point_segment_distance
+    from planner.matrix import build_time_matrix, prepare
+    from planner.points import MPSet
+
+    body, mps = example_side
+    cfg = PlanConfig(home=(2300.0, -2500.0, 1900.0))
+    subset = MPSet(list(mps)[::13][:40])
+    checker = prepare(body, cfg)
+    tm = build_time_matrix(checker, subset, cfg, workers=1)
+    with_dummies = [k for k, p in sorted(tm.paths.items()) if len(p.dummies)]
+    assert len(with_dummies) > 30
+    tris = body.vertices[body.faces]
+    centroids = tris.mean(axis=1)
+    reach = np.linalg.norm(tris - centroids[:, None], axis=2).max(axis=1) + cfg.clearance + 1
+    nodes = checker.dsv.nodes  # type: ignore[union-attr]
+    for i, j in with_dummies[:: max(1, len(with_dummies) // 15)]:
+        poly = tm.polyline(i, j)
+        assert poly is not None
+        for p, q in itertools.pairwise(poly):
+            assert naive_segment_is_free(nodes, p, q, cfg.clearance, cfg.search_margin)
+            near = point_segment_distance(centroids, p, q) <= reach
+            n = max(2, int(np.linalg.norm(q - p) / 0.5) + 1)
+            samples = p + np.linspace(0, 1, n)[:, None] * (q - p)
+            if near.any():
+                dist = point_triangle_distance(samples, tris[near])
+                assert dist.min() > cfg.clearance - 0.25  # samples 0.5 mm apart
