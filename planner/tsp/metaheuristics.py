@@ -35,7 +35,7 @@ def _reverse_delta(tour: IntArray, c: FloatArray, i: int, j: int,
     if not symmetric:
         for k in range(i, j):
             delta += c[tour[k + 1], tour[k]] - c[tour[k], tour[k + 1]]
-    return delta
+    return float(delta)
 
 
 @numba.njit(cache=True)
