@@ -12,12 +12,14 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from planner.body import UNIT_SCALE, load_body
+from planner.body import UNIT_SCALE, Body, load_body
 from planner.config import CollisionMode, PlanConfig
 from planner.errors import InputError
 from planner.example import write_example
 from planner.matrix import build_time_matrix, prepare
-from planner.points import read_mps_csv
+from planner.planning import plan, sequence
+from planner.points import MPSet, read_mps_csv
+from planner.tsp import SOLVERS, MaxRuntime
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -34,7 +36,25 @@ def _parser() -> argparse.ArgumentParser:
     mx.add_argument("--mode", choices=[m.value for m in CollisionMode])
     mx.add_argument("--workers", type=int)
     mx.add_argument("-o", "--output", type=Path, help="save the matrix as .npz")
+    pl = sub.add_parser("plan", help="plan the probe path; writes plan.json and summary.txt")
+    _inputs(pl)
+    pl.add_argument("--solver", choices=sorted(SOLVERS), default="default")
+    pl.add_argument("--time-limit", type=float, default=10.0, help="sequencing budget, s")
+    pl.add_argument("--seed", type=int, default=0)
+    pl.add_argument("-o", "--outdir", type=Path, required=True)
+    cp = sub.add_parser("compare", help="compare the solvers on one matrix (the paper's Table 3)")
+    _inputs(cp)
+    cp.add_argument("--time-limit", type=float, default=10.0, help="budget per solver, s")
+    cp.add_argument("--seed", type=int, default=0)
     return p
+
+
+def _inputs(p: argparse.ArgumentParser) -> None:
+    p.add_argument("body", type=Path, help="mesh file (STL, OBJ, PLY, glTF/GLB, or .gz)")
+    p.add_argument("mps", type=Path, help="MP CSV file")
+    p.add_argument("--units", choices=sorted(UNIT_SCALE), default="mm")
+    p.add_argument("--config", type=Path, help="plan configuration (JSON or TOML)")
+    p.add_argument("--workers", type=int)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -45,7 +65,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             mesh, csv = write_example(args.outdir, seed=args.seed)
             print(f"wrote {mesh} and {csv}")
             return 0
-        return _matrix(args)
+        commands = {"matrix": _matrix, "plan": _plan, "compare": _compare}
+        return commands[args.command](args)
     except InputError as exc:
         print(f"probepath: error: {exc}", file=sys.stderr)
         return 2
@@ -83,3 +104,62 @@ def _matrix(args: argparse.Namespace) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(main())
+
+
+class _Bar:
+    """A progress bar per stage on standard error."""
+
+    def __init__(self) -> None:
+        self.stage = ""
+        self.bar: tqdm[None] | None = None
+
+    def __call__(self, stage: str, fraction: float) -> None:
+        if stage != self.stage:
+            self.close()
+            self.stage = stage
+            self.bar = tqdm(total=1.0, desc=stage, file=sys.stderr,
+                            bar_format="{l_bar}{bar}| {elapsed}")
+        assert self.bar is not None
+        self.bar.n = fraction
+        self.bar.refresh()
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None
+
+
+def _load(args: argparse.Namespace) -> tuple[PlanConfig, Body, MPSet]:
+    config = PlanConfig.from_file(args.config) if args.config else PlanConfig()
+    return config, load_body(args.body, units=args.units), read_mps_csv(args.mps)
+
+
+def _plan(args: argparse.Namespace) -> int:
+    config, body, mps = _load(args)
+    bar = _Bar()
+    result = plan(body, mps, config, solver=args.solver, stop=MaxRuntime(args.time_limit),
+                  seed=args.seed, workers=args.workers, progress=bar)
+    bar.close()
+    args.outdir.mkdir(parents=True, exist_ok=True)
+    result.save(args.outdir / "plan.json")
+    text = result.summary()
+    (args.outdir / "summary.txt").write_text(text + "\n", encoding="utf-8")
+    print(text)
+    print(f"wrote {args.outdir / 'plan.json'} and {args.outdir / 'summary.txt'}")
+    return 0
+
+
+def _compare(args: argparse.Namespace) -> int:
+    config, body, mps = _load(args)
+    checker = prepare(body, config)
+    bar = _Bar()
+    tm = build_time_matrix(checker, mps, config, workers=args.workers,
+                           progress=lambda f: bar("matrix", f))
+    bar.close()
+    print(f"{'solver':10s}{'cost (s)':>12s}{'runtime (s)':>13s}{'iterations':>12s}{'gap':>9s}")
+    for name in ("sa", "aco", "ga", "default"):
+        seq = sequence(tm, mps, name, MaxRuntime(args.time_limit), args.seed)
+        r = seq.result
+        gap = 100 * (r.cost - seq.bound) / seq.bound if seq.bound else 0.0
+        print(f"{name:10s}{r.cost:12.1f}{r.runtime:13.1f}{r.iterations:12d}{gap:8.2f}%")
+    return 0

@@ -84,6 +84,9 @@ class PlanConfig(_Model):
         (0.0, 0.0, 1.0), description="direction treated as the home point's normal")
     home_angles: tuple[float, float] = Field((0.0, 0.0), description="head (A, B) at home")
     collision_mode: CollisionMode = CollisionMode.BOTH
+    touch_depth: float = Field(2.0, ge=0, description="below the surface for hole/slot touches")
+    hole_touches: int = Field(4, ge=3, le=64, description="touches around a hole or thread")
+    clearance_margin: float = Field(100.0, gt=0, description="baseline clearance cube margin")
     probe: ProbeConfig = ProbeConfig()
 
     @model_validator(mode="after")

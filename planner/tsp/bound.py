@@ -12,7 +12,8 @@ from planner.tsp.problem import TourProblem
 FloatArray = npt.NDArray[np.float64]
 
 
-def lower_bound(problem: TourProblem, iterations: int = 300, upper: float | None = None) -> float:
+def lower_bound(problem: TourProblem, iterations: int = 20000,
+                upper: float | None = None) -> float:
     """A lower bound on the cost of any tour.
 
     Symmetric costs: the Held-Karp bound (minimum 1-trees with node penalties
@@ -92,16 +93,19 @@ def _held_karp(c: FloatArray, iterations: int, upper: float) -> float:  # pragma
     best = -np.inf
     lam = 2.0
     since = 0
+    period = max(n // 4, 30)
     for _ in range(iterations):
         value, degree = _one_tree(c, pi)
-        if value > best + 1e-9:
+        if best == -np.inf or value > best + 1e-9 * abs(best):
             best = value
             since = 0
         else:
             since += 1
-            if since >= 20:
+            if since >= period:
                 lam *= 0.5
                 since = 0
+                if lam < 1e-5:
+                    break
         g = degree - 2
         norm = float((g * g).sum())
         if norm == 0:

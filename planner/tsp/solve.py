@@ -70,19 +70,11 @@ _LIMIT = 20000  # largest scaled finite leg; A_inf legs get twice that
 
 
 def _integer_costs(c: FloatArray, problem: TourProblem) -> npt.NDArray[np.int64]:
-    """Scale legs to integers for fast-tsp, with resolution where good tours live.
-
-    Legs longer than four times the largest 10th-nearest-neighbour leg are clipped there
-    (no good tour uses them); A_inf legs map above every finite one.
-    """
+    """Scale legs to integers for fast-tsp (at most 65535): the longest finite leg maps
+    to 20000, A_inf legs to 40000."""
     finite = np.isfinite(problem.costs)
-    masked = np.where(finite, c, np.inf)
-    np.fill_diagonal(masked, np.inf)
-    k = min(10, problem.size - 2)
-    near = np.sort(masked, axis=1)[:, k]
-    ref = float(np.max(near[np.isfinite(near)])) if np.isfinite(near).any() else 1.0
-    clip = max(4.0 * ref, 1e-9)
-    scaled = np.rint(np.minimum(c, clip) * (_LIMIT / clip)).astype(np.int64)
+    top = max(problem.finite_max, 1e-9)
+    scaled = np.rint(np.minimum(c, top) * (_LIMIT / top)).astype(np.int64)
     scaled[~finite] = 2 * _LIMIT
     np.fill_diagonal(scaled, 0)
     return scaled

@@ -1,0 +1,194 @@
+"""One call from body and MPs to the optimised plan and its hand-programming baseline."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from planner.baseline import baseline_plan
+from planner.body import Body
+from planner.config import PlanConfig
+from planner.matrix import TimeMatrix, build_time_matrix, prepare
+from planner.plan import Plan, assemble, save_json
+from planner.points import MPSet
+from planner.tsp import (
+    MaxRuntime,
+    SolveResult,
+    StoppingCriterion,
+    TourProblem,
+    lower_bound,
+    solve,
+)
+
+Progress = Callable[[str, float], None]
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """The optimised plan, the baseline, and how they were found.
+
+    Attributes
+    ----------
+    plan : Plan
+    baseline : Plan
+    solver : str
+    tour_cost : float
+        Transition and rotation time of the optimised tour (the sequencing objective).
+    lower_bound : float
+        On that objective.
+    stage_seconds : dict
+        Wall-clock time of each stage.
+    matrix_stats : dict
+    """
+
+    plan: Plan
+    baseline: Plan
+    solver: str
+    tour_cost: float
+    lower_bound: float
+    stage_seconds: dict[str, float]
+    matrix_stats: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def gap(self) -> float:
+        """(tour cost - lower bound) / lower bound."""
+        return (self.tour_cost - self.lower_bound) / self.lower_bound if self.lower_bound else 0.0
+
+    def comparison(self) -> list[tuple[str, float, float, float]]:
+        """Table 4 rows: (label, baseline, optimised, improvement rate in %)."""
+        rows = []
+        for (label, base), (_, opt) in zip(self.baseline.summary.rows(),
+                                           self.plan.summary.rows(), strict=True):
+            rate = (opt - base) / base * 100 if base else 0.0
+            rows.append((label, float(base), float(opt), rate))
+        return rows
+
+    def summary(self) -> str:
+        """A readable Table 4 with the improvement rates, gap and stage times."""
+        lines = [f"{'':34s}{'baseline':>12s}{'optimised':>12s}{'change':>9s}"]
+        for label, base, opt, rate in self.comparison():
+            lines.append(f"{label:34s}{base:12.1f}{opt:12.1f}{rate:8.1f}%")
+        s = self.plan.summary
+        lines.append(f"MPs measured: {s.measured}, inaccessible: {len(s.inaccessible)}")
+        lines.extend(f"  {k}: {why}" for k, why in s.inaccessible.items())
+        lines.append(f"solver {self.solver}: tour {self.tour_cost:.1f} s, lower bound "
+                     f"{self.lower_bound:.1f} s, gap {100 * self.gap:.2f}%")
+        lines.append("stages: " + ", ".join(f"{k} {v:.1f} s" for k, v in
+                                            self.stage_seconds.items()))
+        return "\n".join(lines)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data for JSON."""
+        return {"plan": self.plan.to_dict(), "baseline": self.baseline.to_dict(),
+                "solver": self.solver, "tour_cost": self.tour_cost,
+                "lower_bound": self.lower_bound, "stage_seconds": self.stage_seconds,
+                "matrix_stats": self.matrix_stats}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> PlanResult:
+        """The inverse of :meth:`to_dict`."""
+        return cls(Plan.from_dict(data["plan"]), Plan.from_dict(data["baseline"]),
+                   data["solver"], data["tour_cost"], data["lower_bound"],
+                   dict(data["stage_seconds"]), dict(data["matrix_stats"]))
+
+    def save(self, path: str | Path) -> None:
+        """Write the result as JSON."""
+        save_json(self.to_dict(), path)
+
+    @classmethod
+    def load(cls, path: str | Path) -> PlanResult:
+        """Read a result written by :meth:`save`."""
+        import json
+        return cls.from_dict(json.loads(Path(path).read_text(encoding="utf-8")))
+
+
+@dataclass(frozen=True)
+class Sequencing:
+    """The tour over matrix nodes (starting at home, 0), how it was found, a lower bound
+    on its cost, and the MPs left out with their reasons."""
+
+    tour: list[int]
+    result: SolveResult
+    bound: float
+    inaccessible: dict[str, str]
+
+
+def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
+             stop: StoppingCriterion | None = None, seed: int = 0) -> Sequencing:
+    """The tour over accessible, joinable MPs, its cost, a lower bound, and the left-outs.
+
+    MPs without a probe pose are left out with their reason; so are MPs that no
+    chain of finite local paths joins to home (they cannot be in any finite tour).
+
+    Returns
+    -------
+    Sequencing
+    """
+    inaccessible = {mps[i].id: p.reason for i, p in enumerate(tm.poses) if not p.accessible}
+    usable = np.flatnonzero(tm.accessible)
+    sub = TourProblem(tm.times[np.ix_(usable, usable)])
+    groups = sub.components()
+    home_group = next(g for g in groups if 0 in g)
+    for g in groups:
+        if g is not home_group:
+            for k in g:
+                inaccessible[mps[int(usable[k]) - 1].id] = (
+                    "no chain of collision-free local paths joins it to home")
+    nodes = usable[home_group]
+    problem = TourProblem(tm.times[np.ix_(nodes, nodes)])
+    result = solve(problem, solver, stop or MaxRuntime(10.0), seed)
+    bound = lower_bound(problem, upper=result.cost)
+    return Sequencing([int(nodes[k]) for k in result.tour], result, bound, inaccessible)
+
+
+def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str = "default",
+         stop: StoppingCriterion | None = None, seed: int = 0, workers: int | None = None,
+         progress: Progress | None = None) -> PlanResult:
+    """Plan the inspection of ``mps`` on ``body``: matrix, sequence, path and baseline.
+
+    Parameters
+    ----------
+    body : Body
+    mps : MPSet
+    config : PlanConfig, optional
+    solver : str
+        See :func:`planner.tsp.solve`.
+    stop : StoppingCriterion, optional
+        For the sequencing stage (default 10 s).
+    seed : int
+    workers : int, optional
+        Processes for the matrix (default: all cores).
+    progress : callable, optional
+        Called with (stage name, fraction of that stage done).
+
+    Returns
+    -------
+    PlanResult
+    """
+    config = config or PlanConfig()
+    report = progress or (lambda stage, f: None)
+    times: dict[str, float] = {}
+    t = time.perf_counter()
+    report("prepare", 0.0)
+    checker = prepare(body, config)
+    times["prepare"] = time.perf_counter() - t
+    t = time.perf_counter()
+    tm = build_time_matrix(checker, mps, config, workers=workers,
+                           progress=lambda f: report("matrix", f))
+    times["matrix"] = time.perf_counter() - t
+    t = time.perf_counter()
+    report("sequence", 0.0)
+    seq = sequence(tm, mps, solver, stop, seed)
+    times["sequence"] = time.perf_counter() - t
+    t = time.perf_counter()
+    optimised = assemble(tm, mps, seq.tour, config, seq.inaccessible)
+    base = baseline_plan(tm, mps, checker, config, body.bounds, seq.inaccessible)
+    times["assemble"] = time.perf_counter() - t
+    report("done", 1.0)
+    stats = {k: v for k, v in vars(tm.stats).items()}
+    return PlanResult(optimised, base, solver, seq.result.cost, seq.bound, times, stats)

@@ -1,0 +1,62 @@
+"""The probepath command line."""
+
+from __future__ import annotations
+
+import json
+
+import trimesh
+
+from planner.cli import main
+from planner.points import MPSet, write_mps_csv
+from tests.scenes import mp, plate_with_wall
+
+
+def _files(tmp_path):
+    body = plate_with_wall(30.0)
+    mesh = tmp_path / "plate.stl"
+    trimesh.Trimesh(body.vertices, body.faces).export(mesh)
+    csv = tmp_path / "mps.csv"
+    write_mps_csv(MPSet([mp("A", (50, 0, 0), (0, 0, 1)), mp("B", (150, 0, 0), (0, 0, 1)),
+                         mp("W", (95, 0, 15), (-1, 0, 0))]), csv)
+    cfg = tmp_path / "cfg.toml"
+    cfg.write_text("home = [100.0, 0.0, 300.0]\n")
+    return mesh, csv, cfg
+
+
+def test_plan_writes_plan_json_and_a_summary(tmp_path, capsys) -> None:
+    """`probepath plan` writes plan.json (the plan and the baseline) and summary.txt."""
+    mesh, csv, cfg = _files(tmp_path)
+    out = tmp_path / "out"
+    code = main(["plan", str(mesh), str(csv), "--config", str(cfg), "--workers", "1",
+                 "--time-limit", "1", "-o", str(out)])
+    assert code == 0
+    data = json.loads((out / "plan.json").read_text())
+    assert sorted(data["plan"]["sequence"]) == ["A", "B", "W"]
+    assert "total inspection time" in (out / "summary.txt").read_text()
+    assert "gap" in capsys.readouterr().out
+
+
+def test_bad_input_gives_exit_code_2_and_names_the_field(tmp_path, capsys) -> None:
+    """A configuration with a negative speed is refused with its field name."""
+    mesh, csv, _ = _files(tmp_path)
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"speed": -1}')
+    assert main(["plan", str(mesh), str(csv), "--config", str(bad), "-o", str(tmp_path)]) == 2
+    assert "config.speed" in capsys.readouterr().err
+
+
+def test_compare_prints_every_solver(tmp_path, capsys) -> None:
+    """`probepath compare` prints a row per solver with cost, runtime and gap."""
+    mesh, csv, cfg = _files(tmp_path)
+    assert main(["compare", str(mesh), str(csv), "--config", str(cfg), "--workers", "1",
+                 "--time-limit", "0.2"]) == 0
+    out = capsys.readouterr().out
+    for name in ("sa", "aco", "ga", "default"):
+        assert f"\n{name}" in out
+
+
+def test_example_writes_the_body_and_mps(tmp_path) -> None:
+    """`probepath example` writes the STL and the CSV."""
+    assert main(["example", "-o", str(tmp_path)]) == 0
+    assert (tmp_path / "example_body.stl").stat().st_size > 1_000_000
+    assert len((tmp_path / "example_mps.csv").read_text().splitlines()) == 544

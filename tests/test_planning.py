@@ -1,0 +1,118 @@
+"""The assembled plan, its summary, the baseline and JSON round trips."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from planner.config import PlanConfig
+from planner.plan import Plan
+from planner.planning import PlanResult, plan
+from planner.points import MPSet
+from planner.touches import measuring_path
+from planner.tsp import MaxIterations
+from tests.scenes import combine, mp, rectangle
+
+CFG = PlanConfig(home=(100.0, 0.0, 300.0))
+
+
+def _scene():
+    body = combine(rectangle((0, -50, 0), (200, 0, 0), (0, 100, 0)),
+                   rectangle((100, -50, 0), (0, 100, 0), (0, 0, 30)),
+                   rectangle((160, 20, 0), (30, 0, 0), (0, 0, 20)),
+                   rectangle((160, 45, 0), (30, 0, 0), (0, 0, 20)),
+                   rectangle((160, 20, 0), (0, 25, 0), (0, 0, 20)),
+                   rectangle((190, 20, 0), (0, 25, 0), (0, 0, 20)),
+                   rectangle((160, 20, 20), (30, 0, 0), (0, 25, 0)))
+    mps = MPSet([mp("A", (50, 0, 0), (0, 0, 1)), mp("B", (150, 0, 0), (0, 0, 1)),
+                 {**mp("H", (40, -30, 0), (0, 0, 1), "hole"), "diameter": 10},
+                 mp("W", (95, 0, 15), (-1, 0, 0)), mp("V", (105, 10, 15), (1, 0, 0)),
+                 {**mp("Q", (140, -30, 0), (0, 0, 1), "square_slot"), "width": 8,
+                  "length": 20, "ax": 1, "ay": 0, "az": 0},
+                 mp("P", (175, 32, 0), (0, 0, 1))])
+    return body, mps
+
+
+@pytest.fixture(scope="module")
+def result() -> PlanResult:
+    body, mps = _scene()
+    return plan(body, mps, CFG, stop=MaxIterations(50), workers=1)
+
+
+def test_plan_visits_every_accessible_mp_once_and_skips_the_pocketed_one(result) -> None:
+    """Each reachable MP appears once in the sequence; the one in the pocket is listed
+    as inaccessible with its reason."""
+    seq = result.plan.sequence
+    assert sorted(seq) == ["A", "B", "H", "Q", "V", "W"]
+    assert "P" in result.plan.summary.inaccessible
+
+
+def test_reported_tour_cost_equals_the_cost_recomputed_from_the_moves(result) -> None:
+    """Transition and rotation time summed over the moves is the tour cost."""
+    s = result.plan.summary
+    assert s.transition_time + s.rotation_time == pytest.approx(result.tour_cost)
+    moves = result.plan.moves
+    assert s.total_time == pytest.approx(sum(m.time for m in moves))
+    for m in moves:
+        if m.kind != "rotate":
+            assert m.time == pytest.approx(m.length / CFG.speed)
+
+
+def test_path_is_continuous_and_starts_and_ends_at_home(result) -> None:
+    """Each move starts where the previous ended; the last ends at home."""
+    moves = result.plan.moves
+    assert np.allclose(moves[-1].end, CFG.home)
+    pos = np.array(CFG.home)
+    for m in moves:
+        assert m.length == pytest.approx(float(np.linalg.norm(np.array(m.end) - pos)))
+        pos = np.array(m.end)
+
+
+def test_touches_follow_the_mp_types() -> None:
+    """Surface: one touch; hole: hole_touches on the wall at the diameter; slot: six."""
+    _, mps = _scene()
+    by_id = {p.id: p for p in mps}
+    pts, kinds = measuring_path(by_id["A"], CFG)
+    assert kinds.count("touch") == 1 and np.allclose(pts[1], by_id["A"].position)
+    pts, kinds = measuring_path(by_id["H"], CFG)
+    touches = pts[1:][np.array(kinds) == "touch"]
+    centre = by_id["H"].position - CFG.touch_depth * by_id["H"].normal
+    assert len(touches) == CFG.hole_touches
+    assert np.allclose(np.linalg.norm(touches - centre, axis=1), 5.0)
+    _, kinds = measuring_path(by_id["Q"], CFG)
+    assert kinds.count("touch") == 6
+
+
+def test_summary_counts_rotations_dummies_and_directions(result) -> None:
+    """The Table 4 counts agree with the moves."""
+    s = result.plan.summary
+    moves = result.plan.moves
+    assert s.rotations == sum(m.kind == "rotate" for m in moves)
+    assert s.dummy_points == sum(m.kind == "dummy" for m in moves)
+    assert s.probe_directions >= 3  # up, -x and +x
+    assert s.dummy_points >= 1  # the wall lies between A and B
+
+
+def test_baseline_measures_the_same_mps_and_costs_more(result) -> None:
+    """The hand-programming baseline measures the same MPs and is not faster."""
+    assert sorted(result.baseline.sequence) == sorted(result.plan.sequence)
+    assert result.baseline.summary.total_time >= result.plan.summary.total_time - 1e-9
+    rows = result.comparison()
+    assert rows[-1][0] == "total inspection time (s)" and rows[-1][3] <= 0
+
+
+def test_result_saves_and_loads_unchanged(tmp_path, result) -> None:
+    """Everything in the result survives JSON."""
+    path = tmp_path / "plan.json"
+    result.save(path)
+    back = PlanResult.load(path)
+    assert back == result
+    assert Plan.from_dict(result.plan.to_dict()) == result.plan
+
+
+def test_same_seed_same_plan_with_a_seeded_solver() -> None:
+    """Planning twice with simulated annealing and one seed gives the same plan."""
+    body, mps = _scene()
+    a = plan(body, mps, CFG, solver="sa", stop=MaxIterations(40), seed=3, workers=1)
+    b = plan(body, mps, CFG, solver="sa", stop=MaxIterations(40), seed=3, workers=1)
+    assert a.plan == b.plan and a.baseline == b.baseline
