@@ -13,6 +13,7 @@ import numpy as np
 from planner.baseline import baseline_plan
 from planner.body import Body
 from planner.config import PlanConfig
+from planner.errors import InputError
 from planner.matrix import TimeMatrix, build_time_matrix, prepare
 from planner.plan import Plan, assemble, save_json
 from planner.points import MPSet
@@ -142,8 +143,20 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
     nodes = usable[home_group]
     problem = TourProblem(tm.times[np.ix_(nodes, nodes)])
     result = solve(problem, solver, stop or MaxRuntime(10.0), seed)
+    if not result.is_feasible():
+        t = result.tour
+        legs = [(int(nodes[a]), int(nodes[b])) for a, b in zip(t, np.roll(t, -1), strict=True)
+                if not np.isfinite(problem.costs[a, b])]
+        names = ", ".join(f"{_name(mps, a)} -> {_name(mps, b)}" for a, b in legs[:5])
+        raise InputError("mps", f"no tour without an A_inf leg was found; legs without a "
+                                f"collision-free local path: {names}. Raise max_steps or "
+                                "dummy_step, or leave these MPs out")
     bound = lower_bound(problem, upper=result.cost)
     return Sequencing([int(nodes[k]) for k in result.tour], result, bound, inaccessible)
+
+
+def _name(mps: MPSet, node: int) -> str:
+    return "home" if node == 0 else mps[node - 1].id
 
 
 def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str = "default",

@@ -116,3 +116,15 @@ def test_same_seed_same_plan_with_a_seeded_solver() -> None:
     a = plan(body, mps, CFG, solver="sa", stop=MaxIterations(40), seed=3, workers=1)
     b = plan(body, mps, CFG, solver="sa", stop=MaxIterations(40), seed=3, workers=1)
     assert a.plan == b.plan and a.baseline == b.baseline
+
+
+def test_mps_with_no_finite_tour_are_refused_naming_the_legs() -> None:
+    """Two MPs either side of a wall too tall for k0 steps, each joined only to home
+    above the wall, leave no finite tour: the error names the leg between them."""
+    from planner.errors import InputError
+    from tests.scenes import plate_with_wall
+    body = plate_with_wall(150.0)
+    mps = MPSet([mp("A", (50, 0, 0), (0, 0, 1)), mp("B", (150, 0, 0), (0, 0, 1))])
+    cfg = PlanConfig(home=(100.0, 0.0, 400.0))
+    with pytest.raises(InputError, match="A_inf.*(A -> B|B -> A)"):
+        plan(body, mps, cfg, stop=MaxIterations(10), workers=1)
