@@ -114,3 +114,15 @@ def point_triangle_distance(points: FloatArray, tris: FloatArray) -> FloatArray:
     face = np.where(inside, np.linalg.norm(p - np.nan_to_num(closest), axis=2), np.inf)
     best: FloatArray = np.minimum(np.min(np.stack(dists), axis=0), face).min(axis=1)
     return best
+
+
+def wall_and_pocket() -> Body:
+    """The plate with a 30 mm wall, plus a closed 30 x 25 x 20 mm pocket at (160..190,
+    20..45) that holds an MP no probe can reach."""
+    return combine(rectangle((0, -50, 0), (200, 0, 0), (0, 100, 0)),
+                   rectangle((100, -50, 0), (0, 100, 0), (0, 0, 30)),
+                   rectangle((160, 20, 0), (30, 0, 0), (0, 0, 20)),
+                   rectangle((160, 45, 0), (30, 0, 0), (0, 0, 20)),
+                   rectangle((160, 20, 0), (0, 25, 0), (0, 0, 20)),
+                   rectangle((190, 20, 0), (0, 25, 0), (0, 0, 20)),
+                   rectangle((160, 20, 20), (30, 0, 0), (0, 25, 0)))

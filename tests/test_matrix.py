@@ -14,20 +14,13 @@ from planner.errors import InputError
 from planner.head import rotation_time
 from planner.matrix import HOME, build_time_matrix, prepare
 from planner.points import MPSet
-from tests.scenes import combine, mp, plate_with_wall, rectangle
+from tests.scenes import mp, plate_with_wall, wall_and_pocket
 
 CFG = PlanConfig(home=(100.0, 0.0, 300.0))
 
 
 def _scene():
-    body = combine(rectangle((0, -50, 0), (200, 0, 0), (0, 100, 0)),
-                   rectangle((100, -50, 0), (0, 100, 0), (0, 0, 30)),
-                   # a closed pocket at the far corner holds one MP no probe can reach
-                   rectangle((160, 20, 0), (30, 0, 0), (0, 0, 20)),
-                   rectangle((160, 45, 0), (30, 0, 0), (0, 0, 20)),
-                   rectangle((160, 20, 0), (0, 25, 0), (0, 0, 20)),
-                   rectangle((190, 20, 0), (0, 25, 0), (0, 0, 20)),
-                   rectangle((160, 20, 20), (30, 0, 0), (0, 25, 0)))
+    body = wall_and_pocket()
     mps = MPSet([mp("A", (50, 0, 0), (0, 0, 1)), mp("B", (150, 0, 0), (0, 0, 1)),
                  mp("C", (40, -30, 0), (0, 0, 1)), mp("W", (95, 0, 15), (-1, 0, 0)),
                  mp("V", (105, 10, 15), (1, 0, 0)), mp("P", (175, 32, 0), (0, 0, 1))])

@@ -11,19 +11,13 @@ from planner.planning import PlanResult, plan
 from planner.points import MPSet
 from planner.touches import measuring_path
 from planner.tsp import MaxIterations
-from tests.scenes import combine, mp, rectangle
+from tests.scenes import mp, wall_and_pocket
 
 CFG = PlanConfig(home=(100.0, 0.0, 300.0))
 
 
 def _scene():
-    body = combine(rectangle((0, -50, 0), (200, 0, 0), (0, 100, 0)),
-                   rectangle((100, -50, 0), (0, 100, 0), (0, 0, 30)),
-                   rectangle((160, 20, 0), (30, 0, 0), (0, 0, 20)),
-                   rectangle((160, 45, 0), (30, 0, 0), (0, 0, 20)),
-                   rectangle((160, 20, 0), (0, 25, 0), (0, 0, 20)),
-                   rectangle((190, 20, 0), (0, 25, 0), (0, 0, 20)),
-                   rectangle((160, 20, 20), (30, 0, 0), (0, 25, 0)))
+    body = wall_and_pocket()
     mps = MPSet([mp("A", (50, 0, 0), (0, 0, 1)), mp("B", (150, 0, 0), (0, 0, 1)),
                  {**mp("H", (40, -30, 0), (0, 0, 1), "hole"), "diameter": 10},
                  mp("W", (95, 0, 15), (-1, 0, 0)), mp("V", (105, 10, 15), (1, 0, 0)),
