@@ -12,8 +12,8 @@ $(VENV)/.installed: pyproject.toml
 	touch $@
 
 test: $(VENV)/.installed
-	$(PY) -m ruff check planner tests bench
-	$(PY) -m mypy planner
+	$(PY) -m ruff check planner app migrations tests bench
+	$(PY) -m mypy planner app
 	$(PY) -m pytest
 
 bench: $(VENV)/.installed

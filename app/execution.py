@@ -1,0 +1,112 @@
+"""Running one job: load its inputs from the database, plan, store the result."""
+
+from __future__ import annotations
+
+import json
+import logging
+import threading
+import time
+import traceback
+
+from app.db import Database
+from app.models import BodyRow, JobRow, MPSetRow
+from app.queue import claim, finish, heartbeat
+from app.service import load_stored_body
+from app.settings import Settings
+from app.storage import MeshStore
+from planner.config import PlanConfig
+from planner.errors import InputError
+from planner.planning import plan
+from planner.points import MPSet
+from planner.tsp import MaxRuntime
+
+log = logging.getLogger("probepath.worker")
+
+
+class JobStopped(Exception):
+    """The job was cancelled, or another worker took it over."""
+
+
+def run_job(db: Database, settings: Settings, job_id: str, worker: str) -> str:
+    """Plan the claimed job and record how it ended; returns the final status."""
+    with db.session() as s:
+        job = s.get(JobRow, job_id)
+        assert job is not None
+        body_row = s.get(BodyRow, job.body_id)
+        mp_row = s.get(MPSetRow, job.mp_set_id)
+        config_data, solver = dict(job.config), dict(job.solver)
+    state: dict[str, str] = {"stop": ""}
+    last = [0.0]
+    lock = threading.Lock()
+
+    def report(stage: str, fraction: float) -> None:
+        if state["stop"]:
+            raise JobStopped(state["stop"])
+        t = time.monotonic()
+        if t - last[0] < 0.25 and fraction < 1.0:
+            return
+        last[0] = t
+        with lock:
+            ours, cancel = heartbeat(db, job_id, worker, stage, fraction)
+        if not ours:
+            state["stop"] = "taken over"
+        elif cancel:
+            state["stop"] = "cancelled"
+        if state["stop"]:
+            raise JobStopped(str(state["stop"]))
+
+    done = threading.Event()
+
+    def beat() -> None:  # keeps the lease while a long stage reports nothing
+        while not done.wait(settings.job_lease_seconds / 4):
+            with lock:
+                ours, cancel = heartbeat(db, job_id, worker)
+            if not ours:
+                state["stop"] = "taken over"
+            elif cancel:
+                state["stop"] = "cancelled"
+
+    beater = threading.Thread(target=beat, daemon=True)
+    beater.start()
+    try:
+        if body_row is None or mp_row is None:
+            raise InputError("job", "its body or MP set no longer exists")
+        config = PlanConfig.from_dict(config_data)
+        body = load_stored_body(body_row, MeshStore(settings.data_dir))
+        mps = MPSet(mp_row.points)
+        result = plan(body, mps, config, solver=solver["name"],
+                      stop=MaxRuntime(solver["time_limit"]), seed=solver["seed"],
+                      progress=report)
+        status = "succeeded"
+        finish(db, job_id, worker, status, result=json.dumps(result.to_dict()))
+    except JobStopped as stop:
+        status = "cancelled" if str(stop) == "cancelled" else "taken over"
+        if status == "cancelled":
+            finish(db, job_id, worker, "cancelled", error="cancelled on request")
+    except InputError as exc:
+        status = "failed"
+        finish(db, job_id, worker, status, error=str(exc))
+    except Exception as exc:  # a bug must still end the job, with its trace for the log
+        log.exception("job %s failed", job_id)
+        status = "failed"
+        finish(db, job_id, worker, status, error=f"{type(exc).__name__}: {exc}\n"
+                                                 f"{traceback.format_exc(limit=5)}")
+    finally:
+        done.set()
+    return status
+
+
+def work_loop(settings: Settings, worker: str, stop: threading.Event | None = None,
+              once: bool = False, parent: int | None = None) -> None:
+    """Claim and run jobs until ``stop`` is set, the ``parent`` process is gone, or (with
+    ``once``) no job is waiting."""
+    import os
+    db = Database(settings.sqlalchemy_url)
+    while (stop is None or not stop.is_set()) and (parent is None or os.getppid() == parent):
+        job_id = claim(db, worker, settings.job_lease_seconds)
+        if job_id is not None:
+            run_job(db, settings, job_id, worker)
+            continue
+        if once:
+            return
+        time.sleep(settings.poll_seconds)

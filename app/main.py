@@ -1,0 +1,82 @@
+"""The ASGI application: ``uvicorn app.main:app``."""
+
+from __future__ import annotations
+
+import io
+import logging
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+
+from fastapi import APIRouter, FastAPI
+from fastapi.routing import APIRoute
+from sqlalchemy import select
+
+from app import problems
+from app.db import Database, upgrade
+from app.models import BodyRow, JobRow
+from app.routers import bodies, health, jobs
+from app.runner import make_runner
+from app.service import create_body, create_mp_set
+from app.settings import Settings, get_settings
+from app.storage import MeshStore
+
+log = logging.getLogger("probepath")
+EXAMPLE_NAME = "example"
+
+
+def _operation_id(route: APIRoute) -> str:
+    return route.name
+
+
+def seed_example(db: Database, store: MeshStore, settings: Settings) -> None:
+    """Store the built-in example body and its 543 MPs, once."""
+    with db.session() as s:
+        if s.scalar(select(BodyRow.id).where(BodyRow.name == EXAMPLE_NAME)):
+            return
+        import trimesh
+
+        from planner.example import example
+        body, mps = example()
+        buf = io.BytesIO()
+        trimesh.Trimesh(body.vertices, body.faces, process=False).export(buf, file_type="stl")
+        row = create_body(s, store, settings, EXAMPLE_NAME, "example_body.stl", buf.getvalue(),
+                          "mm", None)
+        create_mp_set(s, settings, row.id, EXAMPLE_NAME, [p.model_dump() for p in mps])
+        log.info("seeded the example body %s", row.id)
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """The service, for the given settings (default: from the environment)."""
+    settings = settings or get_settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        settings.data_dir.mkdir(parents=True, exist_ok=True)
+        upgrade(settings.sqlalchemy_url)
+        app.state.settings = settings
+        app.state.db = Database(settings.sqlalchemy_url)
+        app.state.store = MeshStore(settings.data_dir)
+        if settings.seed_example:
+            seed_example(app.state.db, app.state.store, settings)
+        app.state.runner = make_runner(settings)
+        app.state.runner.start()
+        with app.state.db.session() as s:  # a restart loses no queued job
+            for job_id in s.scalars(select(JobRow.id).where(JobRow.status == "queued")):
+                app.state.runner.submit(job_id)
+        yield
+        app.state.runner.stop()
+        app.state.db.engine.dispose()
+
+    app = FastAPI(title="probepath", version="0.1.0", lifespan=lifespan,
+                  description="Collision-free, time-optimal CMM probe paths for car bodies.",
+                  generate_unique_id_function=_operation_id)
+    problems.install(app)
+    api = APIRouter(prefix="/api/v1")
+    api.include_router(bodies.router)
+    api.include_router(jobs.router)
+    app.include_router(api)
+    app.include_router(health.router)
+    return app
+
+
+app = create_app()

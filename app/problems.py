@@ -1,0 +1,94 @@
+"""Errors as RFC 9457 problem details (``application/problem+json``)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from pydantic import BaseModel
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+from planner.errors import InputError
+
+PROBLEM = "application/problem+json"
+
+
+class Problem(BaseModel):
+    """The problem+json body of every error."""
+
+    type: str = "about:blank"
+    title: str
+    status: int
+    detail: str
+    field: str | None = None
+
+
+class ProblemError(Exception):
+    """An error that becomes a problem+json response with its own status."""
+
+    status = 400
+    title = "Bad request"
+
+    def __init__(self, detail: str, field: str | None = None) -> None:
+        super().__init__(detail)
+        self.detail = detail
+        self.field = field
+
+
+class NotFound(ProblemError):
+    """404."""
+
+    status, title = 404, "Not found"
+
+
+class Conflict(ProblemError):
+    """409."""
+
+    status, title = 409, "Conflict"
+
+
+class Invalid(ProblemError):
+    """422: the input was understood but cannot be used."""
+
+    status, title = 422, "Invalid input"
+
+
+class TooLarge(ProblemError):
+    """413."""
+
+    status, title = 413, "Payload too large"
+
+
+def responses(*errors: type[ProblemError]) -> dict[int | str, dict[str, Any]]:
+    """The ``responses=`` entry that declares these errors in the OpenAPI document."""
+    return {e.status: {"model": Problem, "description": e.title,
+                       "content": {PROBLEM: {}}} for e in errors}
+
+
+def _reply(status: int, title: str, detail: str, field: str | None = None) -> JSONResponse:
+    body = Problem(title=title, status=status, detail=detail, field=field)
+    return JSONResponse(body.model_dump(exclude_none=True), status_code=status, media_type=PROBLEM)
+
+
+def install(app: FastAPI) -> None:
+    """Register the handlers that turn errors into problem+json."""
+
+    @app.exception_handler(ProblemError)
+    async def _problem(_: Request, exc: ProblemError) -> JSONResponse:
+        return _reply(exc.status, exc.title, exc.detail, exc.field)
+
+    @app.exception_handler(InputError)
+    async def _input(_: Request, exc: InputError) -> JSONResponse:
+        return _reply(422, "Invalid input", str(exc), exc.field)
+
+    @app.exception_handler(RequestValidationError)
+    async def _validation(_: Request, exc: RequestValidationError) -> JSONResponse:
+        err = exc.errors()[0]
+        field = ".".join(str(x) for x in err["loc"] if x != "body")
+        return _reply(422, "Invalid input", f"{field}: {err['msg']}", field)
+
+    @app.exception_handler(StarletteHTTPException)
+    async def _http(_: Request, exc: StarletteHTTPException) -> JSONResponse:
+        return _reply(exc.status_code, str(exc.detail), str(exc.detail))

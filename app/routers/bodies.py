@@ -1,0 +1,130 @@
+"""Bodies and their MP sets."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile
+from sqlalchemy import func, select
+
+from app.deps import SessionDep, SettingsDep, StoreDep
+from app.models import BodyRow, MPSetRow
+from app.problems import Conflict, Invalid, NotFound, TooLarge, responses
+from app.schemas import BodyRead, MPSetCreate, MPSetRead, MPSetSummary, Page
+from app.service import (
+    create_body,
+    create_mp_set,
+    delete_body,
+    get_body,
+    get_mp_set,
+    read_csv_upload,
+)
+
+router = APIRouter(tags=["bodies"])
+Limit = Annotated[int, Query(ge=1, le=200)]
+Offset = Annotated[int, Query(ge=0)]
+
+
+async def _read_capped(upload: UploadFile, limit: int) -> bytes:
+    """The upload's bytes, counted on the stream (Content-Length is not trusted)."""
+    chunks, size = [], 0
+    while chunk := await upload.read(1 << 20):
+        size += len(chunk)
+        if size > limit:
+            raise TooLarge(f"the upload exceeds the limit of {limit} bytes", "file")
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+@router.post("/bodies", status_code=201, response_model=BodyRead, operation_id="create_body",
+             responses=responses(Invalid, TooLarge))
+async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
+                    response: Response, file: Annotated[UploadFile, File()],
+                    name: Annotated[str, Form(min_length=1, max_length=200)] = "body",
+                    units: Annotated[str, Form()] = "mm",
+                    transform: Annotated[str | None, Form()] = None) -> BodyRow:
+    """Upload a mesh (STL, OBJ, PLY, glTF/GLB, or gzipped), with its units and an optional
+    rigid transform (a JSON 4x4 matrix). Answers with its triangle count, bounds and area."""
+    data = await _read_capped(file, settings.max_upload_bytes)
+    row = create_body(session, store, settings, name, file.filename or "", data, units,
+                      transform)
+    response.headers["Location"] = f"/api/v1/bodies/{row.id}"
+    return row
+
+
+@router.get("/bodies", response_model=Page[BodyRead], operation_id="list_bodies")
+def list_bodies(session: SessionDep, limit: Limit = 50, offset: Offset = 0) -> Page[BodyRead]:
+    """Stored bodies, newest first."""
+    rows = session.scalars(select(BodyRow).order_by(BodyRow.created_at.desc())
+                           .limit(limit).offset(offset)).all()
+    total = session.scalar(select(func.count()).select_from(BodyRow)) or 0
+    return Page(items=[BodyRead.model_validate(r) for r in rows], total=total, limit=limit,
+                offset=offset)
+
+
+@router.get("/bodies/{body_id}", response_model=BodyRead, operation_id="get_body",
+            responses=responses(NotFound))
+def read_body(session: SessionDep, body_id: str) -> BodyRow:
+    """One body."""
+    return get_body(session, body_id)
+
+
+@router.delete("/bodies/{body_id}", status_code=204, operation_id="delete_body",
+               responses=responses(NotFound, Conflict))
+def remove_body(session: SessionDep, body_id: str) -> Response:
+    """Delete a body with its MP sets and finished jobs; refused while a job uses it."""
+    delete_body(session, body_id)
+    return Response(status_code=204)
+
+
+@router.post("/bodies/{body_id}/mp-sets", status_code=201, response_model=MPSetSummary,
+             operation_id="create_mp_set", responses=responses(NotFound, Invalid, TooLarge),
+             openapi_extra={"requestBody": {"content": {
+                 "application/json": {"schema": MPSetCreate.model_json_schema()},
+                 "multipart/form-data": {"schema": {"type": "object", "properties": {
+                     "file": {"type": "string", "format": "binary"},
+                     "name": {"type": "string"}}, "required": ["file"]}}}}})
+async def post_mp_set(request: Request, session: SessionDep, settings: SettingsDep,
+                      response: Response, body_id: str) -> MPSetRow:
+    """Add MPs to a body, as JSON (``{"name", "points"}``) or as a CSV upload (``file``).
+    Every MP is validated; an error names the row and the field, and nothing is stored."""
+    kind = request.headers.get("content-type", "")
+    if kind.startswith("multipart/form-data"):
+        form = await request.form()
+        upload = form.get("file")
+        if not isinstance(upload, UploadFile) and not hasattr(upload, "read"):
+            raise Invalid("upload the CSV as the form field 'file'", "file")
+        data = await _read_capped(upload, settings.max_upload_bytes)  # type: ignore[arg-type]
+        name = str(form.get("name") or "mps")
+        points = read_csv_upload(data)
+    else:
+        try:
+            payload = MPSetCreate.model_validate_json(await request.body())
+        except ValueError as exc:
+            raise Invalid(f"expected JSON {{name, points}}: {exc}".splitlines()[0],
+                          "body") from exc
+        name, points = payload.name, payload.points
+    row = create_mp_set(session, settings, body_id, name, points)
+    response.headers["Location"] = f"/api/v1/mp-sets/{row.id}"
+    return row
+
+
+@router.get("/bodies/{body_id}/mp-sets", response_model=Page[MPSetSummary],
+            operation_id="list_mp_sets", responses=responses(NotFound))
+def list_mp_sets(session: SessionDep, body_id: str, limit: Limit = 50,
+                 offset: Offset = 0) -> Page[MPSetSummary]:
+    """The MP sets of a body."""
+    get_body(session, body_id)
+    where = MPSetRow.body_id == body_id
+    rows = session.scalars(select(MPSetRow).where(where).order_by(MPSetRow.created_at.desc())
+                           .limit(limit).offset(offset)).all()
+    total = session.scalar(select(func.count()).select_from(MPSetRow).where(where)) or 0
+    return Page(items=[MPSetSummary.model_validate(r) for r in rows], total=total, limit=limit,
+                offset=offset)
+
+
+@router.get("/mp-sets/{mp_set_id}", response_model=MPSetRead, operation_id="get_mp_set",
+            responses=responses(NotFound))
+def read_mp_set(session: SessionDep, mp_set_id: str) -> MPSetRow:
+    """One MP set with its points, as stored."""
+    return get_mp_set(session, mp_set_id)

@@ -1,0 +1,83 @@
+"""Planning jobs and their results."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any
+
+from fastapi import APIRouter, BackgroundTasks, Header, Query, Response
+from sqlalchemy import func, select
+
+from app.deps import DatabaseDep, RunnerDep, SessionDep
+from app.models import JobRow
+from app.problems import Conflict, Invalid, NotFound, responses
+from app.queue import request_cancel
+from app.schemas import JobCreate, JobRead, JobStatus, Page
+from app.service import get_job, job_result, submit_job
+
+router = APIRouter(tags=["jobs"])
+
+
+@router.post("/jobs", status_code=202, response_model=JobRead, operation_id="create_job",
+             responses=responses(NotFound, Invalid))
+def post_job(session: SessionDep, runner: RunnerDep, tasks: BackgroundTasks, response: Response,
+             request: JobCreate,
+             idempotency_key: Annotated[str | None, Header(max_length=200)] = None) -> JobRow:
+    """Queue a planning job. Resubmitting with the same ``Idempotency-Key`` returns the
+    same job. The job is handed to the runner only after its row has committed."""
+    row, new = submit_job(session, request, idempotency_key)
+    if new:
+        tasks.add_task(runner.submit, row.id)  # runs after the response, so after the commit
+    response.headers["Location"] = f"/api/v1/jobs/{row.id}"
+    return row
+
+
+@router.get("/jobs", response_model=Page[JobRead], operation_id="list_jobs")
+def list_jobs(session: SessionDep, status: JobStatus | None = None,
+              limit: Annotated[int, Query(ge=1, le=200)] = 50,
+              offset: Annotated[int, Query(ge=0)] = 0) -> Page[JobRead]:
+    """Jobs, newest first, optionally with one status."""
+    where = [JobRow.status == status] if status else []
+    rows = session.scalars(select(JobRow).where(*where).order_by(JobRow.created_at.desc())
+                           .limit(limit).offset(offset)).all()
+    total = session.scalar(select(func.count()).select_from(JobRow).where(*where)) or 0
+    return Page(items=[JobRead.model_validate(r) for r in rows], total=total, limit=limit,
+                offset=offset)
+
+
+@router.get("/jobs/{job_id}", response_model=JobRead, operation_id="get_job",
+            responses=responses(NotFound))
+def read_job(session: SessionDep, job_id: str) -> JobRow:
+    """A job's status, stage, progress, timings and error."""
+    return get_job(session, job_id)
+
+
+@router.post("/jobs/{job_id}/cancel", response_model=JobRead, operation_id="cancel_job",
+             responses=responses(NotFound))
+def cancel_job(session: SessionDep, db: DatabaseDep, job_id: str) -> JobRow:
+    """Stop a job: a queued one at once, a running one at its next progress report."""
+    get_job(session, job_id)
+    request_cancel(db, job_id)
+    session.expire_all()
+    return get_job(session, job_id)
+
+
+@router.get("/jobs/{job_id}/plan", operation_id="get_job_plan",
+            responses=responses(NotFound, Conflict))
+def read_plan(session: SessionDep, job_id: str) -> dict[str, Any]:
+    """The optimised plan and the baseline, every move (``PlanResult`` as JSON)."""
+    return job_result(session, job_id)
+
+
+@router.get("/jobs/{job_id}/summary", operation_id="get_job_summary",
+            responses=responses(NotFound, Conflict))
+def read_summary(session: SessionDep, job_id: str) -> dict[str, Any]:
+    """Table-4 metrics of the plan and the baseline, improvement rates, gap, stage times."""
+    data = job_result(session, job_id)
+    from planner.planning import PlanResult
+    result = PlanResult.from_dict(data)
+    return {"plan": data["plan"]["summary"], "baseline": data["baseline"]["summary"],
+            "comparison": [{"metric": m, "baseline": b, "optimised": o, "change_percent": r}
+                           for m, b, o, r in result.comparison()],
+            "solver": result.solver, "tour_cost": result.tour_cost,
+            "lower_bound": result.lower_bound, "gap": result.gap,
+            "stage_seconds": result.stage_seconds}

@@ -1,0 +1,101 @@
+"""Request and response shapes of the API."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Any, Generic, Literal, TypeVar
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from planner.points import MeasuringPoint
+
+
+class BodyRead(BaseModel):
+    """A stored body."""
+
+    model_config = ConfigDict(from_attributes=True)
+    id: str
+    name: str
+    units: str
+    file_type: str
+    sha256: str
+    triangles: int
+    bounds: list[list[float]] = Field(description="[[xmin, ymin, zmin], [xmax, ymax, zmax]], mm")
+    area: float = Field(description="mm^2")
+    created_at: datetime
+
+
+class MPSetCreate(BaseModel):
+    """MPs as JSON."""
+
+    name: str = Field("mps", min_length=1, max_length=200)
+    points: list[dict[str, Any]] = Field(description="MPs, each as planner.MeasuringPoint")
+
+
+class MPSetSummary(BaseModel):
+    """An MP set without its points."""
+
+    model_config = ConfigDict(from_attributes=True)
+    id: str
+    body_id: str
+    name: str
+    count: int
+    created_at: datetime
+
+
+class MPSetRead(MPSetSummary):
+    """An MP set with its points, as stored."""
+
+    points: list[MeasuringPoint]
+
+
+class SolverOptions(BaseModel):
+    """How to sequence."""
+
+    model_config = ConfigDict(extra="forbid")
+    name: Literal["default", "sa", "ga", "aco"] = "default"
+    time_limit: float = Field(10.0, gt=0, le=3600, description="seconds for sequencing")
+    seed: int = 0
+
+
+class JobCreate(BaseModel):
+    """A planning job."""
+
+    model_config = ConfigDict(extra="forbid")
+    body_id: str
+    mp_set_id: str
+    config: dict[str, Any] = Field(default_factory=dict,
+                                   description="PlanConfig fields; missing ones default")
+    solver: SolverOptions = SolverOptions()
+
+
+JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+
+
+class JobRead(BaseModel):
+    """A job's state."""
+
+    model_config = ConfigDict(from_attributes=True)
+    id: str
+    body_id: str
+    mp_set_id: str
+    status: JobStatus
+    stage: str
+    progress: float
+    attempts: int
+    error: str | None
+    created_at: datetime
+    started_at: datetime | None
+    finished_at: datetime | None
+
+
+T = TypeVar("T")
+
+
+class Page(BaseModel, Generic[T]):
+    """One page of a list."""
+
+    items: list[T]
+    total: int
+    limit: int
+    offset: int

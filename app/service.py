@@ -1,0 +1,179 @@
+"""What the routes do: store bodies and MP sets, submit and look up jobs."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+import numpy as np
+from sqlalchemy import delete, func, select
+from sqlalchemy.orm import Session
+
+from app.models import BodyRow, JobRow, MPSetRow
+from app.problems import Conflict, Invalid, NotFound, TooLarge
+from app.schemas import JobCreate
+from app.settings import Settings
+from app.storage import MeshStore
+from planner.body import MESH_FORMATS, UNIT_SCALE, Body, load_body
+from planner.config import PlanConfig
+from planner.errors import InputError
+from planner.points import MPSet, read_mps_csv
+
+ACTIVE = ("queued", "running")
+
+
+def file_type_of(filename: str) -> str:
+    """``stl``, ``obj.gz`` ... from an upload's file name (no path parts kept)."""
+    name = filename.replace("\\", "/").rsplit("/", 1)[-1].lower()
+    parts = name.split(".")
+    if len(parts) >= 3 and parts[-1] == "gz":
+        kind = f"{parts[-2]}.gz"
+    else:
+        kind = parts[-1] if len(parts) > 1 else ""
+    if kind.removesuffix(".gz") not in MESH_FORMATS:
+        raise Invalid(f"unsupported mesh file {name!r}; use one of {MESH_FORMATS} (or .gz)",
+                      "file")
+    return kind
+
+
+def create_body(session: Session, store: MeshStore, settings: Settings, name: str,
+                filename: str, data: bytes, units: str, transform: str | None) -> BodyRow:
+    """Validate a mesh upload, store the file once and add its row."""
+    if len(data) > settings.max_upload_bytes:
+        raise TooLarge(f"the file has {len(data)} bytes; the limit is "
+                       f"{settings.max_upload_bytes}", "file")
+    if units not in UNIT_SCALE:
+        raise Invalid(f"unknown unit {units!r}; use one of {sorted(UNIT_SCALE)}", "units")
+    kind = file_type_of(filename)
+    matrix = _transform(transform)
+    body = load_body(data, units=units, transform=matrix, file_type=kind)  # type: ignore[arg-type]
+    if len(body.faces) > settings.max_triangles:
+        raise TooLarge(f"the mesh has {len(body.faces)} triangles; the limit is "
+                       f"{settings.max_triangles}", "file")
+    digest = store.put(data, kind)
+    row = BodyRow(name=name, units=units, transform=matrix, file_type=kind, sha256=digest,
+                  triangles=len(body.faces), bounds=body.bounds.tolist(), area=body.area)
+    session.add(row)
+    session.flush()
+    return row
+
+
+def _transform(text: str | None) -> list[list[float]] | None:
+    if not text:
+        return None
+    try:
+        value = json.loads(text)
+        matrix = np.asarray(value, dtype=float)
+    except (ValueError, TypeError) as exc:
+        raise Invalid("transform must be a JSON 4x4 matrix", "transform") from exc
+    if matrix.shape != (4, 4):
+        raise Invalid("transform must be a JSON 4x4 matrix", "transform")
+    result: list[list[float]] = matrix.tolist()
+    return result
+
+
+def load_stored_body(row: BodyRow, store: MeshStore) -> Body:
+    """The planner's Body for a stored row."""
+    return load_body(store.get(row.sha256, row.file_type), units=row.units,  # type: ignore[arg-type]
+                     transform=row.transform, file_type=row.file_type)
+
+
+def get_body(session: Session, body_id: str) -> BodyRow:
+    """The body, or 404."""
+    row = session.get(BodyRow, body_id)
+    if row is None:
+        raise NotFound(f"no body {body_id!r}", "body_id")
+    return row
+
+
+def delete_body(session: Session, body_id: str) -> None:
+    """Delete a body and its MP sets, refused while a job uses it."""
+    row = get_body(session, body_id)
+    busy = session.scalar(select(func.count()).select_from(JobRow).where(
+        JobRow.body_id == body_id, JobRow.status.in_(ACTIVE)))
+    if busy:
+        raise Conflict(f"body {body_id!r} is used by {busy} queued or running job(s)", "body_id")
+    session.execute(delete(JobRow).where(JobRow.body_id == body_id))
+    session.execute(delete(MPSetRow).where(MPSetRow.body_id == body_id))
+    session.delete(row)
+
+
+def create_mp_set(session: Session, settings: Settings, body_id: str, name: str,
+                  points: list[dict[str, Any]]) -> MPSetRow:
+    """Validate MPs (each error names the row and field) and store them."""
+    get_body(session, body_id)
+    if len(points) > settings.max_mps:
+        raise TooLarge(f"{len(points)} MPs; the limit is {settings.max_mps}", "points")
+    mps = MPSet(points)
+    stored = [p.model_dump(exclude_none=True) for p in mps]
+    row = MPSetRow(body_id=body_id, name=name, count=len(mps), points=stored)
+    session.add(row)
+    session.flush()
+    return row
+
+
+def mp_set_from_csv(data: bytes) -> list[dict[str, Any]]:
+    """MP records from an uploaded CSV."""
+    import tempfile
+    from pathlib import Path
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "mps.csv"
+        path.write_bytes(data)
+        return [p.model_dump(exclude_none=True) for p in read_mps_csv(path)]
+
+
+def get_mp_set(session: Session, mp_set_id: str) -> MPSetRow:
+    """The MP set, or 404."""
+    row = session.get(MPSetRow, mp_set_id)
+    if row is None:
+        raise NotFound(f"no MP set {mp_set_id!r}", "mp_set_id")
+    return row
+
+
+def submit_job(session: Session, request: JobCreate, key: str | None) -> tuple[JobRow, bool]:
+    """Add a queued job (or find the one with this idempotency key). True when new."""
+    if key:
+        existing = session.scalar(select(JobRow).where(JobRow.idempotency_key == key))
+        if existing is not None:
+            return existing, False
+    get_body(session, request.body_id)
+    mp_set = get_mp_set(session, request.mp_set_id)
+    if mp_set.body_id != request.body_id:
+        raise Invalid(f"MP set {mp_set.id!r} belongs to another body", "mp_set_id")
+    try:
+        PlanConfig.from_dict(request.config)
+    except InputError as exc:
+        raise Invalid(str(exc), exc.field) from exc
+    row = JobRow(body_id=request.body_id, mp_set_id=request.mp_set_id, config=request.config,
+                 solver=request.solver.model_dump(), idempotency_key=key, status="queued",
+                 stage="queued", progress=0.0, cancel_requested=0, attempts=0)
+    session.add(row)
+    session.flush()
+    return row, True
+
+
+def get_job(session: Session, job_id: str) -> JobRow:
+    """The job, or 404."""
+    row = session.get(JobRow, job_id)
+    if row is None:
+        raise NotFound(f"no job {job_id!r}", "job_id")
+    return row
+
+
+def job_result(session: Session, job_id: str) -> dict[str, Any]:
+    """The stored PlanResult data of a succeeded job, or 409 while it is not."""
+    row = get_job(session, job_id)
+    if row.status != "succeeded" or row.result is None:
+        raise Conflict(f"job {job_id!r} is {row.status}; results exist once it succeeded",
+                       "job_id")
+    data: dict[str, Any] = json.loads(row.result)
+    return data
+
+
+def read_csv_upload(data: bytes) -> list[dict[str, Any]]:
+    """Parse an uploaded CSV, turning errors into 422."""
+    try:
+        return mp_set_from_csv(data)
+    except UnicodeDecodeError as exc:
+        raise Invalid("the CSV is not UTF-8 text", "file") from exc
+

@@ -1,0 +1,49 @@
+"""Service settings, read from ``PROBEPATH_*`` environment variables."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+from typing import Literal
+
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+
+class Settings(BaseSettings):
+    """Everything the service reads from its environment.
+
+    Each field ``name`` is set by ``PROBEPATH_NAME``.
+    """
+
+    model_config = SettingsConfigDict(env_prefix="PROBEPATH_", extra="ignore")
+
+    data_dir: Path = Field(Path("data"), description="meshes, the SQLite file, results")
+    database_url: str | None = Field(None, description="SQLAlchemy URL; SQLite in data_dir "
+                                                       "when unset")
+    runner: Literal["embedded", "celery"] = "embedded"
+    workers: int = Field(1, ge=0, le=64, description="embedded worker processes (0: none)")
+    broker_url: str = "redis://127.0.0.1:6379/0"
+    seed_example: bool = Field(True, description="load the example body and MPs at start")
+    max_upload_bytes: int = Field(200 * 1024 * 1024, gt=0)
+    max_triangles: int = Field(5_000_000, gt=0)
+    max_mps: int = Field(5000, gt=0)
+    job_lease_seconds: float = Field(60.0, gt=0, description="a running job whose worker has "
+                                                             "not reported for this long is "
+                                                             "taken over")
+    poll_seconds: float = Field(0.5, gt=0)
+    host: str = "127.0.0.1"
+    port: int = 8000
+
+    @property
+    def sqlalchemy_url(self) -> str:
+        """The database URL, defaulting to ``data_dir/probepath.db``."""
+        if self.database_url:
+            return self.database_url
+        return f"sqlite:///{(self.data_dir / 'probepath.db').resolve()}"
+
+
+@lru_cache
+def get_settings() -> Settings:
+    """The process-wide settings (read once)."""
+    return Settings()
