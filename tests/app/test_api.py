@@ -1,0 +1,161 @@
+"""The REST API through HTTP, on SQLite and PostgreSQL."""
+
+from __future__ import annotations
+
+from fastapi.testclient import TestClient
+
+from app.execution import work_loop
+from app.settings import Settings
+from tests.app.conftest import MPS, add_mps, plate_stl, upload_body
+
+PROBLEM = "application/problem+json"
+JOB = {"config": {"home": [100.0, 0.0, 300.0]}, "solver": {"time_limit": 1}}
+
+
+def _job(client: TestClient, body: str, mps: str, key: str | None = None) -> dict:
+    headers = {"Idempotency-Key": key} if key else {}
+    r = client.post("/api/v1/jobs", json={"body_id": body, "mp_set_id": mps, **JOB},
+                    headers=headers)
+    assert r.status_code == 202, r.text
+    assert r.headers["location"] == f"/api/v1/jobs/{r.json()['id']}"
+    return r.json()
+
+
+def test_health_and_readiness(client: TestClient) -> None:
+    """/healthz answers; /readyz reports the database and the runner as up."""
+    assert client.get("/healthz").json() == {"status": "ok"}
+    r = client.get("/readyz")
+    assert r.status_code == 200 and r.json()["database"] is True
+
+
+def test_body_upload_reports_triangles_bounds_and_area(client: TestClient) -> None:
+    """A mesh upload answers 201 with its id, triangle count, bounds and area."""
+    body_id = upload_body(client)
+    got = client.get(f"/api/v1/bodies/{body_id}").json()
+    assert got["triangles"] == 4 and got["area"] == 200 * 100 + 100 * 30
+    assert got["bounds"] == [[0, -50, 0], [200, 50, 30]]
+    listed = client.get("/api/v1/bodies").json()
+    assert listed["total"] == 1 and listed["items"][0]["id"] == body_id
+
+
+def test_bad_meshes_are_refused_with_problem_json_and_nothing_stored(client: TestClient) -> None:
+    """Random bytes, an unknown suffix and a bad unit are 422 problems naming the field."""
+    cases = [({"file": ("x.stl", b"\x00garbage" * 20)}, {}, None),
+             ({"file": ("x.step", plate_stl())}, {}, "file"),
+             ({"file": ("x.stl", plate_stl())}, {"units": "furlong"}, "units"),
+             ({"file": ("x.stl", plate_stl())}, {"transform": "[[1,0],[0,1]]"}, "transform")]
+    for files, data, field in cases:
+        r = client.post("/api/v1/bodies", files=files, data=data)
+        assert r.status_code == 422, r.text
+        assert r.headers["content-type"] == PROBLEM
+        if field:
+            assert r.json()["field"] == field
+    assert client.get("/api/v1/bodies").json()["total"] == 0
+
+
+def test_upload_over_the_limit_is_413(tmp_path) -> None:
+    """The size limit is counted on the stream and answered with 413."""
+    from app.main import create_app
+    s = Settings(data_dir=tmp_path, workers=0, seed_example=False, max_upload_bytes=100)
+    with TestClient(create_app(s)) as c:
+        r = c.post("/api/v1/bodies", files={"file": ("x.stl", plate_stl())})
+        assert r.status_code == 413 and "limit" in r.json()["detail"]
+
+
+def test_mp_set_errors_name_the_row_and_field_and_store_nothing(client: TestClient) -> None:
+    """A zero normal in row 1 is a 422 naming mps[1] and the MP; no set is stored."""
+    body = upload_body(client)
+    bad = [MPS[0], {**MPS[1], "i": 0, "j": 0, "k": 0}]
+    r = client.post(f"/api/v1/bodies/{body}/mp-sets", json={"name": "m", "points": bad})
+    assert r.status_code == 422 and "mps[1]" in r.json()["field"] and "'B'" in r.json()["detail"]
+    assert client.get(f"/api/v1/bodies/{body}/mp-sets").json()["total"] == 0
+
+
+def test_mp_set_from_json_and_csv_is_returned_as_stored(client: TestClient) -> None:
+    """MPs posted as JSON or uploaded as CSV come back as stored (normals normalised)."""
+    body = upload_body(client)
+    mps = add_mps(client, body)
+    got = client.get(f"/api/v1/mp-sets/{mps}").json()
+    assert [p["id"] for p in got["points"]] == ["A", "B", "H"]
+    assert got["points"][2]["diameter"] == 8
+    csv = "id,type,x,y,z,i,j,k,diameter\nS1,surface,10,0,0,0,0,2,\nH1,hole,20,0,0,0,0,1,6\n"
+    r = client.post(f"/api/v1/bodies/{body}/mp-sets", files={"file": ("m.csv", csv.encode())},
+                    data={"name": "from csv"})
+    assert r.status_code == 201, r.text
+    got = client.get(f"/api/v1/mp-sets/{r.json()['id']}").json()
+    assert got["points"][0]["k"] == 1.0 and got["name"] == "from csv"
+
+
+def test_job_runs_to_success_with_plan_and_summary(client: TestClient,
+                                                   settings: Settings) -> None:
+    """A job is queued (202), run by a worker, and then serves its plan and summary."""
+    body, mps = upload_body(client), None
+    mps = add_mps(client, body)
+    job = _job(client, body, mps)
+    assert job["status"] == "queued"
+    assert client.get(f"/api/v1/jobs/{job['id']}/plan").status_code == 409
+    work_loop(settings, "test-worker", once=True)
+    got = client.get(f"/api/v1/jobs/{job['id']}").json()
+    assert got["status"] == "succeeded" and got["progress"] == 1.0, got
+    plan = client.get(f"/api/v1/jobs/{job['id']}/plan").json()
+    assert sorted(plan["plan"]["sequence"]) == ["A", "B", "H"]
+    summary = client.get(f"/api/v1/jobs/{job['id']}/summary").json()
+    assert summary["comparison"][-1]["metric"] == "total inspection time (s)"
+
+
+def test_idempotency_key_returns_the_same_job(client: TestClient) -> None:
+    """Resubmitting with one Idempotency-Key gives the same job, not a new one."""
+    body = upload_body(client)
+    mps = add_mps(client, body)
+    a = _job(client, body, mps, key="abc")
+    b = _job(client, body, mps, key="abc")
+    assert a["id"] == b["id"]
+    assert client.get("/api/v1/jobs").json()["total"] == 1
+
+
+def test_bad_job_requests_name_the_field(client: TestClient) -> None:
+    """A negative speed, an unknown body and an unknown solver are refused by field."""
+    body = upload_body(client)
+    mps = add_mps(client, body)
+    r = client.post("/api/v1/jobs", json={"body_id": body, "mp_set_id": mps,
+                                          "config": {"speed": -1}})
+    assert r.status_code == 422 and r.json()["field"] == "config.speed"
+    r = client.post("/api/v1/jobs", json={"body_id": "nope", "mp_set_id": mps})
+    assert r.status_code == 404 and r.json()["field"] == "body_id"
+    r = client.post("/api/v1/jobs", json={"body_id": body, "mp_set_id": mps,
+                                          "solver": {"name": "lkh"}})
+    assert r.status_code == 422 and "solver" in r.json()["field"]
+
+
+def test_cancel_a_queued_job_and_filter_by_status(client: TestClient) -> None:
+    """Cancelling a queued job ends it at once; the list filters by status."""
+    body = upload_body(client)
+    mps = add_mps(client, body)
+    job = _job(client, body, mps)
+    r = client.post(f"/api/v1/jobs/{job['id']}/cancel")
+    assert r.json()["status"] == "cancelled"
+    assert client.get("/api/v1/jobs", params={"status": "cancelled"}).json()["total"] == 1
+    assert client.get("/api/v1/jobs", params={"status": "queued"}).json()["total"] == 0
+    assert client.get("/api/v1/jobs", params={"limit": 500}).status_code == 422
+
+
+def test_body_in_use_cannot_be_deleted(client: TestClient, settings: Settings) -> None:
+    """DELETE answers 409 while a job is queued on the body, 204 once it has ended."""
+    body = upload_body(client)
+    mps = add_mps(client, body)
+    _job(client, body, mps)
+    r = client.delete(f"/api/v1/bodies/{body}")
+    assert r.status_code == 409 and r.headers["content-type"] == PROBLEM
+    work_loop(settings, "w", once=True)
+    assert client.delete(f"/api/v1/bodies/{body}").status_code == 204
+    assert client.get(f"/api/v1/bodies/{body}").status_code == 404
+
+
+def test_openapi_lists_every_route_with_stable_ids_and_problems(client: TestClient) -> None:
+    """The OpenAPI document has the operation ids and declares the problem responses."""
+    doc = client.get("/openapi.json").json()
+    ids = {op["operationId"] for path in doc["paths"].values() for op in path.values()}
+    assert {"create_body", "list_bodies", "get_body", "delete_body", "create_mp_set",
+            "list_mp_sets", "get_mp_set", "create_job", "list_jobs", "get_job", "cancel_job",
+            "get_job_plan", "get_job_summary", "healthz", "readyz"} <= ids
+    assert "409" in doc["paths"]["/api/v1/bodies/{body_id}"]["delete"]["responses"]
