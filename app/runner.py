@@ -5,6 +5,7 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import signal
+import threading
 from multiprocessing.process import BaseProcess
 from typing import Any, Protocol
 
@@ -30,27 +31,49 @@ def _embedded_worker(settings_data: dict[str, Any], name: str, parent: int) -> N
 
 
 class EmbeddedRunner:
-    """``settings.workers`` processes that poll the jobs table (nothing else to install)."""
+    """``settings.workers`` processes that poll the jobs table (nothing else to install).
+
+    A supervisor thread restarts a worker that died; the job it held is taken over by a
+    worker once its lease runs out.
+    """
 
     def __init__(self, settings: Settings) -> None:
         self.settings = settings
         self.processes: list[BaseProcess] = []
+        self._stop = threading.Event()
+        self._supervisor: threading.Thread | None = None
+        self._started = 0
+
+    def _spawn(self) -> BaseProcess:
+        ctx = mp.get_context("spawn")
+        self._started += 1
+        # not daemonic: a worker runs the matrix in a process pool of its own; it exits
+        # by itself when the service's process goes away
+        p = ctx.Process(target=_embedded_worker,
+                        args=(self.settings.model_dump(mode="json"),
+                              f"embedded-{os.getpid()}-{self._started}", os.getpid()),
+                        daemon=False, name=f"probepath-worker-{self._started}")
+        p.start()
+        return p
+
+    def _supervise(self) -> None:
+        while not self._stop.wait(1.0):
+            for k, p in enumerate(self.processes):
+                if not p.is_alive() and not self._stop.is_set():
+                    self.processes[k] = self._spawn()
 
     def start(self) -> None:
-        """Start the worker processes."""
-        ctx = mp.get_context("spawn")
-        data = self.settings.model_dump(mode="json")
-        for k in range(self.settings.workers):
-            # not daemonic: a worker runs the matrix in a process pool of its own; it exits
-            # by itself when the service's process goes away
-            p = ctx.Process(target=_embedded_worker,
-                            args=(data, f"embedded-{os.getpid()}-{k}", os.getpid()),
-                            daemon=False, name=f"probepath-worker-{k}")
-            p.start()
-            self.processes.append(p)
+        """Start the worker processes and their supervisor."""
+        self.processes = [self._spawn() for _ in range(self.settings.workers)]
+        if self.processes:
+            self._supervisor = threading.Thread(target=self._supervise, daemon=True)
+            self._supervisor.start()
 
     def stop(self) -> None:
         """Stop them (a job they held is taken over after its lease by the next start)."""
+        self._stop.set()
+        if self._supervisor is not None:
+            self._supervisor.join(5)
         for p in self.processes:
             p.terminate()
         for p in self.processes:
@@ -63,8 +86,8 @@ class EmbeddedRunner:
         """Nothing to do: the workers poll."""
 
     def healthy(self) -> bool:
-        """True when every started worker is alive."""
-        return all(p.is_alive() for p in self.processes)
+        """True when the workers are up (a dead one is being restarted)."""
+        return self._stop.is_set() is False
 
 
 class CeleryRunner:

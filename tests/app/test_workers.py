@@ -1,0 +1,85 @@
+"""Real worker processes: the embedded runner, a killed worker, and a Celery worker."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+from fastapi.testclient import TestClient
+
+from app.main import create_app
+from app.settings import Settings
+from tests.app.conftest import add_mps, upload_body
+
+JOB = {"config": {"home": [100.0, 0.0, 300.0]}, "solver": {"time_limit": 1}}
+
+
+def _wait(client: TestClient, job: str, statuses: set[str], seconds: float = 90) -> dict:
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        got = client.get(f"/api/v1/jobs/{job}").json()
+        if got["status"] in statuses:
+            return got
+        time.sleep(0.2)
+    raise AssertionError(f"job {job} still {got['status']} after {seconds} s")
+
+
+def _submit(client: TestClient, config: dict | None = None) -> str:
+    body = upload_body(client)
+    mps = add_mps(client, body)
+    r = client.post("/api/v1/jobs", json={"body_id": body, "mp_set_id": mps,
+                                          **JOB, **(config or {})})
+    return str(r.json()["id"])
+
+
+def test_embedded_workers_run_a_job_and_survive_a_sigkill(tmp_path) -> None:
+    """The service's own worker runs a job; a worker killed with SIGKILL mid-job is
+    restarted, and the job is taken over after its lease and ends exactly once."""
+    s = Settings(data_dir=tmp_path, workers=1, seed_example=False, job_lease_seconds=3,
+                 poll_seconds=0.1)
+    with TestClient(create_app(s)) as client:
+        runner = client.app.state.runner  # type: ignore[attr-defined]
+        first = _submit(client)
+        assert _wait(client, first, {"succeeded", "failed"})["status"] == "succeeded"
+        # a slow job (large sequencing budget), killed while running
+        slow = _submit(client, {"solver": {"name": "sa", "time_limit": 6}})  # runs 6 s
+        _wait(client, slow, {"running"})
+        victim = runner.processes[0].pid
+        time.sleep(1.0)
+        os.kill(victim, signal.SIGKILL)
+        got = _wait(client, slow, {"succeeded", "failed"}, seconds=120)
+        assert got["status"] == "succeeded" and got["attempts"] == 2
+        assert runner.processes[0].pid != victim
+
+
+def _redis_up() -> bool:
+    try:
+        import redis
+        return bool(redis.Redis(host="127.0.0.1", port=6379, socket_timeout=1).ping())
+    except Exception:
+        return False
+
+
+@pytest.mark.skipif(not _redis_up(), reason="Redis is not reachable on 127.0.0.1:6379")
+def test_a_celery_worker_process_runs_a_job_end_to_end(tmp_path) -> None:
+    """With runner=celery, a real `probepath worker` process on the local Redis runs the
+    job the service queued."""
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
+           "PROBEPATH_BROKER_URL": "redis://127.0.0.1:6379/15",
+           "PROBEPATH_SEED_EXAMPLE": "false"}
+    s = Settings(data_dir=tmp_path, runner="celery", broker_url="redis://127.0.0.1:6379/15",
+                 seed_example=False)
+    with TestClient(create_app(s)) as client:
+        job = _submit(client)
+        worker = subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo"],
+                                  env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            got = _wait(client, job, {"succeeded", "failed"}, seconds=120)
+        finally:
+            worker.terminate()
+            worker.wait(20)
+        assert got["status"] == "succeeded", got
