@@ -1,15 +1,18 @@
-# Two commands do all set-up: `make test` (this suite) and, once the service lands, `make serve`.
+# Two commands do all set-up: `make serve` (the service, example loaded) and `make test`.
 VENV ?= .venv
 PY := $(VENV)/bin/python
 PYTHON ?= python3
 
-.PHONY: test lint bench example clean
+.PHONY: serve test bench example clean
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q -e ".[dev]"
 	touch $@
+
+serve: $(VENV)/.installed
+	$(VENV)/bin/probepath serve
 
 test: $(VENV)/.installed
 	$(PY) -m ruff check planner app migrations tests bench

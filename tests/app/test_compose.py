@@ -1,0 +1,29 @@
+"""docker-compose.yml cannot run here (no Docker engine): check it agrees with the code."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from app.settings import Settings
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_compose_is_valid_and_names_only_known_settings() -> None:
+    """The file parses; it has api, worker, postgres, redis and a one-shot migration; every
+    PROBEPATH_ variable it sets is a field of Settings, with a value Settings accepts."""
+    doc = yaml.safe_load((ROOT / "docker-compose.yml").read_text())
+    services = doc["services"]
+    assert {"api", "worker", "postgres", "redis", "migrate"} <= set(services)
+    known = {f"PROBEPATH_{name.upper()}" for name in Settings.model_fields}
+    for name in ("api", "worker", "migrate"):
+        env = services[name]["environment"]
+        assert set(env) <= known, set(env) - known
+        values = {k.removeprefix("PROBEPATH_").lower(): v for k, v in env.items()}
+        Settings(**values)
+    assert services["api"]["command"] == ["probepath", "serve"]
+    assert services["worker"]["command"] == ["probepath", "worker"]
+    for name in ("api", "postgres", "redis"):
+        assert "healthcheck" in services[name]
