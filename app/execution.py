@@ -9,6 +9,7 @@ import time
 import traceback
 
 from app.db import Database
+from app.geometry import GeometryCache, geometry_key
 from app.models import BodyRow, JobRow, MPSetRow
 from app.queue import claim, finish, heartbeat
 from app.service import load_stored_body
@@ -21,6 +22,17 @@ from planner.points import MPSet
 from planner.tsp import MaxRuntime
 
 log = logging.getLogger("probepath.worker")
+
+
+_CACHES: dict[str, GeometryCache] = {}
+
+
+def _cache(settings: Settings) -> GeometryCache:
+    """This process's geometry cache for the data directory."""
+    key = str(settings.data_dir.resolve())
+    if key not in _CACHES:
+        _CACHES[key] = GeometryCache(settings.data_dir)
+    return _CACHES[key]
 
 
 class JobStopped(Exception):
@@ -74,9 +86,12 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str) -> str:
         config = PlanConfig.from_dict(config_data)
         body = load_stored_body(body_row, MeshStore(settings.data_dir))
         mps = MPSet(mp_row.points)
+        report("prepare", 0.0)
+        key = geometry_key(body_row.sha256, body_row.units, body_row.transform, config)
+        checker = _cache(settings).checker(key, body, config)
         result = plan(body, mps, config, solver=solver["name"],
                       stop=MaxRuntime(solver["time_limit"]), seed=solver["seed"],
-                      progress=report)
+                      progress=report, checker=checker)
         status = "succeeded"
         finish(db, job_id, worker, status, result=json.dumps(result.to_dict()))
     except JobStopped as stop:

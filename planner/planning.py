@@ -12,6 +12,7 @@ import numpy as np
 
 from planner.baseline import baseline_plan
 from planner.body import Body
+from planner.collision import CollisionChecker
 from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.matrix import TimeMatrix, build_time_matrix, prepare
@@ -161,7 +162,8 @@ def _name(mps: MPSet, node: int) -> str:
 
 def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str = "default",
          stop: StoppingCriterion | None = None, seed: int = 0, workers: int | None = None,
-         progress: Progress | None = None) -> PlanResult:
+         progress: Progress | None = None,
+         checker: CollisionChecker | None = None) -> PlanResult:
     """Plan the inspection of ``mps`` on ``body``: matrix, sequence, path and baseline.
 
     Parameters
@@ -178,6 +180,9 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         Processes for the matrix (default: all cores).
     progress : callable, optional
         Called with (stage name, fraction of that stage done).
+    checker : CollisionChecker, optional
+        The body already prepared with this configuration's node spacing, clearance and
+        collision mode (skips the preparation stage).
 
     Returns
     -------
@@ -188,7 +193,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     times: dict[str, float] = {}
     t = time.perf_counter()
     report("prepare", 0.0)
-    checker = prepare(body, config)
+    checker = checker or prepare(body, config)
     times["prepare"] = time.perf_counter() - t
     t = time.perf_counter()
     tm = build_time_matrix(checker, mps, config, workers=workers,

@@ -1,0 +1,57 @@
+"""Prepared geometry cached per body and configuration, so a second job on the same body
+does not refine the mesh again: in memory within a worker, and the refined nodes on disk
+for every worker."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections import OrderedDict
+from pathlib import Path
+
+import numpy as np
+
+from planner.body import Body
+from planner.collision import CollisionChecker
+from planner.config import CollisionMode, PlanConfig
+from planner.nodes import refine_nodes
+
+
+def geometry_key(sha256: str, units: str, transform: object, config: PlanConfig) -> str:
+    """What the prepared geometry depends on, as one digest."""
+    parts = [sha256, units, transform, config.node_spacing, config.clearance,
+             config.collision_mode.value]
+    return hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()[:32]
+
+
+class GeometryCache:
+    """At most ``size`` prepared bodies in memory; node arrays under ``root``."""
+
+    def __init__(self, root: Path, size: int = 2) -> None:
+        self.root = Path(root) / "geometry"
+        self.size = size
+        self._memory: OrderedDict[str, CollisionChecker] = OrderedDict()
+        self.hits = 0
+
+    def checker(self, key: str, body: Body, config: PlanConfig) -> CollisionChecker:
+        """The prepared body for this key, from memory, from disk, or built and kept."""
+        if key in self._memory:
+            self._memory.move_to_end(key)
+            self.hits += 1
+            return self._memory[key]
+        nodes = None
+        if config.collision_mode != CollisionMode.FCL:
+            path = self.root / f"{key}.npy"
+            if path.is_file():
+                nodes = np.load(path)
+            else:
+                nodes = refine_nodes(body, config.node_spacing)
+                self.root.mkdir(parents=True, exist_ok=True)
+                tmp = path.with_suffix(".tmp.npy")
+                np.save(tmp, nodes)
+                tmp.replace(path)
+        checker = CollisionChecker(body, config, nodes=nodes)
+        self._memory[key] = checker
+        while len(self._memory) > self.size:
+            self._memory.popitem(last=False)
+        return checker
