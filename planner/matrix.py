@@ -23,7 +23,7 @@ from planner.collision import CollisionChecker
 from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.head import rotation_time
-from planner.localpath import LocalPath, LocalPathSearch
+from planner.localpath import LocalPath, LocalPathSearch, PathRule
 from planner.points import MPSet
 from planner.pose import Pose, choose_poses
 
@@ -156,7 +156,8 @@ def approach_points(mps: MPSet, config: PlanConfig) -> FloatArray:
 
 def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
                       workers: int | None = None,
-                      progress: Progress | None = None) -> TimeMatrix:
+                      progress: Progress | None = None,
+                      chunk_runner: ChunkRunner | None = None) -> TimeMatrix:
     """Compute every local path and the inspection-time matrix.
 
     Parameters
@@ -169,6 +170,10 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
         Processes to use; defaults to all cores. 1 computes in this process.
     progress : callable, optional
         Called with the fraction done, from 0 to 1.
+    chunk_runner : callable, optional
+        Computes the chunks of pairs elsewhere (e.g. on other machines): called with the
+        chunks, the node points and the normals, it yields a :class:`ChunkResult` per
+        chunk, in any order. Default: this machine's process pool.
 
     Returns
     -------
@@ -201,7 +206,8 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
 
     t1 = time.perf_counter()
     paths: dict[tuple[int, int], LocalPath] = {}
-    for batch in _run_pairs(checker, config, points, normals, pairs, workers, progress):
+    for batch in _run_pairs(checker, config, points, normals, pairs, workers, progress,
+                            chunk_runner):
         stats.dsv_only_blocked += batch.dsv_only_blocked
         stats.fcl_only_blocked += batch.fcl_only_blocked
         for (i, j), path in zip(batch.pairs.tolist(), batch.paths, strict=True):
@@ -247,19 +253,74 @@ def _assemble(points: FloatArray, normals: FloatArray, angles: FloatArray, poses
 # --- the pair loop, in this process or in forked workers -------------------------------------
 
 @dataclass
-class _ChunkResult:
+class ChunkResult:
+    """The local paths of one chunk of pairs, and where the two tests disagreed."""
+
     pairs: IntArray
     paths: list[LocalPath | None]
     dsv_only_blocked: int
     fcl_only_blocked: int
 
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data (for sending between machines)."""
+        return {"pairs": self.pairs.tolist(), "dsv_only_blocked": self.dsv_only_blocked,
+                "fcl_only_blocked": self.fcl_only_blocked,
+                "paths": [None if p is None else
+                          {"dummies": p.dummies.tolist(), "length": p.length,
+                           "rule": p.rule.value, "direction": p.direction, "steps": p.steps}
+                          for p in self.paths]}
 
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> ChunkResult:
+        """The inverse of :meth:`to_dict`."""
+        paths = [None if p is None else
+                 LocalPath(np.asarray(p["dummies"], dtype=np.float64).reshape(-1, 3),
+                           float(p["length"]), PathRule(p["rule"]), int(p["direction"]),
+                           int(p["steps"])) for p in data["paths"]]
+        return cls(np.asarray(data["pairs"], dtype=np.int64).reshape(-1, 2), paths,
+                   int(data["dsv_only_blocked"]), int(data["fcl_only_blocked"]))
+
+
+ChunkRunner = Callable[[list[IntArray], FloatArray, FloatArray], Iterator[ChunkResult]]
 _STATE: dict[str, Any] = {}
+
+
+def compute_chunk(search: LocalPathSearch, points: FloatArray, normals: FloatArray,
+                  chunk: IntArray) -> ChunkResult:
+    """The local paths of a chunk of pairs (node indices into ``points``).
+
+    Parameters
+    ----------
+    search : LocalPathSearch
+    points, normals : (N, 3) float
+        Home and the approach points; their normals.
+    chunk : (k, 2) int
+
+    Returns
+    -------
+    ChunkResult
+    """
+    cap = search.config.max_local_time * search.config.speed
+    a, b = points[chunk[:, 0]], points[chunk[:, 1]]
+    length = np.linalg.norm(b - a, axis=1)
+    verdicts = search.checker.verdicts(a, b)
+    paths: list[LocalPath | None] = []
+    for (i, j), ln, ok in zip(chunk.tolist(), length.tolist(), verdicts.free.tolist(),
+                              strict=True):
+        if ln > cap:
+            paths.append(None)
+        elif ok:
+            paths.append(LocalPath(np.empty((0, 3)), ln))
+        else:
+            paths.append(search.search_dummies(points[i], normals[i], points[j], normals[j],
+                                               i, j))
+    return ChunkResult(chunk, paths, verdicts.dsv_only_blocked, verdicts.fcl_only_blocked)
 
 
 def _run_pairs(checker: CollisionChecker, config: PlanConfig, points: FloatArray,
                normals: FloatArray, pairs: IntArray, workers: int,
-               progress: Progress | None) -> Iterator[_ChunkResult]:
+               progress: Progress | None,
+               chunk_runner: ChunkRunner | None) -> Iterator[ChunkResult]:
     rng = np.random.default_rng(0)
     order = rng.permutation(len(pairs))  # spread the expensive pairs over the chunks
     size = max(16, min(1000, len(pairs) // (workers * 64) + 1))
@@ -268,8 +329,13 @@ def _run_pairs(checker: CollisionChecker, config: PlanConfig, points: FloatArray
     done = 0
     _report(progress, done, len(pairs))
     try:
-        if workers == 1 or len(chunks) <= 1:
-            results: Iterator[_ChunkResult] = map(_pair_chunk, chunks)
+        if chunk_runner is not None:
+            for batch in chunk_runner(chunks, points, normals):
+                done += len(batch.pairs)
+                _report(progress, done, len(pairs))
+                yield batch
+        elif workers == 1 or len(chunks) <= 1:
+            results: Iterator[ChunkResult] = map(_pair_chunk, chunks)
             for batch in results:
                 done += len(batch.pairs)
                 _report(progress, done, len(pairs))
@@ -289,22 +355,5 @@ def _report(progress: Progress | None, done: int, total: int) -> None:
         progress(done / total if total else 1.0)
 
 
-def _pair_chunk(chunk: IntArray) -> _ChunkResult:
-    search: LocalPathSearch = _STATE["search"]
-    points: FloatArray = _STATE["points"]
-    normals: FloatArray = _STATE["normals"]
-    cap = search.config.max_local_time * search.config.speed
-    a, b = points[chunk[:, 0]], points[chunk[:, 1]]
-    length = np.linalg.norm(b - a, axis=1)
-    verdicts = search.checker.verdicts(a, b)
-    free = verdicts.free
-    paths: list[LocalPath | None] = []
-    for (i, j), ln, ok in zip(chunk.tolist(), length.tolist(), free.tolist(), strict=True):
-        if ln > cap:
-            paths.append(None)
-        elif ok:
-            paths.append(LocalPath(np.empty((0, 3)), ln))
-        else:
-            paths.append(search.search_dummies(points[i], normals[i], points[j], normals[j],
-                                               i, j))
-    return _ChunkResult(chunk, paths, verdicts.dsv_only_blocked, verdicts.fcl_only_blocked)
+def _pair_chunk(chunk: IntArray) -> ChunkResult:
+    return compute_chunk(_STATE["search"], _STATE["points"], _STATE["normals"], chunk)

@@ -131,3 +131,24 @@ def test_matrix_is_unchanged_by_moving_body_mps_and_home_together(quarters, shif
     assert_allclose(got.translation, ref.translation, rtol=1e-9, atol=1e-9)
     assert_allclose(got.times - got.rotation, ref.times - ref.rotation, rtol=1e-9, atol=1e-9)
     assert np.array_equal(np.isinf(got.times), np.isinf(ref.times))
+
+
+def test_chunks_computed_elsewhere_in_any_order_give_the_same_matrix() -> None:
+    """A chunk runner that sends each chunk through plain data and returns them in reverse
+    order builds exactly the matrix the process pool builds."""
+    from planner.localpath import LocalPathSearch
+    from planner.matrix import ChunkResult, compute_chunk
+
+    body, mps = _scene()
+    checker = prepare(body, CFG)
+    ref = build_time_matrix(checker, mps, CFG, workers=1)
+
+    def runner(chunks, points, normals):
+        search = LocalPathSearch(checker, CFG)
+        done = [compute_chunk(search, points, normals, c).to_dict() for c in chunks]
+        return (ChunkResult.from_dict(d) for d in reversed(done))
+
+    got = build_time_matrix(checker, mps, CFG, chunk_runner=runner)
+    assert np.array_equal(got.times, ref.times)
+    assert {k: p.dummies.tolist() for k, p in got.paths.items()} == {
+        k: p.dummies.tolist() for k, p in ref.paths.items()}
