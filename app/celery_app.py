@@ -27,6 +27,12 @@ def make_celery(settings: Settings) -> Celery:
             return "not claimable"  # done, running elsewhere, or cancelled
         return run_job(db, settings, job_id, worker)
 
+    @celery.task(name="probepath.matrix_help")  # type: ignore[untyped-decorator]
+    def matrix_help_task(tag: str) -> int:
+        from app.distributed import help_with
+        from app.execution import helper_search
+        return help_with(settings.broker_url, tag, lambda ctx: helper_search(settings, ctx))
+
     return celery
 
 

@@ -15,8 +15,11 @@ from app.queue import claim, finish, heartbeat
 from app.service import load_stored_body
 from app.settings import Settings
 from app.storage import MeshStore
+from planner.collision import CollisionChecker
 from planner.config import PlanConfig
 from planner.errors import InputError
+from planner.localpath import LocalPathSearch
+from planner.matrix import ChunkRunner
 from planner.planning import plan
 from planner.points import MPSet
 from planner.tsp import MaxRuntime
@@ -33,6 +36,30 @@ def _cache(settings: Settings) -> GeometryCache:
     if key not in _CACHES:
         _CACHES[key] = GeometryCache(settings.data_dir)
     return _CACHES[key]
+
+
+def _shared_chunks(settings: Settings, body_id: str, config_data: dict[str, object],
+                   checker: CollisionChecker, config: PlanConfig) -> ChunkRunner:
+    from app.celery_app import celery
+    from app.distributed import distributed_runner
+    return distributed_runner(
+        settings.broker_url, {"body_id": body_id, "config": config_data},
+        lambda: LocalPathSearch(checker, config),
+        lambda tag: celery.send_task("probepath.matrix_help", args=[tag]),
+        settings.chunk_helpers, settings.job_lease_seconds)
+
+
+def helper_search(settings: Settings, context: dict[str, object]) -> LocalPathSearch:
+    """A helper's local-path search for a shared matrix: the body from the database,
+    prepared through this process's geometry cache."""
+    db = Database(settings.sqlalchemy_url)
+    with db.session() as s:
+        row = s.get(BodyRow, str(context["body_id"]))
+        assert row is not None
+    config = PlanConfig.from_dict(dict(context["config"]))  # type: ignore[call-overload]
+    body = load_stored_body(row, MeshStore(settings.data_dir))
+    key = geometry_key(row.sha256, row.units, row.transform, config)
+    return LocalPathSearch(_cache(settings).checker(key, body, config), config)
 
 
 class JobStopped(Exception):
@@ -89,9 +116,13 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str) -> str:
         report("prepare", 0.0)
         key = geometry_key(body_row.sha256, body_row.units, body_row.transform, config)
         checker = _cache(settings).checker(key, body, config)
+        runner = None
+        n = len(mps) + 1
+        if settings.runner == "celery" and n * (n - 1) // 2 > settings.distribute_pairs:
+            runner = _shared_chunks(settings, body_row.id, config_data, checker, config)
         result = plan(body, mps, config, solver=solver["name"],
                       stop=MaxRuntime(solver["time_limit"]), seed=solver["seed"],
-                      progress=report, checker=checker)
+                      progress=report, checker=checker, chunk_runner=runner)
         status = "succeeded"
         finish(db, job_id, worker, status, result=json.dumps(result.to_dict()))
     except JobStopped as stop:

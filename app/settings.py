@@ -32,6 +32,9 @@ class Settings(BaseSettings):
                                                              "not reported for this long is "
                                                              "taken over")
     poll_seconds: float = Field(0.5, gt=0)
+    distribute_pairs: int = Field(20000, ge=0, description="with runner=celery, jobs with more "
+                                                          "pairs share the matrix out")
+    chunk_helpers: int = Field(4, ge=0, le=256, description="helper tasks invited per job")
     host: str = "127.0.0.1"
     port: int = 8000
 

@@ -15,7 +15,7 @@ from planner.body import Body
 from planner.collision import CollisionChecker
 from planner.config import PlanConfig
 from planner.errors import InputError
-from planner.matrix import TimeMatrix, build_time_matrix, prepare
+from planner.matrix import ChunkRunner, TimeMatrix, build_time_matrix, prepare
 from planner.plan import Plan, assemble, save_json
 from planner.points import MPSet
 from planner.tsp import (
@@ -163,7 +163,8 @@ def _name(mps: MPSet, node: int) -> str:
 def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str = "default",
          stop: StoppingCriterion | None = None, seed: int = 0, workers: int | None = None,
          progress: Progress | None = None,
-         checker: CollisionChecker | None = None) -> PlanResult:
+         checker: CollisionChecker | None = None,
+         chunk_runner: ChunkRunner | None = None) -> PlanResult:
     """Plan the inspection of ``mps`` on ``body``: matrix, sequence, path and baseline.
 
     Parameters
@@ -183,6 +184,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     checker : CollisionChecker, optional
         The body already prepared with this configuration's node spacing, clearance and
         collision mode (skips the preparation stage).
+    chunk_runner : callable, optional
+        Computes the matrix's chunks elsewhere (see :func:`planner.matrix.build_time_matrix`).
 
     Returns
     -------
@@ -197,7 +200,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     times["prepare"] = time.perf_counter() - t
     t = time.perf_counter()
     tm = build_time_matrix(checker, mps, config, workers=workers,
-                           progress=lambda f: report("matrix", f))
+                           progress=lambda f: report("matrix", f), chunk_runner=chunk_runner)
     times["matrix"] = time.perf_counter() - t
     t = time.perf_counter()
     report("sequence", 0.0)

@@ -1,0 +1,101 @@
+"""The matrix shared out through Redis: a helper's chunks merge, a dead helper's chunks
+are handed out again, and a Celery job on two workers succeeds."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+import redis as redis_lib
+from fastapi.testclient import TestClient
+
+from app.distributed import _keys, distributed_runner, help_with
+from app.main import create_app
+from app.settings import Settings
+from planner.config import PlanConfig
+from planner.localpath import LocalPathSearch
+from planner.matrix import build_time_matrix, prepare
+from planner.points import MPSet
+from tests.app.conftest import upload_body
+from tests.app.test_workers import _redis_up, _wait
+from tests.scenes import mp, plate_with_wall
+
+pytestmark = pytest.mark.skipif(not _redis_up(), reason="Redis is not reachable")
+URL = "redis://127.0.0.1:6379/14"
+CFG = PlanConfig(home=(100.0, 0.0, 300.0))
+
+
+def _grid_mps(n: int) -> MPSet:
+    xs = np.linspace(10, 190, n)
+    return MPSet([mp(f"S{k}", (float(x), float(10 * (k % 5) - 20), 0.0), (0, 0, 1))
+                  for k, x in enumerate(xs)])
+
+
+def test_helpers_and_a_dead_helper_still_give_the_exact_matrix() -> None:
+    """One helper thread takes chunks honestly, another takes one and dies; the
+    coordinator re-queues the lost chunk after the lease and the matrix equals the local one."""
+    body, mps = plate_with_wall(30.0), _grid_mps(30)
+    checker = prepare(body, CFG)
+    ref = build_time_matrix(checker, mps, CFG, workers=1)
+    tags: list[str] = []
+
+    def invite(tag: str) -> None:
+        tags.append(tag)
+
+    def helpers() -> None:
+        while not tags:
+            time.sleep(0.01)
+        r = redis_lib.Redis.from_url(URL)
+        _, todo, _, taken = _keys(tags[0])
+        item = r.lpop(todo)  # the dying helper: takes a chunk, never answers
+        if item is not None:
+            import json
+            r.hset(taken, json.loads(item)["i"], time.time())
+        help_with(URL, tags[0], lambda ctx: LocalPathSearch(checker, CFG))
+
+    worker = threading.Thread(target=helpers)
+    worker.start()
+    runner = distributed_runner(URL, {}, lambda: LocalPathSearch(checker, CFG), invite,
+                                helpers=1, lease=1.0)
+    got = build_time_matrix(checker, mps, CFG, chunk_runner=runner)
+    worker.join(30)
+    assert np.array_equal(got.times, ref.times)
+
+
+def test_a_large_job_on_two_celery_workers_succeeds(tmp_path) -> None:
+    """With a distribution threshold of 0 every job shares its matrix; two real worker
+    processes run it to success."""
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
+           "PROBEPATH_BROKER_URL": "redis://127.0.0.1:6379/13", "PROBEPATH_SEED_EXAMPLE": "0",
+           "PROBEPATH_DISTRIBUTE_PAIRS": "0", "PROBEPATH_CHUNK_HELPERS": "2"}
+    s = Settings(data_dir=tmp_path, runner="celery", broker_url="redis://127.0.0.1:6379/13",
+                 seed_example=False)
+    with TestClient(create_app(s)) as client:
+        body = upload_body(client)
+        points = [p.model_dump() for p in _grid_mps(40)]
+        mps = client.post(f"/api/v1/bodies/{body}/mp-sets",
+                          json={"name": "grid", "points": points}).json()["id"]
+        job = client.post("/api/v1/jobs", json={
+            "body_id": body, "mp_set_id": mps, "config": {"home": [100.0, 0.0, 300.0]},
+            "solver": {"time_limit": 1}}).json()["id"]
+        workers = [subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo",
+                                     f"--hostname=w{k}@%h"], env=env,
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                   for k in range(2)]
+        try:
+            got = _wait(client, job, {"succeeded", "failed"}, seconds=120)
+        finally:
+            for w in workers:
+                w.terminate()
+            for w in workers:
+                w.wait(20)
+        assert got["status"] == "succeeded", got
+        plan = client.get(f"/api/v1/jobs/{job}/plan").json()
+        summary = plan["plan"]["summary"]
+        assert len(plan["plan"]["sequence"]) + len(summary["inaccessible"]) == 40
+        assert len(plan["plan"]["sequence"]) >= 36
