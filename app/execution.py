@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import threading
 import time
 import traceback
@@ -76,15 +77,16 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str) -> str:
         config_data, solver = dict(job.config), dict(job.solver)
     state: dict[str, str] = {"stop": ""}
     last = [0.0]
+    last_stage = [""]
     lock = threading.Lock()
 
     def report(stage: str, fraction: float) -> None:
         if state["stop"]:
             raise JobStopped(state["stop"])
         t = time.monotonic()
-        if t - last[0] < 0.25 and fraction < 1.0:
-            return
-        last[0] = t
+        if t - last[0] < 0.25 and fraction < 1.0 and stage == last_stage[0]:
+            return  # a new stage is always recorded
+        last[0], last_stage[0] = t, stage
         with lock:
             ours, cancel = heartbeat(db, job_id, worker, stage, fraction)
         if not ours:
@@ -96,14 +98,24 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str) -> str:
 
     done = threading.Event()
 
-    def beat() -> None:  # keeps the lease while a long stage reports nothing
-        while not done.wait(settings.job_lease_seconds / 4):
+    def beat() -> None:
+        """Keeps the lease while a long stage reports nothing, and makes a cancel take
+        effect within seconds: a stage that does not stop by itself (a solver call) is
+        ended by exiting this worker process, after the job is marked cancelled (the
+        runner starts a new worker)."""
+        seen_cancel = None
+        while not done.wait(min(settings.job_lease_seconds / 4, 1.0)):
             with lock:
                 ours, cancel = heartbeat(db, job_id, worker)
             if not ours:
                 state["stop"] = "taken over"
             elif cancel:
                 state["stop"] = "cancelled"
+                seen_cancel = seen_cancel or time.monotonic()
+                if (settings.hard_cancel_seconds is not None
+                        and time.monotonic() - seen_cancel > settings.hard_cancel_seconds):
+                    finish(db, job_id, worker, "cancelled", error="cancelled on request")
+                    os._exit(0)
 
     beater = threading.Thread(target=beat, daemon=True)
     beater.start()

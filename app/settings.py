@@ -32,6 +32,9 @@ class Settings(BaseSettings):
                                                              "not reported for this long is "
                                                              "taken over")
     poll_seconds: float = Field(0.5, gt=0)
+    hard_cancel_seconds: float | None = Field(
+        2.0, ge=0, description="a cancelled job that has not stopped after this long ends its "
+                               "worker process (none: wait for it)")
     distribute_pairs: int = Field(20000, ge=0, description="with runner=celery, jobs with more "
                                                           "pairs share the matrix out")
     chunk_helpers: int = Field(4, ge=0, le=256, description="helper tasks invited per job")

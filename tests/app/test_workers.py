@@ -83,3 +83,22 @@ def test_a_celery_worker_process_runs_a_job_end_to_end(tmp_path) -> None:
             worker.terminate()
             worker.wait(20)
         assert got["status"] == "succeeded", got
+
+
+def test_cancel_stops_a_running_job_within_seconds_even_inside_the_solver(tmp_path) -> None:
+    """A job cancelled while its solver runs (30 s budget) is cancelled within a few
+    seconds; the runner replaces the worker and the next job still runs."""
+    s = Settings(data_dir=tmp_path, workers=1, seed_example=False, job_lease_seconds=3,
+                 poll_seconds=0.1)
+    with TestClient(create_app(s)) as client:
+        slow = _submit(client, {"solver": {"name": "sa", "time_limit": 30}})
+        end = time.monotonic() + 60
+        while client.get(f"/api/v1/jobs/{slow}").json()["stage"] != "sequence":
+            assert time.monotonic() < end
+            time.sleep(0.1)
+        t0 = time.monotonic()
+        client.post(f"/api/v1/jobs/{slow}/cancel")
+        got = _wait(client, slow, {"cancelled", "succeeded", "failed"}, seconds=15)
+        assert got["status"] == "cancelled" and time.monotonic() - t0 < 8
+        after = _submit(client)
+        assert _wait(client, after, {"succeeded", "failed"})["status"] == "succeeded"
