@@ -91,17 +91,51 @@ class EmbeddedRunner:
 
 
 class CeleryRunner:
-    """Sends each job to Celery workers on a Redis broker (``probepath worker``)."""
+    """Sends each job to Celery workers on a Redis broker (``probepath worker``).
+
+    A reaper thread sends a job again when its worker went silent past the lease, or when
+    it has waited a lease without being claimed (a lost message); the claim in the
+    database makes a repeated message harmless.
+    """
 
     def __init__(self, settings: Settings) -> None:
         from app.celery_app import make_celery
+        self.settings = settings
         self.celery = make_celery(settings)
+        self._stop = threading.Event()
+        self._reaper: threading.Thread | None = None
 
     def start(self) -> None:
-        """Nothing to start here: the workers run elsewhere."""
+        """Start the reaper (the workers run elsewhere)."""
+        self._reaper = threading.Thread(target=self._reap, daemon=True)
+        self._reaper.start()
+
+    def _reap(self) -> None:
+        from datetime import UTC, datetime, timedelta
+
+        from sqlalchemy import and_, or_, select
+
+        from app.db import Database
+        from app.models import JobRow
+        db = Database(self.settings.sqlalchemy_url)
+        lease = self.settings.job_lease_seconds
+        while not self._stop.wait(max(lease / 2, 0.5)):
+            cutoff = datetime.now(UTC) - timedelta(seconds=lease)
+            try:
+                with db.session() as s:
+                    stale = s.scalars(select(JobRow.id).where(or_(
+                        and_(JobRow.status == "running", JobRow.heartbeat_at < cutoff),
+                        and_(JobRow.status == "queued", JobRow.created_at < cutoff)))).all()
+                for job_id in stale:
+                    self.submit(job_id)
+            except Exception:  # the database or broker is away for a while: try again later
+                continue
 
     def stop(self) -> None:
-        """Nothing to stop."""
+        """Stop the reaper."""
+        self._stop.set()
+        if self._reaper is not None:
+            self._reaper.join(5)
 
     def submit(self, job_id: str) -> None:
         """Queue the job's task."""

@@ -64,25 +64,47 @@ def _redis_up() -> bool:
         return False
 
 
+def _celery_worker(env: dict[str, str]) -> subprocess.Popen[bytes]:
+    return subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo"],
+                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
 @pytest.mark.skipif(not _redis_up(), reason="Redis is not reachable on 127.0.0.1:6379")
-def test_a_celery_worker_process_runs_a_job_end_to_end(tmp_path) -> None:
+def test_a_celery_worker_runs_a_job_and_a_killed_one_leaves_it_to_a_new_worker(tmp_path) -> None:
     """With runner=celery, a real `probepath worker` process on the local Redis runs the
-    job the service queued."""
+    job the service queued; a worker killed during a job leaves it to finish once on a
+    restarted worker (the service sends it again after the lease)."""
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
            "PROBEPATH_BROKER_URL": "redis://127.0.0.1:6379/15",
-           "PROBEPATH_SEED_EXAMPLE": "false"}
+           "PROBEPATH_SEED_EXAMPLE": "false", "PROBEPATH_JOB_LEASE_SECONDS": "3"}
     s = Settings(data_dir=tmp_path, runner="celery", broker_url="redis://127.0.0.1:6379/15",
-                 seed_example=False)
+                 seed_example=False, job_lease_seconds=3)
     with TestClient(create_app(s)) as client:
         job = _submit(client)
-        worker = subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo"],
-                                  env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        worker = _celery_worker(env)
         try:
-            got = _wait(client, job, {"succeeded", "failed"}, seconds=120)
+            assert _wait(client, job, {"succeeded", "failed"}, seconds=120)["status"] == \
+                "succeeded"
+            slow = _submit(client, {"solver": {"name": "sa", "time_limit": 6}})
+            _wait(client, slow, {"running"})
+            worker.kill()
+            worker.wait(20)
+            worker = _celery_worker(env)
+            got = _wait(client, slow, {"succeeded", "failed"}, seconds=120)
         finally:
             worker.terminate()
             worker.wait(20)
-        assert got["status"] == "succeeded", got
+        assert got["status"] == "succeeded" and got["attempts"] == 2, got
+
+
+def test_restarting_the_embedded_service_completes_queued_jobs(tmp_path) -> None:
+    """Jobs queued while no worker ran are completed after a restart with workers."""
+    s = Settings(data_dir=tmp_path, workers=0, seed_example=False)
+    with TestClient(create_app(s)) as client:
+        job = _submit(client)
+    s = s.model_copy(update={"workers": 1, "poll_seconds": 0.1})
+    with TestClient(create_app(s)) as client:
+        assert _wait(client, job, {"succeeded", "failed"})["status"] == "succeeded"
 
 
 def test_cancel_stops_a_running_job_within_seconds_even_inside_the_solver(tmp_path) -> None:
