@@ -159,3 +159,18 @@ def test_openapi_lists_every_route_with_stable_ids_and_problems(client: TestClie
             "list_mp_sets", "get_mp_set", "create_job", "list_jobs", "get_job", "cancel_job",
             "get_job_plan", "get_job_summary", "healthz", "readyz"} <= ids
     assert "409" in doc["paths"]["/api/v1/bodies/{body_id}"]["delete"]["responses"]
+
+
+def test_readyz_is_503_when_the_database_is_unreachable(client: TestClient) -> None:
+    """With the database gone, /readyz answers 503 (and /healthz still 200)."""
+    from app.db import Database
+    app = client.app
+    saved = app.state.db  # type: ignore[attr-defined]
+    app.state.db = Database("postgresql+psycopg://nobody@127.0.0.1:1/none"  # type: ignore[attr-defined]
+                            "?connect_timeout=1")
+    try:
+        r = client.get("/readyz")
+        assert r.status_code == 503 and r.json()["database"] is False
+        assert client.get("/healthz").status_code == 200
+    finally:
+        app.state.db = saved  # type: ignore[attr-defined]
