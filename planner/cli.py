@@ -14,6 +14,7 @@ from tqdm import tqdm
 
 from planner.body import UNIT_SCALE, Body, load_body
 from planner.config import CollisionMode, PlanConfig
+from planner.dmis import write_dmis
 from planner.errors import InputError
 from planner.example import write_example
 from planner.matrix import build_time_matrix, prepare
@@ -142,10 +143,12 @@ def _plan(args: argparse.Namespace) -> int:
     bar.close()
     args.outdir.mkdir(parents=True, exist_ok=True)
     result.save(args.outdir / "plan.json")
+    (args.outdir / "program.dms").write_text(write_dmis(result.plan, mps, config),
+                                             encoding="utf-8")
     text = result.summary()
     (args.outdir / "summary.txt").write_text(text + "\n", encoding="utf-8")
     print(text)
-    print(f"wrote {args.outdir / 'plan.json'} and {args.outdir / 'summary.txt'}")
+    print(f"wrote plan.json, program.dms and summary.txt to {args.outdir}")
     return 0
 
 

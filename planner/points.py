@@ -20,6 +20,7 @@ FloatArray = npt.NDArray[np.float64]
 
 CSV_COLUMNS = ("id", "type", "x", "y", "z", "i", "j", "k",
                "diameter", "width", "length", "ax", "ay", "az")
+OPTIONAL_COLUMNS = ("tolerance",)
 """Columns of the MP CSV file, in order."""
 
 
@@ -73,6 +74,8 @@ class MeasuringPoint(BaseModel):
     ax: float | None = Field(default=None, allow_inf_nan=False)
     ay: float | None = Field(default=None, allow_inf_nan=False)
     az: float | None = Field(default=None, allow_inf_nan=False)
+    tolerance: float | None = Field(default=None, gt=0, allow_inf_nan=False,
+                                    description="symmetric tolerance (mm) for the report")
 
     @model_validator(mode="before")
     @classmethod

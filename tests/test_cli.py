@@ -33,6 +33,7 @@ def test_plan_writes_plan_json_and_a_summary(tmp_path, capsys) -> None:
     data = json.loads((out / "plan.json").read_text())
     assert sorted(data["plan"]["sequence"]) == ["A", "B", "W"]
     assert "total inspection time" in (out / "summary.txt").read_text()
+    assert (out / "program.dms").read_text().startswith("DMISMN/")
     assert "gap" in capsys.readouterr().out
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Annotated, Any
 
 from fastapi import APIRouter, BackgroundTasks, Header, Query, Response
+from fastapi.responses import PlainTextResponse
 from sqlalchemy import func, select
 
 from app.deps import DatabaseDep, RunnerDep, SessionDep
@@ -12,7 +13,7 @@ from app.models import JobRow
 from app.problems import Conflict, Invalid, NotFound, responses
 from app.queue import request_cancel
 from app.schemas import JobCreate, JobRead, JobStatus, Page
-from app.service import get_job, job_result, submit_job
+from app.service import get_job, get_mp_set, job_result, submit_job
 
 router = APIRouter(tags=["jobs"])
 
@@ -66,6 +67,25 @@ def cancel_job(session: SessionDep, db: DatabaseDep, job_id: str) -> JobRow:
 def read_plan(session: SessionDep, job_id: str) -> dict[str, Any]:
     """The optimised plan and the baseline, every move (``PlanResult`` as JSON)."""
     return job_result(session, job_id)
+
+
+@router.get("/jobs/{job_id}/program.dms", operation_id="get_job_program",
+            response_class=PlainTextResponse, responses={
+                200: {"content": {"text/plain": {}}, "description": "the DMIS program"},
+                **responses(NotFound, Conflict)})
+def read_program(session: SessionDep, job_id: str) -> PlainTextResponse:
+    """The optimised plan as a DMIS 5.x program (``text/plain``, with a file name)."""
+    from planner.config import PlanConfig
+    from planner.dmis import DmisOptions, write_dmis
+    from planner.planning import PlanResult
+    from planner.points import MPSet
+    data = job_result(session, job_id)
+    job = get_job(session, job_id)
+    mps = MPSet(get_mp_set(session, job.mp_set_id).points)
+    text = write_dmis(PlanResult.from_dict(data).plan, mps, PlanConfig.from_dict(job.config),
+                      DmisOptions(program_name=f"JOB_{job_id[:12]}"))
+    return PlainTextResponse(text, headers={
+        "Content-Disposition": f'attachment; filename="probepath-{job_id}.dms"'})
 
 
 @router.get("/jobs/{job_id}/summary", operation_id="get_job_summary",

@@ -101,6 +101,10 @@ def test_job_runs_to_success_with_plan_and_summary(client: TestClient,
     assert sorted(plan["plan"]["sequence"]) == ["A", "B", "H"]
     summary = client.get(f"/api/v1/jobs/{job['id']}/summary").json()
     assert summary["comparison"][-1]["metric"] == "total inspection time (s)"
+    r = client.get(f"/api/v1/jobs/{job['id']}/program.dms")
+    assert r.status_code == 200 and r.text.startswith("DMISMN/")
+    assert r.headers["content-type"].startswith("text/plain")
+    assert "filename=" in r.headers["content-disposition"]
 
 
 def test_idempotency_key_returns_the_same_job(client: TestClient) -> None:

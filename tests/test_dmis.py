@@ -1,0 +1,104 @@
+"""The DMIS program: it parses, passes the semantic checks and gives back the plan."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from planner.config import PlanConfig
+from planner.dmis import DmisOptions, labels_for, write_dmis
+from planner.planning import plan
+from planner.points import MPSet
+from planner.tsp import MaxIterations
+from tests.dmis_reader import read
+from tests.scenes import mp, wall_and_pocket
+
+CFG = PlanConfig(home=(100.0, 0.0, 300.0))
+
+
+@pytest.fixture(scope="module")
+def planned():
+    mps = MPSet([mp("A", (50, 0, 0), (0, 0, 1)), {**mp("b-2", (150, 0, 0), (0, 0, 1)),
+                                                 "tolerance": 0.5},
+                 {**mp("H", (40, -30, 0), (0, 0, 1), "hole"), "diameter": 10,
+                  "tolerance": 0.1},
+                 {**mp("M", (60, 30, 0), (0, 0, 1), "thread"), "diameter": 6.8},
+                 mp("W", (95, 0, 15), (-1, 0, 0)),
+                 {**mp("Q", (140, -30, 0), (0, 0, 1), "square_slot"), "width": 8,
+                  "length": 20, "ax": 1, "ay": 0, "az": 0},
+                 {**mp("C", (140, 30, 0), (0, 0, 1), "circular_slot"), "width": 8,
+                  "length": 16, "ax": 0, "ay": 1, "az": 0}])
+    result = plan(wall_and_pocket(), mps, CFG, stop=MaxIterations(20), workers=1)
+    return result.plan, mps
+
+
+def _expected(p, precision: int) -> list[tuple[str, object]]:
+    from planner.dmis import sensor_label
+    out: list[tuple[str, object]] = [("S", sensor_label(CFG.home_angles))]
+    moves = p.moves
+    for k, m in enumerate(moves):
+        if m.kind == "rotate":
+            out.append(("S", sensor_label(m.angles)))
+        elif m.kind in ("transition", "dummy"):
+            out.append(("GOTO", tuple(round(c, precision) for c in m.end)))
+        elif m.kind == "touch":
+            out.append(("PT", tuple(round(c, precision) for c in m.end)))
+        if m.kind in ("touch", "retract", "position") and (
+                k + 1 == len(moves) or moves[k + 1].mp != m.mp
+                or moves[k + 1].kind in ("rotate", "transition", "dummy")):
+            out.append(("GOTO", tuple(round(c, precision) for c in m.end)))
+    return out
+
+
+@pytest.mark.parametrize("options", [DmisOptions(), DmisOptions(precision=4, touches="goto",
+                                                               feedrate="percent",
+                                                               angle_convention="b_negated")])
+def test_program_reads_back_to_the_plans_moves_touches_and_sensors(planned, options) -> None:
+    """The reader accepts every statement, finds no semantic error, and recovers the plan's
+    sequence of GOTOs, touches and sensor selections to the written precision."""
+    p, mps = planned
+    text = write_dmis(p, mps, CFG, options)
+    prog = read(text)
+    assert prog.warnings == []
+    got = [(k, tuple(round(c, options.precision) for c in v) if k != "S" else v)
+           for k, v in prog.events]
+    if options.touches == "goto":  # the extra GOTO before each touch
+        got = [e for k, e in enumerate(got)
+               if not (e[0] == "GOTO" and k + 1 < len(got) and got[k + 1][0] == "PT")]
+    assert got == _expected(p, options.precision)
+
+
+def test_features_tolerances_and_thread_note(planned) -> None:
+    """Holes are inner circles with the diameter, slots CPARLN, a thread leaves an operator
+    note, and tolerances come with OUTPUT."""
+    p, mps = planned
+    text = write_dmis(p, mps, CFG)
+    assert "F(H)=FEAT/CIRCLE,INNER,CART" in text and ",10.000" in text
+    assert "TEXT/OPER,'M: thread" in text
+    assert "FEAT/CPARLN,INNER,FLAT" in text and "FEAT/CPARLN,INNER,ROUND" in text
+    assert "T(B_2)=TOL/PROFP,-0.500,0.500" in text and "OUTPUT/FA(B_2),TA(B_2)" in text
+    assert "T(H)=TOL/DIAM,-0.100,0.100" in text
+    assert "MEAS/CIRCLE,F(H),4" in text and "MEAS/CPARLN,F(Q),6" in text
+
+
+def test_long_statements_continue_with_dollar_within_80_columns(planned) -> None:
+    """No line is longer than 80 characters; long ones end with '$'."""
+    p, mps = planned
+    text = write_dmis(p, mps, CFG, DmisOptions(precision=6))
+    lines = text.splitlines()
+    assert max(map(len, lines)) <= 80 and any(line.endswith("$") for line in lines)
+    read(text)
+
+
+def test_labels_are_sanitised_and_unique() -> None:
+    """Ids become upper-case DMIS labels, made unique by a suffix."""
+    assert labels_for(["a b", "A_B", "1x"]) == {"a b": "A_B", "A_B": "A_B_2", "1x": "P1X"}
+
+
+def test_reader_catches_an_unbalanced_block() -> None:
+    """The semantic checks can fail: a MEAS without ENDMES is caught."""
+    text = ("DMISMN/'X',05.2\nF(P)=FEAT/POINT,CART,0,0,0,0,0,1\nMEAS/POINT,F(P),1\n"
+            "PTMEAS/CART,0,0,0,0,0,1\nENDFIL\n")
+    with pytest.raises(AssertionError, match="not closed|ENDFIL"):
+        read(text)
+    assert np.isfinite(1.0)
