@@ -1,0 +1,83 @@
+"""MP import from CSV, JSON and QIF, with per-row reports."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from planner.errors import InputError
+from planner.mpimport import read_csv_text, read_json_points, read_qif
+from planner.points import MPType
+
+QIF = (Path(__file__).resolve().parents[2]
+       / "shared/data/cmm_qif_sheetmetal/sheetMetalPlan.QIF")
+HEADER = "id,type,x,y,z,i,j,k,diameter\n"
+
+
+@pytest.mark.skipif(not QIF.is_file(), reason="shared QIF sample not present")
+def test_qif_sample_gives_21_features_13_surface_4_trim_4_holes_of_10_mm() -> None:
+    """The sheet-metal plan imports into 13 surface, 4 trim and 4 hole MPs (10 mm), with
+    unit normals and the feature names as ids."""
+    result = read_qif(QIF.read_bytes())
+    assert result.problems == []
+    mps = result.mpset()
+    assert len(mps) == 21
+    counts = {t: sum(p.type == t for p in mps) for t in MPType}
+    assert counts[MPType.SURFACE] == 13 and counts[MPType.TRIM] == 4
+    assert counts[MPType.HOLE] == 4
+    assert all(p.diameter == 10 for p in mps if p.type == MPType.HOLE)
+    np.testing.assert_allclose(np.linalg.norm(mps.normals, axis=1), 1.0)
+    assert "W1RFSMRA05" in mps.ids
+
+
+def test_csv_semicolons_bom_and_crlf_are_read() -> None:
+    """A semicolon-separated file with a byte-order mark and CRLF line ends reads."""
+    text = "\ufeffid;type;x;y;z;i;j;k\r\nS1;surface;1;2;3;0;0;1\r\n"
+    result = read_csv_text(text)
+    assert result.problems == [] and result.mpset()[0].z == 3
+
+
+def test_csv_reports_each_bad_row_with_its_line_and_field() -> None:
+    """Non-numeric values, zero normals, duplicate ids and unknown types are reported per
+    line; nothing is kept unless asked."""
+    text = HEADER + ("S1,surface,0,0,0,0,0,1,\n"
+                     "S2,surface,abc,0,0,0,0,1,\n"
+                     "S3,surface,0,0,0,0,0,0,\n"
+                     "S1,surface,1,0,0,0,0,1,\n"
+                     "S4,blob,0,0,0,0,0,1,\n"
+                     "H1,hole,0,0,0,0,0,1,\n")
+    result = read_csv_text(text)
+    where = {p.where: p for p in result.problems}
+    assert set(where) == {"line 3", "line 4", "line 5", "line 6", "line 7"}
+    assert where["line 3"].field == "x" and "zero" in where["line 4"].reason
+    assert "duplicate" in where["line 5"].reason and where["line 6"].field == "type"
+    assert "diameter" in where["line 7"].reason
+    with pytest.raises(InputError, match="5 rejected: line 3"):
+        result.mpset()
+    assert result.mpset(keep_valid=True).ids == ["S1"]
+
+
+def test_csv_missing_column_is_named() -> None:
+    """A header without k is refused naming it."""
+    with pytest.raises(InputError, match="missing column.*k"):
+        read_csv_text("id,type,x,y,z,i,j\nS1,surface,0,0,0,0,0\n")
+
+
+def test_des_labels_give_the_type_when_asked() -> None:
+    """With type_from_label, S/T/X/V letters in the fifth character set the type."""
+    text = ("id,x,y,z,i,j,k,diameter\nW1RFSMRA05,0,0,0,0,0,1,\nW1RFTMRA02,0,0,0,0,0,1,\n"
+            "W1RXXMRA19,0,0,0,0,0,1,10\n")
+    mps = read_csv_text(text, type_from_label=True).mpset()
+    assert [p.type for p in mps] == [MPType.SURFACE, MPType.TRIM, MPType.HOLE]
+
+
+def test_json_list_or_api_shape() -> None:
+    """JSON as a list or as {points: [...]} reads; bad elements are reported by index."""
+    ok = '[{"id":"A","type":"surface","x":0,"y":0,"z":0,"i":0,"j":0,"k":1}]'
+    assert read_json_points(ok).mpset().ids == ["A"]
+    bad = '{"points": [{"id":"A","type":"surface","x":0,"y":0,"z":0,"i":0,"j":0,"k":0}]}'
+    assert read_json_points(bad).problems[0].where == "points[0]"
+    with pytest.raises(InputError, match="JSON"):
+        read_json_points("{nope")
