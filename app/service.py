@@ -17,7 +17,8 @@ from app.storage import MeshStore
 from planner.body import MESH_FORMATS, UNIT_SCALE, Body, load_body
 from planner.config import PlanConfig
 from planner.errors import InputError
-from planner.points import MPSet, read_mps_csv
+from planner.mpimport import read_csv_text, read_json_points, read_qif
+from planner.points import CSV_COLUMNS, OPTIONAL_COLUMNS, MPSet
 
 ACTIVE = ("queued", "running")
 
@@ -112,16 +113,6 @@ def create_mp_set(session: Session, settings: Settings, body_id: str, name: str,
     return row
 
 
-def mp_set_from_csv(data: bytes) -> list[dict[str, Any]]:
-    """MP records from an uploaded CSV."""
-    import tempfile
-    from pathlib import Path
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "mps.csv"
-        path.write_bytes(data)
-        return [p.model_dump(exclude_none=True) for p in read_mps_csv(path)]
-
-
 def get_mp_set(session: Session, mp_set_id: str) -> MPSetRow:
     """The MP set, or 404."""
     row = session.get(MPSetRow, mp_set_id)
@@ -170,10 +161,34 @@ def job_result(session: Session, job_id: str) -> dict[str, Any]:
     return data
 
 
-def read_csv_upload(data: bytes) -> list[dict[str, Any]]:
-    """Parse an uploaded CSV, turning errors into 422."""
+def read_mp_upload(filename: str, data: bytes, type_from_label: bool,
+                   keep_valid: bool) -> list[dict[str, Any]]:
+    """MP records from an uploaded CSV, JSON or QIF file (by its suffix).
+
+    Every rejected row is reported; with any, nothing is stored unless ``keep_valid``.
+    """
+    suffix = filename.rsplit(".", 1)[-1].lower() if "." in filename else "csv"
     try:
-        return mp_set_from_csv(data)
+        if suffix == "qif" or suffix == "xml":
+            result = read_qif(data)
+        elif suffix == "json":
+            result = read_json_points(data)
+        else:
+            result = read_csv_text(data.decode("utf-8-sig"), type_from_label=type_from_label)
     except UnicodeDecodeError as exc:
         raise Invalid("the CSV is not UTF-8 text", "file") from exc
+    mps = result.mpset(keep_valid=keep_valid)
+    return [p.model_dump(exclude_none=True) for p in mps]
+
+
+def csv_template() -> str:
+    """A CSV with the columns and one example row per MP type."""
+    rows = [",".join((*CSV_COLUMNS, *OPTIONAL_COLUMNS)),
+            "S001,surface,1200,-850,900,0,-1,0,,,,,,,0.5",
+            "T001,trim,1250,-850,950,0,0,1,,,,,,,",
+            "H001,hole,1300,-850,700,0,-1,0,10,,,,,,0.1",
+            "M001,thread,1320,-850,700,0,-1,0,6.8,,,,,,",
+            "C001,circular_slot,1400,-850,700,0,-1,0,,8,16,1,0,0,",
+            "Q001,square_slot,1450,-850,700,0,-1,0,,8,20,0,0,1,"]
+    return "\n".join(rows) + "\n"
 

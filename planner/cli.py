@@ -19,6 +19,7 @@ from planner.errors import InputError
 from planner.example import write_example
 from planner.matrix import build_time_matrix, prepare
 from planner.planning import plan, sequence
+from planner.mpimport import read_csv_text, read_json_points, read_qif
 from planner.points import MPSet, read_mps_csv
 from planner.tsp import SOLVERS, MaxRuntime
 
@@ -52,7 +53,7 @@ def _parser() -> argparse.ArgumentParser:
 
 def _inputs(p: argparse.ArgumentParser) -> None:
     p.add_argument("body", type=Path, help="mesh file (STL, OBJ, PLY, glTF/GLB, or .gz)")
-    p.add_argument("mps", type=Path, help="MP CSV file")
+    p.add_argument("mps", type=Path, help="MP file: CSV, JSON or QIF 3.0 plan")
     p.add_argument("--units", choices=sorted(UNIT_SCALE), default="mm")
     p.add_argument("--config", type=Path, help="plan configuration (JSON or TOML)")
     p.add_argument("--workers", type=int)
@@ -130,9 +131,22 @@ class _Bar:
             self.bar = None
 
 
+def read_mps_file(path: Path, type_from_label: bool = False) -> MPSet:
+    """MPs from a CSV, JSON or QIF file, by its suffix; every rejected row is named."""
+    data = path.read_bytes()
+    suffix = path.suffix.lower()
+    if suffix in (".qif", ".xml"):
+        result = read_qif(data)
+    elif suffix == ".json":
+        result = read_json_points(data)
+    else:
+        result = read_csv_text(data.decode("utf-8-sig"), type_from_label=type_from_label)
+    return result.mpset()
+
+
 def _load(args: argparse.Namespace) -> tuple[PlanConfig, Body, MPSet]:
     config = PlanConfig.from_file(args.config) if args.config else PlanConfig()
-    return config, load_body(args.body, units=args.units), read_mps_csv(args.mps)
+    return config, load_body(args.body, units=args.units), read_mps_file(args.mps)
 
 
 def _plan(args: argparse.Namespace) -> int:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Annotated
 
 from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile
+from fastapi.responses import PlainTextResponse
 from sqlalchemy import func, select
 
 from app.deps import SessionDep, SettingsDep, StoreDep
@@ -14,10 +15,11 @@ from app.schemas import BodyRead, MPSetCreate, MPSetRead, MPSetSummary, Page
 from app.service import (
     create_body,
     create_mp_set,
+    csv_template,
     delete_body,
     get_body,
     get_mp_set,
-    read_csv_upload,
+    read_mp_upload,
 )
 
 router = APIRouter(tags=["bodies"])
@@ -85,9 +87,12 @@ def remove_body(session: SessionDep, body_id: str) -> Response:
                      "file": {"type": "string", "format": "binary"},
                      "name": {"type": "string"}}, "required": ["file"]}}}}})
 async def post_mp_set(request: Request, session: SessionDep, settings: SettingsDep,
-                      response: Response, body_id: str) -> MPSetRow:
-    """Add MPs to a body, as JSON (``{"name", "points"}``) or as a CSV upload (``file``).
-    Every MP is validated; an error names the row and the field, and nothing is stored."""
+                      response: Response, body_id: str, keep_valid: bool = False,
+                      type_from_label: bool = False) -> MPSetRow:
+    """Add MPs to a body, as JSON (``{"name", "points"}``) or as an upload (``file``: CSV,
+    JSON or a QIF 3.0 plan, by its suffix). Every MP is validated; the error names each
+    rejected row and why, and nothing is stored unless ``keep_valid`` is set.
+    ``type_from_label`` takes the type from GM DES-style ids (S, T, X, V/Q)."""
     kind = request.headers.get("content-type", "")
     if kind.startswith("multipart/form-data"):
         form = await request.form()
@@ -96,7 +101,8 @@ async def post_mp_set(request: Request, session: SessionDep, settings: SettingsD
             raise Invalid("upload the CSV as the form field 'file'", "file")
         data = await _read_capped(upload, settings.max_upload_bytes)  # type: ignore[arg-type]
         name = str(form.get("name") or "mps")
-        points = read_csv_upload(data)
+        points = read_mp_upload(getattr(upload, "filename", "") or "mps.csv", data,
+                                type_from_label, keep_valid)
     else:
         try:
             payload = MPSetCreate.model_validate_json(await request.body())
@@ -121,6 +127,15 @@ def list_mp_sets(session: SessionDep, body_id: str, limit: Limit = 50,
     total = session.scalar(select(func.count()).select_from(MPSetRow).where(where)) or 0
     return Page(items=[MPSetSummary.model_validate(r) for r in rows], total=total, limit=limit,
                 offset=offset)
+
+
+@router.get("/mp-sets/template.csv", operation_id="get_mp_csv_template",
+            response_class=PlainTextResponse,
+            responses={200: {"content": {"text/csv": {}}, "description": "the CSV template"}})
+def mp_csv_template() -> PlainTextResponse:
+    """A CSV template with every column and one example row per MP type."""
+    return PlainTextResponse(csv_template(), media_type="text/csv", headers={
+        "Content-Disposition": 'attachment; filename="probepath-mps-template.csv"'})
 
 
 @router.get("/mp-sets/{mp_set_id}", response_model=MPSetRead, operation_id="get_mp_set",

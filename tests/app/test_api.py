@@ -178,3 +178,23 @@ def test_readyz_is_503_when_the_database_is_unreachable(client: TestClient) -> N
         assert client.get("/healthz").status_code == 200
     finally:
         app.state.db = saved  # type: ignore[attr-defined]
+
+
+def test_mp_uploads_report_rows_keep_valid_and_read_qif(client: TestClient) -> None:
+    """A CSV with a bad row is refused naming the line unless keep_valid; the template
+    downloads and imports; a QIF plan uploads."""
+    body = upload_body(client)
+    csv = "id,type,x,y,z,i,j,k\nS1,surface,0,0,0,0,0,1\nS2,surface,x,0,0,0,0,1\n"
+    url = f"/api/v1/bodies/{body}/mp-sets"
+    r = client.post(url, files={"file": ("m.csv", csv.encode())})
+    assert r.status_code == 422 and "line 3" in r.json()["detail"]
+    r = client.post(url, params={"keep_valid": "true"}, files={"file": ("m.csv", csv.encode())})
+    assert r.status_code == 201 and r.json()["count"] == 1
+    template = client.get("/api/v1/mp-sets/template.csv")
+    assert template.headers["content-type"].startswith("text/csv")
+    r = client.post(url, files={"file": ("t.csv", template.content)})
+    assert r.status_code == 201 and r.json()["count"] == 6
+    from tests.test_mpimport import QIF
+    if QIF.is_file():
+        r = client.post(url, files={"file": ("plan.QIF", QIF.read_bytes())})
+        assert r.status_code == 201 and r.json()["count"] == 21
