@@ -18,8 +18,8 @@ from planner.dmis import write_dmis
 from planner.errors import InputError
 from planner.example import write_example
 from planner.matrix import build_time_matrix, prepare
-from planner.planning import plan, sequence
 from planner.mpimport import read_csv_text, read_json_points, read_qif
+from planner.planning import plan, sequence
 from planner.points import MPSet, read_mps_csv
 from planner.tsp import SOLVERS, MaxRuntime
 
