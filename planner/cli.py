@@ -20,7 +20,7 @@ from planner.example import write_example
 from planner.matrix import build_time_matrix, prepare
 from planner.mpimport import read_csv_text, read_json_points, read_qif
 from planner.planning import plan, sequence
-from planner.points import MPSet, read_mps_csv
+from planner.points import MPSet
 from planner.tsp import SOLVERS, MaxRuntime
 
 
@@ -79,7 +79,7 @@ def _matrix(args: argparse.Namespace) -> int:
     if args.mode:
         config = config.model_copy(update={"collision_mode": CollisionMode(args.mode)})
     body = load_body(args.body, units=args.units)
-    mps = read_mps_csv(args.mps)
+    mps = read_mps_file(args.mps)
     t0 = time.perf_counter()
     checker = prepare(body, config)
     t1 = time.perf_counter()

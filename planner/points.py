@@ -232,13 +232,7 @@ def read_mps_csv(path: str | Path) -> MPSet:
     Raises
     ------
     InputError
-        On a missing required column or an invalid row.
+        On a missing required column or any invalid row (all are named).
     """
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        reader = csv.DictReader(fh)
-        header = reader.fieldnames or []
-        missing = [c for c in CSV_COLUMNS[:8] if c not in header]
-        if missing:
-            raise InputError("csv header", f"missing column(s) {', '.join(missing)}")
-        rows = [{k: v for k, v in r.items() if k and v not in (None, "")} for r in reader]
-    return MPSet(rows)
+    from planner.mpimport import read_csv_text
+    return read_csv_text(Path(path).read_text(encoding="utf-8-sig")).mpset()
