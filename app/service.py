@@ -192,3 +192,14 @@ def csv_template() -> str:
             "Q001,square_slot,1450,-850,700,0,-1,0,,8,20,0,0,1,"]
     return "\n".join(rows) + "\n"
 
+
+
+def page(session: Session, model: Any, schema: Any, where: list[Any], limit: int,
+         offset: int) -> Any:
+    """One page of ``model`` rows (newest first) as ``Page[schema]``."""
+    from app.schemas import Page
+    rows = session.scalars(select(model).where(*where).order_by(model.created_at.desc())
+                           .limit(limit).offset(offset)).all()
+    total = session.scalar(select(func.count()).select_from(model).where(*where)) or 0
+    return Page[schema](items=[schema.model_validate(r) for r in rows], total=total,
+                        limit=limit, offset=offset)

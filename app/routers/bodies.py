@@ -6,7 +6,6 @@ from typing import Annotated
 
 from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile
 from fastapi.responses import PlainTextResponse
-from sqlalchemy import func, select
 
 from app.deps import SessionDep, SettingsDep, StoreDep
 from app.models import BodyRow, MPSetRow
@@ -19,6 +18,7 @@ from app.service import (
     delete_body,
     get_body,
     get_mp_set,
+    page,
     read_mp_upload,
 )
 
@@ -57,11 +57,8 @@ async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
 @router.get("/bodies", response_model=Page[BodyRead], operation_id="list_bodies")
 def list_bodies(session: SessionDep, limit: Limit = 50, offset: Offset = 0) -> Page[BodyRead]:
     """Stored bodies, newest first."""
-    rows = session.scalars(select(BodyRow).order_by(BodyRow.created_at.desc())
-                           .limit(limit).offset(offset)).all()
-    total = session.scalar(select(func.count()).select_from(BodyRow)) or 0
-    return Page(items=[BodyRead.model_validate(r) for r in rows], total=total, limit=limit,
-                offset=offset)
+    result: Page[BodyRead] = page(session, BodyRow, BodyRead, [], limit, offset)
+    return result
 
 
 @router.get("/bodies/{body_id}", response_model=BodyRead, operation_id="get_body",
@@ -121,12 +118,9 @@ def list_mp_sets(session: SessionDep, body_id: str, limit: Limit = 50,
                  offset: Offset = 0) -> Page[MPSetSummary]:
     """The MP sets of a body."""
     get_body(session, body_id)
-    where = MPSetRow.body_id == body_id
-    rows = session.scalars(select(MPSetRow).where(where).order_by(MPSetRow.created_at.desc())
-                           .limit(limit).offset(offset)).all()
-    total = session.scalar(select(func.count()).select_from(MPSetRow).where(where)) or 0
-    return Page(items=[MPSetSummary.model_validate(r) for r in rows], total=total, limit=limit,
-                offset=offset)
+    result: Page[MPSetSummary] = page(session, MPSetRow, MPSetSummary,
+                                      [MPSetRow.body_id == body_id], limit, offset)
+    return result
 
 
 @router.get("/mp-sets/template.csv", operation_id="get_mp_csv_template",

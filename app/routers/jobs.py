@@ -6,14 +6,13 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, BackgroundTasks, Header, Query, Response
 from fastapi.responses import PlainTextResponse
-from sqlalchemy import func, select
 
 from app.deps import DatabaseDep, RunnerDep, SessionDep
 from app.models import JobRow
 from app.problems import Conflict, Invalid, NotFound, responses
 from app.queue import request_cancel
 from app.schemas import JobCreate, JobRead, JobStatus, Page
-from app.service import get_job, get_mp_set, job_result, submit_job
+from app.service import get_job, get_mp_set, job_result, page, submit_job
 
 router = APIRouter(tags=["jobs"])
 
@@ -38,11 +37,8 @@ def list_jobs(session: SessionDep, status: JobStatus | None = None,
               offset: Annotated[int, Query(ge=0)] = 0) -> Page[JobRead]:
     """Jobs, newest first, optionally with one status."""
     where = [JobRow.status == status] if status else []
-    rows = session.scalars(select(JobRow).where(*where).order_by(JobRow.created_at.desc())
-                           .limit(limit).offset(offset)).all()
-    total = session.scalar(select(func.count()).select_from(JobRow).where(*where)) or 0
-    return Page(items=[JobRead.model_validate(r) for r in rows], total=total, limit=limit,
-                offset=offset)
+    result: Page[JobRead] = page(session, JobRow, JobRead, where, limit, offset)
+    return result
 
 
 @router.get("/jobs/{job_id}", response_model=JobRead, operation_id="get_job",
