@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import hashlib
+import hmac
 from collections.abc import Iterator
 from typing import Annotated
 
-from fastapi import Depends, Request
+from fastapi import Depends, Header, Request
 from sqlalchemy.orm import Session
 
 from app.db import Database
+from app.models import DEFAULT_TENANT
+from app.problems import Unauthorized
 from app.runner import Runner
 from app.settings import Settings
 from app.storage import MeshStore
@@ -40,7 +44,23 @@ def _runner(request: Request) -> Runner:
     return runner
 
 
+def get_tenant(request: Request,
+               x_api_key: Annotated[str | None, Header(description="API key")] = None) -> str:
+    """The caller's tenant: from the API key when keys are configured, else the default."""
+    keys = _settings(request).key_tenants
+    if not keys:
+        return DEFAULT_TENANT
+    if not x_api_key:
+        raise Unauthorized("send the API key in the X-API-Key header", "X-API-Key")
+    digest = hashlib.sha256(x_api_key.encode()).hexdigest()
+    for known, tenant in keys.items():
+        if hmac.compare_digest(known, digest):
+            return tenant
+    raise Unauthorized("the API key is not valid", "X-API-Key")
+
+
 SessionDep = Annotated[Session, Depends(get_session)]
+TenantDep = Annotated[str, Depends(get_tenant)]
 SettingsDep = Annotated[Settings, Depends(_settings)]
 StoreDep = Annotated[MeshStore, Depends(_store)]
 RunnerDep = Annotated[Runner, Depends(_runner)]

@@ -9,6 +9,9 @@ from typing import Any
 from sqlalchemy import JSON, DateTime, Float, ForeignKey, Integer, String, Text
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 
+DEFAULT_TENANT = "default"
+"""The tenant of every row while no API keys are configured."""
+
 
 def new_id() -> str:
     """A random id for a new row."""
@@ -29,6 +32,7 @@ class BodyRow(Base):
 
     __tablename__ = "bodies"
     id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
+    tenant: Mapped[str] = mapped_column(String(64), index=True, default=DEFAULT_TENANT)
     name: Mapped[str] = mapped_column(String(200))
     units: Mapped[str] = mapped_column(String(8))
     transform: Mapped[list[list[float]] | None] = mapped_column(JSON, nullable=True)
@@ -45,6 +49,7 @@ class MPSetRow(Base):
 
     __tablename__ = "mp_sets"
     id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
+    tenant: Mapped[str] = mapped_column(String(64), index=True, default=DEFAULT_TENANT)
     body_id: Mapped[str] = mapped_column(ForeignKey("bodies.id", ondelete="CASCADE"), index=True)
     name: Mapped[str] = mapped_column(String(200))
     count: Mapped[int] = mapped_column(Integer)
@@ -57,6 +62,7 @@ class JobRow(Base):
 
     __tablename__ = "jobs"
     id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
+    tenant: Mapped[str] = mapped_column(String(64), index=True, default=DEFAULT_TENANT)
     body_id: Mapped[str] = mapped_column(ForeignKey("bodies.id"), index=True)
     mp_set_id: Mapped[str] = mapped_column(ForeignKey("mp_sets.id"), index=True)
     config: Mapped[dict[str, Any]] = mapped_column(JSON)

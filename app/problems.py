@@ -37,6 +37,12 @@ class ProblemError(Exception):
         self.field = field
 
 
+class Unauthorized(ProblemError):
+    """401: no or a wrong API key."""
+
+    status, title = 401, "Unauthorized"
+
+
 class NotFound(ProblemError):
     """404."""
 

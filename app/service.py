@@ -9,7 +9,7 @@ import numpy as np
 from sqlalchemy import delete, func, select
 from sqlalchemy.orm import Session
 
-from app.models import BodyRow, JobRow, MPSetRow
+from app.models import DEFAULT_TENANT, BodyRow, JobRow, MPSetRow
 from app.problems import Conflict, Invalid, NotFound, TooLarge
 from app.schemas import JobCreate
 from app.settings import Settings
@@ -38,7 +38,8 @@ def file_type_of(filename: str) -> str:
 
 
 def create_body(session: Session, store: MeshStore, settings: Settings, name: str,
-                filename: str, data: bytes, units: str, transform: str | None) -> BodyRow:
+                filename: str, data: bytes, units: str, transform: str | None,
+                tenant: str = DEFAULT_TENANT) -> BodyRow:
     """Validate a mesh upload, store the file once and add its row."""
     if len(data) > settings.max_upload_bytes:
         raise TooLarge(f"the file has {len(data)} bytes; the limit is "
@@ -52,7 +53,8 @@ def create_body(session: Session, store: MeshStore, settings: Settings, name: st
         raise TooLarge(f"the mesh has {len(body.faces)} triangles; the limit is "
                        f"{settings.max_triangles}", "file")
     digest = store.put(data, kind)
-    row = BodyRow(name=name, units=units, transform=matrix, file_type=kind, sha256=digest,
+    row = BodyRow(tenant=tenant, name=name, units=units, transform=matrix, file_type=kind,
+                  sha256=digest,
                   triangles=len(body.faces), bounds=body.bounds.tolist(), area=body.area)
     session.add(row)
     session.flush()
@@ -79,17 +81,17 @@ def load_stored_body(row: BodyRow, store: MeshStore) -> Body:
                      transform=row.transform, file_type=row.file_type)
 
 
-def get_body(session: Session, body_id: str) -> BodyRow:
-    """The body, or 404."""
+def get_body(session: Session, body_id: str, tenant: str = DEFAULT_TENANT) -> BodyRow:
+    """The tenant's body, or 404 (another tenant's body does not exist for it)."""
     row = session.get(BodyRow, body_id)
-    if row is None:
+    if row is None or row.tenant != tenant:
         raise NotFound(f"no body {body_id!r}", "body_id")
     return row
 
 
-def delete_body(session: Session, body_id: str) -> None:
+def delete_body(session: Session, body_id: str, tenant: str = DEFAULT_TENANT) -> None:
     """Delete a body and its MP sets, refused while a job uses it."""
-    row = get_body(session, body_id)
+    row = get_body(session, body_id, tenant)
     busy = session.scalar(select(func.count()).select_from(JobRow).where(
         JobRow.body_id == body_id, JobRow.status.in_(ACTIVE)))
     if busy:
@@ -100,42 +102,57 @@ def delete_body(session: Session, body_id: str) -> None:
 
 
 def create_mp_set(session: Session, settings: Settings, body_id: str, name: str,
-                  points: list[dict[str, Any]]) -> MPSetRow:
+                  points: list[dict[str, Any]], tenant: str = DEFAULT_TENANT) -> MPSetRow:
     """Validate MPs (each error names the row and field) and store them."""
-    get_body(session, body_id)
+    body = get_body(session, body_id, tenant)
     if len(points) > settings.max_mps:
         raise TooLarge(f"{len(points)} MPs; the limit is {settings.max_mps}", "points")
     mps = MPSet(points)
+    _check_near(mps, body, settings)
     stored = [p.model_dump(exclude_none=True) for p in mps]
-    row = MPSetRow(body_id=body_id, name=name, count=len(mps), points=stored)
+    row = MPSetRow(tenant=tenant, body_id=body_id, name=name, count=len(mps), points=stored)
     session.add(row)
     session.flush()
     return row
 
 
-def get_mp_set(session: Session, mp_set_id: str) -> MPSetRow:
-    """The MP set, or 404."""
+def _check_near(mps: MPSet, body: BodyRow, settings: Settings) -> None:
+    """MPs must lie near the body: within its box grown by ``settings.mp_margin``."""
+    lo = np.asarray(body.bounds[0]) - settings.mp_margin
+    hi = np.asarray(body.bounds[1]) + settings.mp_margin
+    outside = np.flatnonzero(np.any((mps.positions < lo) | (mps.positions > hi), axis=1))
+    if len(outside):
+        k = int(outside[0])
+        raise Invalid(f"MP {mps[k].id!r} lies {settings.mp_margin:g} mm or more outside the "
+                      f"body's bounds ({len(outside)} MP(s) in all)", f"points[{k}]")
+
+
+def get_mp_set(session: Session, mp_set_id: str, tenant: str = DEFAULT_TENANT) -> MPSetRow:
+    """The tenant's MP set, or 404."""
     row = session.get(MPSetRow, mp_set_id)
-    if row is None:
+    if row is None or row.tenant != tenant:
         raise NotFound(f"no MP set {mp_set_id!r}", "mp_set_id")
     return row
 
 
-def submit_job(session: Session, request: JobCreate, key: str | None) -> tuple[JobRow, bool]:
+def submit_job(session: Session, request: JobCreate, key: str | None,
+               tenant: str = DEFAULT_TENANT) -> tuple[JobRow, bool]:
     """Add a queued job (or find the one with this idempotency key). True when new."""
+    key = f"{tenant}:{key}" if key else None
     if key:
         existing = session.scalar(select(JobRow).where(JobRow.idempotency_key == key))
         if existing is not None:
             return existing, False
-    get_body(session, request.body_id)
-    mp_set = get_mp_set(session, request.mp_set_id)
+    get_body(session, request.body_id, tenant)
+    mp_set = get_mp_set(session, request.mp_set_id, tenant)
     if mp_set.body_id != request.body_id:
         raise Invalid(f"MP set {mp_set.id!r} belongs to another body", "mp_set_id")
     try:
         PlanConfig.from_dict(request.config)
     except InputError as exc:
         raise Invalid(str(exc), exc.field) from exc
-    row = JobRow(body_id=request.body_id, mp_set_id=request.mp_set_id, config=request.config,
+    row = JobRow(tenant=tenant, body_id=request.body_id, mp_set_id=request.mp_set_id,
+                 config=request.config,
                  solver=request.solver.model_dump(), idempotency_key=key, status="queued",
                  stage="queued", progress=0.0, cancel_requested=0, attempts=0)
     session.add(row)
@@ -143,17 +160,17 @@ def submit_job(session: Session, request: JobCreate, key: str | None) -> tuple[J
     return row, True
 
 
-def get_job(session: Session, job_id: str) -> JobRow:
-    """The job, or 404."""
+def get_job(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> JobRow:
+    """The tenant's job, or 404."""
     row = session.get(JobRow, job_id)
-    if row is None:
+    if row is None or row.tenant != tenant:
         raise NotFound(f"no job {job_id!r}", "job_id")
     return row
 
 
-def job_result(session: Session, job_id: str) -> dict[str, Any]:
+def job_result(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> dict[str, Any]:
     """The stored PlanResult data of a succeeded job, or 409 while it is not."""
-    row = get_job(session, job_id)
+    row = get_job(session, job_id, tenant)
     if row.status != "succeeded" or row.result is None:
         raise Conflict(f"job {job_id!r} is {row.status}; results exist once it succeeded",
                        "job_id")

@@ -38,8 +38,24 @@ class Settings(BaseSettings):
     distribute_pairs: int = Field(20000, ge=0, description="with runner=celery, jobs with more "
                                                           "pairs share the matrix out")
     chunk_helpers: int = Field(4, ge=0, le=256, description="helper tasks invited per job")
+    api_keys: str = Field("", description="comma-separated tenant:sha256-of-key entries; "
+                                          "empty: no keys, localhost only")
+    mp_margin: float = Field(1000.0, gt=0, description="MPs farther outside the body's box "
+                                                       "are refused (mm)")
+    job_time_limit: float = Field(3600.0, gt=0, description="wall-clock limit of a job (s)")
     host: str = "127.0.0.1"
     port: int = 8000
+
+    @property
+    def key_tenants(self) -> dict[str, str]:
+        """SHA-256 hex digest of each accepted API key -> its tenant."""
+        out = {}
+        for entry in filter(None, (e.strip() for e in self.api_keys.split(","))):
+            tenant, _, digest = entry.partition(":")
+            if not tenant or len(digest) != 64:
+                raise ValueError(f"PROBEPATH_API_KEYS entry {entry!r} is not tenant:sha256hex")
+            out[digest.lower()] = tenant
+        return out
 
     @property
     def sqlalchemy_url(self) -> str:

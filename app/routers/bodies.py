@@ -7,7 +7,7 @@ from typing import Annotated
 from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile
 from fastapi.responses import PlainTextResponse
 
-from app.deps import SessionDep, SettingsDep, StoreDep
+from app.deps import SessionDep, SettingsDep, StoreDep, TenantDep
 from app.models import BodyRow, MPSetRow
 from app.problems import Conflict, Invalid, NotFound, TooLarge, responses
 from app.schemas import BodyRead, MPSetCreate, MPSetRead, MPSetSummary, Page
@@ -41,7 +41,8 @@ async def _read_capped(upload: UploadFile, limit: int) -> bytes:
 @router.post("/bodies", status_code=201, response_model=BodyRead, operation_id="create_body",
              responses=responses(Invalid, TooLarge))
 async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
-                    response: Response, file: Annotated[UploadFile, File()],
+                    tenant: TenantDep, response: Response,
+                    file: Annotated[UploadFile, File()],
                     name: Annotated[str, Form(min_length=1, max_length=200)] = "body",
                     units: Annotated[str, Form()] = "mm",
                     transform: Annotated[str | None, Form()] = None) -> BodyRow:
@@ -49,30 +50,32 @@ async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
     rigid transform (a JSON 4x4 matrix). Answers with its triangle count, bounds and area."""
     data = await _read_capped(file, settings.max_upload_bytes)
     row = create_body(session, store, settings, name, file.filename or "", data, units,
-                      transform)
+                      transform, tenant)
     response.headers["Location"] = f"/api/v1/bodies/{row.id}"
     return row
 
 
 @router.get("/bodies", response_model=Page[BodyRead], operation_id="list_bodies")
-def list_bodies(session: SessionDep, limit: Limit = 50, offset: Offset = 0) -> Page[BodyRead]:
+def list_bodies(session: SessionDep, tenant: TenantDep, limit: Limit = 50,
+                offset: Offset = 0) -> Page[BodyRead]:
     """Stored bodies, newest first."""
-    result: Page[BodyRead] = page(session, BodyRow, BodyRead, [], limit, offset)
+    result: Page[BodyRead] = page(session, BodyRow, BodyRead, [BodyRow.tenant == tenant],
+                                  limit, offset)
     return result
 
 
 @router.get("/bodies/{body_id}", response_model=BodyRead, operation_id="get_body",
             responses=responses(NotFound))
-def read_body(session: SessionDep, body_id: str) -> BodyRow:
+def read_body(session: SessionDep, tenant: TenantDep, body_id: str) -> BodyRow:
     """One body."""
-    return get_body(session, body_id)
+    return get_body(session, body_id, tenant)
 
 
 @router.delete("/bodies/{body_id}", status_code=204, operation_id="delete_body",
                responses=responses(NotFound, Conflict))
-def remove_body(session: SessionDep, body_id: str) -> Response:
+def remove_body(session: SessionDep, tenant: TenantDep, body_id: str) -> Response:
     """Delete a body with its MP sets and finished jobs; refused while a job uses it."""
-    delete_body(session, body_id)
+    delete_body(session, body_id, tenant)
     return Response(status_code=204)
 
 
@@ -84,7 +87,8 @@ def remove_body(session: SessionDep, body_id: str) -> Response:
                      "file": {"type": "string", "format": "binary"},
                      "name": {"type": "string"}}, "required": ["file"]}}}}})
 async def post_mp_set(request: Request, session: SessionDep, settings: SettingsDep,
-                      response: Response, body_id: str, keep_valid: bool = False,
+                      tenant: TenantDep, response: Response, body_id: str,
+                      keep_valid: bool = False,
                       type_from_label: bool = False) -> MPSetRow:
     """Add MPs to a body, as JSON (``{"name", "points"}``) or as an upload (``file``: CSV,
     JSON or a QIF 3.0 plan, by its suffix). Every MP is validated; the error names each
@@ -107,17 +111,17 @@ async def post_mp_set(request: Request, session: SessionDep, settings: SettingsD
             raise Invalid(f"expected JSON {{name, points}}: {exc}".splitlines()[0],
                           "body") from exc
         name, points = payload.name, payload.points
-    row = create_mp_set(session, settings, body_id, name, points)
+    row = create_mp_set(session, settings, body_id, name, points, tenant)
     response.headers["Location"] = f"/api/v1/mp-sets/{row.id}"
     return row
 
 
 @router.get("/bodies/{body_id}/mp-sets", response_model=Page[MPSetSummary],
             operation_id="list_mp_sets", responses=responses(NotFound))
-def list_mp_sets(session: SessionDep, body_id: str, limit: Limit = 50,
+def list_mp_sets(session: SessionDep, tenant: TenantDep, body_id: str, limit: Limit = 50,
                  offset: Offset = 0) -> Page[MPSetSummary]:
     """The MP sets of a body."""
-    get_body(session, body_id)
+    get_body(session, body_id, tenant)
     result: Page[MPSetSummary] = page(session, MPSetRow, MPSetSummary,
                                       [MPSetRow.body_id == body_id], limit, offset)
     return result
@@ -134,6 +138,6 @@ def mp_csv_template() -> PlainTextResponse:
 
 @router.get("/mp-sets/{mp_set_id}", response_model=MPSetRead, operation_id="get_mp_set",
             responses=responses(NotFound))
-def read_mp_set(session: SessionDep, mp_set_id: str) -> MPSetRow:
+def read_mp_set(session: SessionDep, tenant: TenantDep, mp_set_id: str) -> MPSetRow:
     """One MP set with its points, as stored."""
-    return get_mp_set(session, mp_set_id)
+    return get_mp_set(session, mp_set_id, tenant)

@@ -7,7 +7,7 @@ from typing import Annotated, Any
 from fastapi import APIRouter, BackgroundTasks, Header, Query, Response
 from fastapi.responses import PlainTextResponse
 
-from app.deps import DatabaseDep, RunnerDep, SessionDep
+from app.deps import DatabaseDep, RunnerDep, SessionDep, TenantDep
 from app.models import JobRow
 from app.problems import Conflict, Invalid, NotFound, responses
 from app.queue import request_cancel
@@ -19,12 +19,12 @@ router = APIRouter(tags=["jobs"])
 
 @router.post("/jobs", status_code=202, response_model=JobRead, operation_id="create_job",
              responses=responses(NotFound, Invalid))
-def post_job(session: SessionDep, runner: RunnerDep, tasks: BackgroundTasks, response: Response,
-             request: JobCreate,
+def post_job(session: SessionDep, runner: RunnerDep, tenant: TenantDep, tasks: BackgroundTasks,
+             response: Response, request: JobCreate,
              idempotency_key: Annotated[str | None, Header(max_length=200)] = None) -> JobRow:
     """Queue a planning job. Resubmitting with the same ``Idempotency-Key`` returns the
     same job. The job is handed to the runner only after its row has committed."""
-    row, new = submit_job(session, request, idempotency_key)
+    row, new = submit_job(session, request, idempotency_key, tenant)
     if new:
         tasks.add_task(runner.submit, row.id)  # runs after the response, so after the commit
     response.headers["Location"] = f"/api/v1/jobs/{row.id}"
@@ -32,52 +32,52 @@ def post_job(session: SessionDep, runner: RunnerDep, tasks: BackgroundTasks, res
 
 
 @router.get("/jobs", response_model=Page[JobRead], operation_id="list_jobs")
-def list_jobs(session: SessionDep, status: JobStatus | None = None,
+def list_jobs(session: SessionDep, tenant: TenantDep, status: JobStatus | None = None,
               limit: Annotated[int, Query(ge=1, le=200)] = 50,
               offset: Annotated[int, Query(ge=0)] = 0) -> Page[JobRead]:
     """Jobs, newest first, optionally with one status."""
-    where = [JobRow.status == status] if status else []
+    where = [JobRow.tenant == tenant, *([JobRow.status == status] if status else [])]
     result: Page[JobRead] = page(session, JobRow, JobRead, where, limit, offset)
     return result
 
 
 @router.get("/jobs/{job_id}", response_model=JobRead, operation_id="get_job",
             responses=responses(NotFound))
-def read_job(session: SessionDep, job_id: str) -> JobRow:
+def read_job(session: SessionDep, tenant: TenantDep, job_id: str) -> JobRow:
     """A job's status, stage, progress, timings and error."""
-    return get_job(session, job_id)
+    return get_job(session, job_id, tenant)
 
 
 @router.post("/jobs/{job_id}/cancel", response_model=JobRead, operation_id="cancel_job",
              responses=responses(NotFound))
-def cancel_job(session: SessionDep, db: DatabaseDep, job_id: str) -> JobRow:
+def cancel_job(session: SessionDep, db: DatabaseDep, tenant: TenantDep, job_id: str) -> JobRow:
     """Stop a job: a queued one at once, a running one at its next progress report."""
-    get_job(session, job_id)
+    get_job(session, job_id, tenant)
     request_cancel(db, job_id)
     session.expire_all()
-    return get_job(session, job_id)
+    return get_job(session, job_id, tenant)
 
 
 @router.get("/jobs/{job_id}/plan", operation_id="get_job_plan",
             responses=responses(NotFound, Conflict))
-def read_plan(session: SessionDep, job_id: str) -> dict[str, Any]:
+def read_plan(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, Any]:
     """The optimised plan and the baseline, every move (``PlanResult`` as JSON)."""
-    return job_result(session, job_id)
+    return job_result(session, job_id, tenant)
 
 
 @router.get("/jobs/{job_id}/program.dms", operation_id="get_job_program",
             response_class=PlainTextResponse, responses={
                 200: {"content": {"text/plain": {}}, "description": "the DMIS program"},
                 **responses(NotFound, Conflict)})
-def read_program(session: SessionDep, job_id: str) -> PlainTextResponse:
+def read_program(session: SessionDep, tenant: TenantDep, job_id: str) -> PlainTextResponse:
     """The optimised plan as a DMIS 5.x program (``text/plain``, with a file name)."""
     from planner.config import PlanConfig
     from planner.dmis import DmisOptions, write_dmis
     from planner.planning import PlanResult
     from planner.points import MPSet
-    data = job_result(session, job_id)
-    job = get_job(session, job_id)
-    mps = MPSet(get_mp_set(session, job.mp_set_id).points)
+    data = job_result(session, job_id, tenant)
+    job = get_job(session, job_id, tenant)
+    mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
     text = write_dmis(PlanResult.from_dict(data).plan, mps, PlanConfig.from_dict(job.config),
                       DmisOptions(program_name=f"JOB_{job_id[:12]}"))
     return PlainTextResponse(text, headers={
@@ -86,9 +86,9 @@ def read_program(session: SessionDep, job_id: str) -> PlainTextResponse:
 
 @router.get("/jobs/{job_id}/summary", operation_id="get_job_summary",
             responses=responses(NotFound, Conflict))
-def read_summary(session: SessionDep, job_id: str) -> dict[str, Any]:
+def read_summary(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, Any]:
     """Table-4 metrics of the plan and the baseline, improvement rates, gap, stage times."""
-    data = job_result(session, job_id)
+    data = job_result(session, job_id, tenant)
     from planner.planning import PlanResult
     result = PlanResult.from_dict(data)
     return {"plan": data["plan"]["summary"], "baseline": data["baseline"]["summary"],

@@ -182,7 +182,8 @@ def test_readyz_is_503_when_the_database_is_unreachable(client: TestClient) -> N
 
 def test_mp_uploads_report_rows_keep_valid_and_read_qif(client: TestClient) -> None:
     """A CSV with a bad row is refused naming the line unless keep_valid; the template
-    downloads and imports; a QIF plan uploads."""
+    downloads and imports (on a body where its MPs lie); a QIF plan of another part is read
+    and refused because its MPs lie far outside this body."""
     body = upload_body(client)
     csv = "id,type,x,y,z,i,j,k\nS1,surface,0,0,0,0,0,1\nS2,surface,x,0,0,0,0,1\n"
     url = f"/api/v1/bodies/{body}/mp-sets"
@@ -192,9 +193,21 @@ def test_mp_uploads_report_rows_keep_valid_and_read_qif(client: TestClient) -> N
     assert r.status_code == 201 and r.json()["count"] == 1
     template = client.get("/api/v1/mp-sets/template.csv")
     assert template.headers["content-type"].startswith("text/csv")
-    r = client.post(url, files={"file": ("t.csv", template.content)})
+    from planner.example import example_body
+    big = client.post("/api/v1/bodies", files={"file": ("side.stl", _stl(example_body()[0]))})
+    r = client.post(f"/api/v1/bodies/{big.json()['id']}/mp-sets",
+                    files={"file": ("t.csv", template.content)})
     assert r.status_code == 201 and r.json()["count"] == 6
     from tests.test_mpimport import QIF
     if QIF.is_file():
         r = client.post(url, files={"file": ("plan.QIF", QIF.read_bytes())})
-        assert r.status_code == 201 and r.json()["count"] == 21
+        assert r.status_code == 422 and "outside the body" in r.json()["detail"]
+
+
+def _stl(body) -> bytes:
+    import io
+
+    import trimesh
+    buf = io.BytesIO()
+    trimesh.Trimesh(body.vertices, body.faces).export(buf, file_type="stl")
+    return buf.getvalue()
