@@ -104,7 +104,12 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str) -> str:
         ended by exiting this worker process, after the job is marked cancelled (the
         runner starts a new worker)."""
         seen_cancel = None
+        started = time.monotonic()
         while not done.wait(min(settings.job_lease_seconds / 4, 1.0)):
+            if time.monotonic() - started > settings.job_time_limit:
+                finish(db, job_id, worker, "failed", error=f"stopped: the job exceeded its "
+                       f"wall-clock limit of {settings.job_time_limit:g} s")
+                os._exit(0)
             with lock:
                 ours, cancel = heartbeat(db, job_id, worker)
             if not ours:

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import errno
 from typing import Any
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from pydantic import BaseModel
+from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from planner.errors import InputError
@@ -94,6 +96,17 @@ def install(app: FastAPI) -> None:
         err = exc.errors()[0]
         field = ".".join(str(x) for x in err["loc"] if x != "body")
         return _reply(422, "Invalid input", f"{field}: {err['msg']}", field)
+
+    @app.exception_handler(OperationalError)
+    async def _database(_: Request, exc: OperationalError) -> JSONResponse:
+        return _reply(503, "Service unavailable", "the database cannot be reached; try again "
+                                                  "later")
+
+    @app.exception_handler(OSError)
+    async def _disk(_: Request, exc: OSError) -> JSONResponse:
+        if exc.errno == errno.ENOSPC:
+            return _reply(507, "Insufficient storage", "the disk is full; nothing was stored")
+        return _reply(500, "Internal error", f"storage failed: {exc.strerror or exc}")
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(_: Request, exc: StarletteHTTPException) -> JSONResponse:
