@@ -71,7 +71,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                   description="Collision-free, time-optimal CMM probe paths for car bodies.",
                   generate_unique_id_function=_operation_id)
     problems.install(app)
-    api = APIRouter(prefix="/api/v1")
+    api = APIRouter(prefix="/api/v1", responses=problems.responses(
+        problems.ProblemError, problems.Invalid, problems.Unauthorized, problems.Unavailable))
     api.include_router(bodies.router)
     api.include_router(jobs.router)
     app.include_router(api)

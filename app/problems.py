@@ -11,6 +11,7 @@ from fastapi.responses import JSONResponse
 from pydantic import BaseModel
 from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 
 from planner.errors import InputError
 
@@ -69,15 +70,30 @@ class TooLarge(ProblemError):
     status, title = 413, "Payload too large"
 
 
+class Unavailable(ProblemError):
+    """503: the database cannot be reached."""
+
+    status, title = 503, "Service unavailable"
+
+
+class FullDisk(ProblemError):
+    """507: no room to store an upload."""
+
+    status, title = 507, "Insufficient storage"
+
+
 def responses(*errors: type[ProblemError]) -> dict[int | str, dict[str, Any]]:
     """The ``responses=`` entry that declares these errors in the OpenAPI document."""
-    return {e.status: {"model": Problem, "description": e.title,
-                       "content": {PROBLEM: {}}} for e in errors}
+    ref = {"schema": {"$ref": "#/components/schemas/Problem"}}
+    return {e.status: {"model": Problem, "description": e.title, "content": {PROBLEM: ref}}
+            for e in errors}
 
 
-def _reply(status: int, title: str, detail: str, field: str | None = None) -> JSONResponse:
+def _reply(status: int, title: str, detail: str, field: str | None = None,
+           headers: dict[str, str] | None = None) -> JSONResponse:
     body = Problem(title=title, status=status, detail=detail, field=field)
-    return JSONResponse(body.model_dump(exclude_none=True), status_code=status, media_type=PROBLEM)
+    return JSONResponse(body.model_dump(exclude_none=True), status_code=status, media_type=PROBLEM,
+                        headers=headers)
 
 
 def install(app: FastAPI) -> None:
@@ -109,5 +125,21 @@ def install(app: FastAPI) -> None:
         return _reply(500, "Internal error", f"storage failed: {exc.strerror or exc}")
 
     @app.exception_handler(StarletteHTTPException)
-    async def _http(_: Request, exc: StarletteHTTPException) -> JSONResponse:
-        return _reply(exc.status_code, str(exc.detail), str(exc.detail))
+    async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
+        headers = dict(exc.headers or {})
+        if exc.status_code == 405:  # every route of the path, not just the first that matched
+            headers["Allow"] = ", ".join(sorted(_allowed(request)))
+        return _reply(exc.status_code, str(exc.detail), str(exc.detail), headers=headers)
+
+
+def _allowed(request: Request) -> set[str]:
+    methods: set[str] = set()
+    for route in request.app.routes:
+        match, _ = route.matches({**request.scope, "method": "GET"})
+        if match != Match.NONE and getattr(route, "methods", None):
+            methods |= set(route.methods)
+    for route in request.app.routes:  # a route that is not GET matches only partially
+        match, _ = route.matches(request.scope)
+        if match == Match.PARTIAL and getattr(route, "methods", None):
+            methods |= set(route.methods)
+    return methods - {"HEAD"} | ({"HEAD"} if "GET" in methods else set())

@@ -9,7 +9,7 @@ from fastapi.responses import PlainTextResponse
 
 from app.deps import SessionDep, SettingsDep, StoreDep, TenantDep
 from app.models import BodyRow, MPSetRow
-from app.problems import Conflict, Invalid, NotFound, TooLarge, responses
+from app.problems import Conflict, FullDisk, Invalid, NotFound, TooLarge, responses
 from app.schemas import BodyRead, MPSetCreate, MPSetRead, MPSetSummary, Page
 from app.service import (
     create_body,
@@ -39,7 +39,7 @@ async def _read_capped(upload: UploadFile, limit: int) -> bytes:
 
 
 @router.post("/bodies", status_code=201, response_model=BodyRead, operation_id="create_body",
-             responses=responses(Invalid, TooLarge))
+             responses=responses(Invalid, TooLarge, FullDisk))
 async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
                     tenant: TenantDep, response: Response,
                     file: Annotated[UploadFile, File()],
