@@ -26,6 +26,9 @@ MESH_FORMATS = ("stl", "obj", "ply", "gltf", "glb")
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 
+MAX_COORDINATE = 1e6
+"""Largest coordinate accepted, mm (a kilometre: anything beyond is a unit mistake)."""
+
 
 @dataclass(frozen=True)
 class Body:
@@ -130,6 +133,9 @@ def body_from_arrays(
     if not np.isfinite(v[np.unique(f)]).all():
         raise InputError("body.vertices", "the mesh has NaN or infinite coordinates")
     v = v * UNIT_SCALE[units]
+    if np.abs(v[np.unique(f)]).max() > MAX_COORDINATE:
+        raise InputError("body.vertices", f"coordinates beyond {MAX_COORDINATE:g} mm: check "
+                                          "the units")
     if transform is not None:
         v = _apply_rigid(v, transform, UNIT_SCALE[units])
     areas = triangle_areas(v, f)

@@ -211,3 +211,40 @@ def _stl(body) -> bytes:
     buf = io.BytesIO()
     trimesh.Trimesh(body.vertices, body.faces).export(buf, file_type="stl")
     return buf.getvalue()
+
+
+def test_hostile_meshes_and_limits_are_4xx_and_change_nothing(tmp_path) -> None:
+    """Truncated and huge-coordinate meshes are 422; triangle and MP count limits are 413
+    naming the limit; a file name with a path never reaches the file system; nothing
+    already stored changes."""
+    import io
+
+    import numpy as np
+    import trimesh
+
+    from app.main import create_app
+    from app.settings import Settings
+    s = Settings(data_dir=tmp_path / "d", workers=0, seed_example=False, max_triangles=3,
+                 max_mps=2)
+    with TestClient(create_app(s)) as c:
+        stl = plate_stl()
+        r = c.post("/api/v1/bodies", files={"file": ("x.stl", stl[:100])})
+        assert r.status_code == 422
+        buf = io.BytesIO()
+        trimesh.Trimesh(np.array([[0, 0, 0], [1e9, 0, 0], [0, 1, 0]]), [[0, 1, 2]]).export(
+            buf, file_type="stl")
+        r = c.post("/api/v1/bodies", files={"file": ("x.stl", buf.getvalue())})
+        assert r.status_code == 422 and "units" in r.json()["detail"]
+        r = c.post("/api/v1/bodies", files={"file": ("../../evil.stl", stl)})
+        assert r.status_code == 413 and "limit is 3" in r.json()["detail"]
+        assert not (tmp_path / "evil.stl").exists()
+        assert c.get("/api/v1/bodies").json()["total"] == 0
+    s = s.model_copy(update={"max_triangles": 100})
+    with TestClient(create_app(s)) as c:
+        r = c.post("/api/v1/bodies", files={"file": ("../../evil.stl", plate_stl())})
+        assert r.status_code == 201
+        assert not (tmp_path / "evil.stl").exists() and not (tmp_path / "d" / "evil.stl").exists()
+        body = r.json()["id"]
+        r = c.post(f"/api/v1/bodies/{body}/mp-sets", json={"points": MPS})
+        assert r.status_code == 413 and "limit is 2" in r.json()["detail"]
+        assert c.get(f"/api/v1/bodies/{body}").json()["triangles"] == 4
