@@ -21,6 +21,7 @@ from planner.matrix import build_time_matrix, prepare
 from planner.mpimport import read_csv_text, read_json_points, read_qif
 from planner.planning import plan, sequence
 from planner.points import MPSet
+from planner.report import report_html
 from planner.tsp import SOLVERS, MaxRuntime
 
 
@@ -159,10 +160,11 @@ def _plan(args: argparse.Namespace) -> int:
     result.save(args.outdir / "plan.json")
     (args.outdir / "program.dms").write_text(write_dmis(result.plan, mps, config),
                                              encoding="utf-8")
+    (args.outdir / "report.html").write_text(report_html(result, body, mps), encoding="utf-8")
     text = result.summary()
     (args.outdir / "summary.txt").write_text(text + "\n", encoding="utf-8")
     print(text)
-    print(f"wrote plan.json, program.dms and summary.txt to {args.outdir}")
+    print(f"wrote plan.json, program.dms, report.html and summary.txt to {args.outdir}")
     return 0
 
 

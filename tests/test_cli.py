@@ -34,6 +34,7 @@ def test_plan_writes_plan_json_and_a_summary(tmp_path, capsys) -> None:
     assert sorted(data["plan"]["sequence"]) == ["A", "B", "W"]
     assert "total inspection time" in (out / "summary.txt").read_text()
     assert (out / "program.dms").read_text().startswith("DMISMN/")
+    assert "data:image/png;base64," in (out / "report.html").read_text()
     assert "gap" in capsys.readouterr().out
 
 

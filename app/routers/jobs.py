@@ -2,17 +2,25 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, BackgroundTasks, Header, Query, Response
-from fastapi.responses import PlainTextResponse
+from fastapi.responses import HTMLResponse, PlainTextResponse
 
-from app.deps import DatabaseDep, RunnerDep, SessionDep, TenantDep
+from app.deps import DatabaseDep, RunnerDep, SessionDep, StoreDep, TenantDep
 from app.models import JobRow
 from app.problems import Conflict, Invalid, NotFound, responses
 from app.queue import request_cancel
 from app.schemas import JobCreate, JobRead, JobStatus, Page
-from app.service import get_job, get_mp_set, job_result, page, submit_job
+from app.service import (
+    get_body,
+    get_job,
+    get_mp_set,
+    job_result,
+    load_stored_body,
+    page,
+    submit_job,
+)
 
 router = APIRouter(tags=["jobs"])
 
@@ -82,6 +90,41 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str) -> PlainTe
                       DmisOptions(program_name=f"JOB_{job_id[:12]}"))
     return PlainTextResponse(text, headers={
         "Content-Disposition": f'attachment; filename="probepath-{job_id}.dms"'})
+
+
+def _job_inputs(session: SessionDep, store: StoreDep, tenant: str,
+                job_id: str) -> tuple[Any, Any, Any]:
+    from planner.planning import PlanResult
+    from planner.points import MPSet
+    data = job_result(session, job_id, tenant)
+    job = get_job(session, job_id, tenant)
+    body = load_stored_body(get_body(session, job.body_id, tenant), store)
+    mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
+    return PlanResult.from_dict(data), body, mps
+
+
+@router.get("/jobs/{job_id}/report.html", operation_id="get_job_report",
+            response_class=HTMLResponse, responses={
+                200: {"content": {"text/html": {}}, "description": "the report"},
+                **responses(NotFound, Conflict)})
+def read_report(session: SessionDep, store: StoreDep, tenant: TenantDep,
+                job_id: str) -> HTMLResponse:
+    """A one-page report: Table 4 against the baseline, gap, pictures, MPs left out."""
+    from planner.report import report_html
+    result, body, mps = _job_inputs(session, store, tenant, job_id)
+    return HTMLResponse(report_html(result, body, mps, title=f"probepath job {job_id}"))
+
+
+@router.get("/jobs/{job_id}/picture.png", operation_id="get_job_picture",
+            response_class=Response, responses={
+                200: {"content": {"image/png": {}}, "description": "a picture"},
+                **responses(NotFound, Conflict)})
+def read_picture(session: SessionDep, store: StoreDep, tenant: TenantDep, job_id: str,
+                 view: Literal["side", "top", "front", "iso"] = "side") -> Response:
+    """The body, MPs and path from a standard view, as PNG."""
+    from planner.pictures import render
+    result, body, mps = _job_inputs(session, store, tenant, job_id)
+    return Response(render(body, mps, result.plan, view), media_type="image/png")
 
 
 @router.get("/jobs/{job_id}/summary", operation_id="get_job_summary",

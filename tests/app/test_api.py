@@ -105,6 +105,10 @@ def test_job_runs_to_success_with_plan_and_summary(client: TestClient,
     assert r.status_code == 200 and r.text.startswith("DMISMN/")
     assert r.headers["content-type"].startswith("text/plain")
     assert "filename=" in r.headers["content-disposition"]
+    r = client.get(f"/api/v1/jobs/{job['id']}/report.html")
+    assert r.status_code == 200 and "Table 4" in r.text
+    r = client.get(f"/api/v1/jobs/{job['id']}/picture.png", params={"view": "top"})
+    assert r.status_code == 200 and r.content[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_idempotency_key_returns_the_same_job(client: TestClient) -> None:
