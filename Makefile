@@ -3,7 +3,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 PYTHON ?= python3
 
-.PHONY: serve test bench example clean
+.PHONY: serve test bench example web clean
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -11,10 +11,19 @@ $(VENV)/.installed: pyproject.toml
 	$(PY) -m pip install -q -e ".[dev]"
 	touch $@
 
-serve: $(VENV)/.installed
+# The 3D view's bundle (three.js) is built here when npm is available; without it the view
+# page cannot load and its browser test skips.
+app/static/view.js: web/package.json web/package-lock.json web/src/view.js
+	@if command -v npm >/dev/null 2>&1; then \
+	  cd web && npm ci --no-audit --no-fund --loglevel=error && npm run build --silent; \
+	else echo "npm not found: the 3D view is not built"; fi
+
+web: app/static/view.js
+
+serve: $(VENV)/.installed web
 	$(VENV)/bin/probepath serve
 
-test: $(VENV)/.installed
+test: $(VENV)/.installed web
 	$(PY) -m ruff check planner app migrations tests bench
 	$(PY) -m mypy planner app
 	$(PY) -m pytest

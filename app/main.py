@@ -6,9 +6,11 @@ import io
 import logging
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
+from pathlib import Path
 
 from fastapi import APIRouter, FastAPI
 from fastapi.routing import APIRoute
+from fastapi.staticfiles import StaticFiles
 from sqlalchemy import select
 
 from app import problems
@@ -77,6 +79,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     api.include_router(jobs.router)
     app.include_router(api)
     app.include_router(health.router)
+    static = Path(__file__).resolve().parent / "static"
+    static.mkdir(exist_ok=True)
+    app.mount("/static", StaticFiles(directory=static), name="static")
     return app
 
 

@@ -45,3 +45,25 @@ def test_report_has_the_table_pictures_and_left_out_mps(planned) -> None:
     assert page.count("data:image/png;base64,") == 2
     assert "total inspection time (s)" in page and "gap" in page
     assert "<td>P</td>" in page and "collides" in page
+
+
+def test_display_decimation_keeps_the_shape_with_fewer_triangles() -> None:
+    """Vertex clustering brings the example body under the face budget and keeps its box."""
+    from planner.example import example_body
+    from planner.scene import decimate
+    body, _ = example_body()
+    verts, faces = decimate(body, max_faces=8000)
+    assert len(faces) <= 8800 and len(faces) > 1000
+    np.testing.assert_allclose(verts.min(axis=0), body.bounds[0], atol=60)
+    np.testing.assert_allclose(verts.max(axis=0), body.bounds[1], atol=60)
+    assert faces.max() < len(verts)
+
+
+def test_scene_lists_every_mp_and_one_leg_per_transition(planned) -> None:
+    """The view's data has all MPs (inaccessible flagged) and a leg per path move."""
+    from planner.scene import scene_data
+    body, mps, result = planned
+    data = scene_data(body, mps, result.plan)
+    assert len(data["mps"]) == 4 and [m["inaccessible"] for m in data["mps"]].count(True) == 1
+    moves = [m for m in result.plan.moves if m.kind in ("transition", "dummy")]
+    assert len(data["legs"]) == len(moves)

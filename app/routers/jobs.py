@@ -127,6 +127,40 @@ def read_picture(session: SessionDep, store: StoreDep, tenant: TenantDep, job_id
     return Response(render(body, mps, result.plan, view), media_type="image/png")
 
 
+@router.get("/jobs/{job_id}/scene.json", operation_id="get_job_scene",
+            responses=responses(NotFound, Conflict))
+def read_scene(session: SessionDep, store: StoreDep, tenant: TenantDep,
+               job_id: str) -> dict[str, Any]:
+    """What the 3D view draws: the body decimated for display, MPs, path legs, rotations."""
+    from planner.scene import scene_data
+    result, body, mps = _job_inputs(session, store, tenant, job_id)
+    return scene_data(body, mps, result.plan)
+
+
+@router.get("/jobs/{job_id}/view", operation_id="get_job_view", response_class=HTMLResponse,
+            responses={200: {"content": {"text/html": {}}, "description": "the 3D view"},
+                       **responses(NotFound, Conflict)})
+def read_view(session: SessionDep, tenant: TenantDep, job_id: str) -> HTMLResponse:
+    """The interactive 3D view of a finished job (orbit and zoom with the mouse)."""
+    job_result(session, job_id, tenant)
+    return HTMLResponse(VIEW_PAGE.replace("{job}", job_id))
+
+
+VIEW_PAGE = """<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>probepath job {job}</title>
+<style>
+html, body { margin: 0; height: 100%; font-family: sans-serif; }
+#scene { position: absolute; left: 0; top: 0; right: 360px; bottom: 0; }
+#panel { position: absolute; right: 0; top: 0; width: 344px; bottom: 0; overflow: auto;
+         padding: 8px; background: #fff; border-left: 1px solid #ccc; font-size: 12px; }
+table { border-collapse: collapse; } td, th { border: 1px solid #ddd; padding: 2px 4px; }
+</style></head><body>
+<div id="scene" data-job="{job}" data-api="/api/v1"></div><div id="panel">loading...</div>
+<script src="/static/view.js"></script>
+</body></html>
+"""
+
+
 @router.get("/jobs/{job_id}/summary", operation_id="get_job_summary",
             responses=responses(NotFound, Conflict))
 def read_summary(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, Any]:
