@@ -55,7 +55,7 @@ class SolverOptions(BaseModel):
     model_config = ConfigDict(extra="forbid")
     name: Literal["default", "sa", "ga", "aco"] = "default"
     time_limit: float = Field(10.0, gt=0, le=3600, description="seconds for sequencing")
-    seed: int = 0
+    seed: int = Field(0, ge=0, le=2**31 - 1)
 
 
 class JobCreate(BaseModel):

@@ -24,7 +24,7 @@ from app.service import (
 
 router = APIRouter(tags=["bodies"])
 Limit = Annotated[int, Query(ge=1, le=200)]
-Offset = Annotated[int, Query(ge=0)]
+Offset = Annotated[int, Query(ge=0, le=1_000_000_000)]
 
 
 async def _read_capped(upload: UploadFile, limit: int) -> bytes:

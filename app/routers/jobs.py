@@ -42,7 +42,7 @@ def post_job(session: SessionDep, runner: RunnerDep, tenant: TenantDep, tasks: B
 @router.get("/jobs", response_model=Page[JobRead], operation_id="list_jobs")
 def list_jobs(session: SessionDep, tenant: TenantDep, status: JobStatus | None = None,
               limit: Annotated[int, Query(ge=1, le=200)] = 50,
-              offset: Annotated[int, Query(ge=0)] = 0) -> Page[JobRead]:
+              offset: Annotated[int, Query(ge=0, le=1_000_000_000)] = 0) -> Page[JobRead]:
     """Jobs, newest first, optionally with one status."""
     where = [JobRow.tenant == tenant, *([JobRow.status == status] if status else [])]
     result: Page[JobRead] = page(session, JobRow, JobRead, where, limit, offset)

@@ -21,7 +21,8 @@ schema = schemathesis.openapi.from_asgi("/openapi.json", APP)
 
 
 @schema.parametrize()
-@settings(max_examples=15, deadline=None, suppress_health_check=list(HealthCheck))
+@settings(max_examples=25, deadline=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
 def test_no_5xx_and_every_response_matches_its_schema(case) -> None:
     """Generated requests never get a 5xx; status codes, content types and bodies are the
     ones the OpenAPI document declares. (Schema-valid requests may still be refused: a
