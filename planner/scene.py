@@ -53,8 +53,9 @@ def scene_data(body: Body, mps: MPSet, plan: Plan, max_faces: int = 60000) -> di
     for m in plan.moves:
         if m.kind == "rotate":
             rotations.append({"at": list(m.end), "from": m.from_angles, "to": m.angles})
-        elif m.kind in ("transition", "dummy") and pos is not None:
-            legs.append({"from": list(pos), "to": list(m.end), "kind": m.kind})
+        elif pos is not None:
+            kind = m.kind if m.kind in ("transition", "dummy") else "approach"
+            legs.append({"from": list(pos), "to": list(m.end), "kind": kind})
         pos = m.end
     lo, hi = body.bounds
     return {

@@ -60,10 +60,12 @@ def test_display_decimation_keeps_the_shape_with_fewer_triangles() -> None:
 
 
 def test_scene_lists_every_mp_and_one_leg_per_transition(planned) -> None:
-    """The view's data has all MPs (inaccessible flagged) and a leg per path move."""
+    """The view's data has all MPs (inaccessible flagged) and a leg per move: transitions,
+    dummy-point legs and the approach (measuring) legs."""
     from planner.scene import scene_data
     body, mps, result = planned
     data = scene_data(body, mps, result.plan)
     assert len(data["mps"]) == 4 and [m["inaccessible"] for m in data["mps"]].count(True) == 1
-    moves = [m for m in result.plan.moves if m.kind in ("transition", "dummy")]
+    moves = [m for m in result.plan.moves if m.kind != "rotate"]
     assert len(data["legs"]) == len(moves)
+    assert {leg["kind"] for leg in data["legs"]} == {"transition", "dummy", "approach"}
