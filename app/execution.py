@@ -139,7 +139,8 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str) -> str:
             runner = _shared_chunks(settings, body_row.id, config_data, checker, config)
         result = plan(body, mps, config, solver=solver["name"],
                       stop=MaxRuntime(solver["time_limit"]), seed=solver["seed"],
-                      progress=report, checker=checker, chunk_runner=runner)
+                      progress=report, checker=checker, chunk_runner=runner,
+                      compare_seconds=solver.get("compare_seconds"))
         status = "succeeded"
         finish(db, job_id, worker, status, result=json.dumps(result.to_dict()))
     except JobStopped as stop:

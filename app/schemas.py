@@ -56,6 +56,8 @@ class SolverOptions(BaseModel):
     name: Literal["default", "sa", "ga", "aco"] = "default"
     time_limit: float = Field(10.0, gt=0, le=3600, description="seconds for sequencing")
     seed: int = Field(0, ge=0, le=2**31 - 1)
+    compare_seconds: float | None = Field(None, gt=0, le=600, description="also run every "
+                                          "solver this long (Table 3 in the report)")
 
 
 class JobCreate(BaseModel):

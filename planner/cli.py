@@ -44,6 +44,8 @@ def _parser() -> argparse.ArgumentParser:
     pl.add_argument("--solver", choices=sorted(SOLVERS), default="default")
     pl.add_argument("--time-limit", type=float, default=10.0, help="sequencing budget, s")
     pl.add_argument("--seed", type=int, default=0)
+    pl.add_argument("--compare", type=float, metavar="S",
+                    help="also run every solver for S seconds (Table 3 in the report)")
     pl.add_argument("-o", "--outdir", type=Path, required=True)
     cp = sub.add_parser("compare", help="compare the solvers on one matrix (the paper's Table 3)")
     _inputs(cp)
@@ -154,7 +156,8 @@ def _plan(args: argparse.Namespace) -> int:
     config, body, mps = _load(args)
     bar = _Bar()
     result = plan(body, mps, config, solver=args.solver, stop=MaxRuntime(args.time_limit),
-                  seed=args.seed, workers=args.workers, progress=bar)
+                  seed=args.seed, workers=args.workers, progress=bar,
+                  compare_seconds=args.compare)
     bar.close()
     args.outdir.mkdir(parents=True, exist_ok=True)
     result.save(args.outdir / "plan.json")

@@ -55,6 +55,9 @@ class PlanResult:
     lower_bound: float
     stage_seconds: dict[str, float]
     matrix_stats: dict[str, Any] = field(default_factory=dict)
+    solver_comparison: list[dict[str, Any]] = field(default_factory=list)
+    """The paper's Table 3 on this matrix, when asked for: solver, cost, runtime,
+    iterations and gap to the lower bound."""
 
     @property
     def gap(self) -> float:
@@ -89,14 +92,15 @@ class PlanResult:
         return {"plan": self.plan.to_dict(), "baseline": self.baseline.to_dict(),
                 "solver": self.solver, "tour_cost": self.tour_cost,
                 "lower_bound": self.lower_bound, "stage_seconds": self.stage_seconds,
-                "matrix_stats": self.matrix_stats}
+                "matrix_stats": self.matrix_stats, "solver_comparison": self.solver_comparison}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> PlanResult:
         """The inverse of :meth:`to_dict`."""
         return cls(Plan.from_dict(data["plan"]), Plan.from_dict(data["baseline"]),
                    data["solver"], data["tour_cost"], data["lower_bound"],
-                   dict(data["stage_seconds"]), dict(data["matrix_stats"]))
+                   dict(data["stage_seconds"]), dict(data["matrix_stats"]),
+                   list(data.get("solver_comparison", [])))
 
     def save(self, path: str | Path) -> None:
         """Write the result as JSON."""
@@ -164,7 +168,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
          stop: StoppingCriterion | None = None, seed: int = 0, workers: int | None = None,
          progress: Progress | None = None,
          checker: CollisionChecker | None = None,
-         chunk_runner: ChunkRunner | None = None) -> PlanResult:
+         chunk_runner: ChunkRunner | None = None,
+         compare_seconds: float | None = None) -> PlanResult:
     """Plan the inspection of ``mps`` on ``body``: matrix, sequence, path and baseline.
 
     Parameters
@@ -186,6 +191,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         collision mode (skips the preparation stage).
     chunk_runner : callable, optional
         Computes the matrix's chunks elsewhere (see :func:`planner.matrix.build_time_matrix`).
+    compare_seconds : float, optional
+        Also run every solver for this long on the same matrix (the paper's Table 3).
 
     Returns
     -------
@@ -206,10 +213,22 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     report("sequence", 0.0)
     seq = sequence(tm, mps, solver, stop, seed)
     times["sequence"] = time.perf_counter() - t
+    comparison = []
+    if compare_seconds:
+        t = time.perf_counter()
+        report("compare", 0.0)
+        for k, name in enumerate(("sa", "aco", "ga", "default")):
+            r = sequence(tm, mps, name, MaxRuntime(compare_seconds), seed)
+            comparison.append({"solver": name, "cost": r.result.cost,
+                               "runtime": r.result.runtime, "iterations": r.result.iterations,
+                               "gap": (r.result.cost - r.bound) / r.bound if r.bound else 0.0})
+            report("compare", (k + 1) / 4)
+        times["compare"] = time.perf_counter() - t
     t = time.perf_counter()
     optimised = assemble(tm, mps, seq.tour, config, seq.inaccessible)
     base = baseline_plan(tm, mps, checker, config, body.bounds, seq.inaccessible)
     times["assemble"] = time.perf_counter() - t
     report("done", 1.0)
     stats = {k: v for k, v in vars(tm.stats).items()}
-    return PlanResult(optimised, base, solver, seq.result.cost, seq.bound, times, stats)
+    return PlanResult(optimised, base, solver, seq.result.cost, seq.bound, times, stats,
+                      comparison)

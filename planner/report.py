@@ -41,6 +41,15 @@ def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probep
         f'{base64.b64encode(render(body, mps, result.plan, v, (1200, 650))).decode()}">'
         f"<figcaption>{v} view</figcaption></figure>" for v in shown)
     stages = ", ".join(f"{esc(k)} {v:.1f} s" for k, v in result.stage_seconds.items())
+    solver_rows = "".join(
+        f"<tr><td>{esc(r['solver'])}</td><td>{r['cost']:,.1f}</td><td>{r['runtime']:.1f}</td>"
+        f"<td>{r['iterations']}</td><td>{100 * r['gap']:.2f}%</td></tr>"
+        for r in result.solver_comparison)
+    solvers = (f"<h2>Solvers on this matrix (Table 3)</h2><table><tr><th>solver</th>"
+               f"<th>cost (s)</th><th>runtime (s)</th><th>iterations</th><th>gap</th></tr>"
+               f"{solver_rows}</table>" if solver_rows else
+               "<p>No solver comparison was asked for (<code>--compare</code>, or the job's "
+               "<code>solver.compare_seconds</code>).</p>")
     return f"""<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>{esc(title)}</title>
 <style>
@@ -56,6 +65,7 @@ Solver <b>{esc(result.solver)}</b>: tour {result.tour_cost:,.1f} s, lower bound
 {result.lower_bound:,.1f} s, gap {100 * result.gap:.2f}%. Stages: {stages}.</p>
 <h2>Inspection time against hand programming (Table 4)</h2>
 <table><tr><th>metric</th><th>baseline</th><th>optimised</th><th>change</th></tr>{rows}</table>
+{solvers}
 <h2>Pictures</h2>{pictures}
 <h2>MPs left out</h2>
 <table><tr><th>MP</th><th>reason</th></tr>{left_rows or '<tr><td colspan="2">none</td></tr>'}

@@ -23,7 +23,8 @@ def planned():
     body = wall_and_pocket()
     mps = MPSet([mp("A", (50, 0, 0), (0, 0, 1)), mp("B", (150, 0, 0), (0, 0, 1)),
                  mp("W", (95, 0, 15), (-1, 0, 0)), mp("P", (175, 32, 0), (0, 0, 1))])
-    return body, mps, plan(body, mps, CFG, stop=MaxIterations(10), workers=1)
+    return body, mps, plan(body, mps, CFG, stop=MaxIterations(10), workers=1,
+                           compare_seconds=0.2)
 
 
 @pytest.mark.parametrize("view", VIEWS)
@@ -45,6 +46,7 @@ def test_report_has_the_table_pictures_and_left_out_mps(planned) -> None:
     assert page.count("data:image/png;base64,") == 2
     assert "total inspection time (s)" in page and "gap" in page
     assert "<td>P</td>" in page and "collides" in page
+    assert "Table 3" in page and all(f"<td>{s}</td>" in page for s in ("sa", "aco", "ga"))
 
 
 def test_display_decimation_keeps_the_shape_with_fewer_triangles() -> None:
