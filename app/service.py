@@ -17,7 +17,7 @@ from app.storage import MeshStore
 from planner.body import MESH_FORMATS, UNIT_SCALE, Body, load_body
 from planner.config import PlanConfig
 from planner.errors import InputError
-from planner.mpimport import read_csv_text, read_json_points, read_qif
+from planner.mpimport import read_mp_file
 from planner.points import CSV_COLUMNS, OPTIONAL_COLUMNS, MPSet
 
 ACTIVE = ("queued", "running")
@@ -184,17 +184,7 @@ def read_mp_upload(filename: str, data: bytes, type_from_label: bool,
 
     Every rejected row is reported; with any, nothing is stored unless ``keep_valid``.
     """
-    suffix = filename.rsplit(".", 1)[-1].lower() if "." in filename else "csv"
-    try:
-        if suffix == "qif" or suffix == "xml":
-            result = read_qif(data)
-        elif suffix == "json":
-            result = read_json_points(data)
-        else:
-            result = read_csv_text(data.decode("utf-8-sig"), type_from_label=type_from_label)
-    except UnicodeDecodeError as exc:
-        raise Invalid("the CSV is not UTF-8 text", "file") from exc
-    mps = result.mpset(keep_valid=keep_valid)
+    mps = read_mp_file(filename, data, type_from_label).mpset(keep_valid=keep_valid)
     return [p.model_dump(exclude_none=True) for p in mps]
 
 

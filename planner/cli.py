@@ -18,7 +18,7 @@ from planner.dmis import write_dmis
 from planner.errors import InputError
 from planner.example import write_example
 from planner.matrix import build_time_matrix, prepare
-from planner.mpimport import read_csv_text, read_json_points, read_qif
+from planner.mpimport import read_mp_file
 from planner.planning import plan, sequence
 from planner.points import MPSet
 from planner.report import report_html
@@ -136,15 +136,7 @@ class _Bar:
 
 def read_mps_file(path: Path, type_from_label: bool = False) -> MPSet:
     """MPs from a CSV, JSON or QIF file, by its suffix; every rejected row is named."""
-    data = path.read_bytes()
-    suffix = path.suffix.lower()
-    if suffix in (".qif", ".xml"):
-        result = read_qif(data)
-    elif suffix == ".json":
-        result = read_json_points(data)
-    else:
-        result = read_csv_text(data.decode("utf-8-sig"), type_from_label=type_from_label)
-    return result.mpset()
+    return read_mp_file(path.name, path.read_bytes(), type_from_label).mpset()
 
 
 def _load(args: argparse.Namespace) -> tuple[PlanConfig, Body, MPSet]:

@@ -184,3 +184,24 @@ def read_qif(data: str | bytes) -> ImportResult:
     result = _validate(rows)
     result.problems[:0] = problems
     return result
+
+
+def read_mp_file(filename: str, data: bytes, type_from_label: bool = False) -> ImportResult:
+    """MPs from a file's bytes, by its suffix: ``.qif``/``.xml`` QIF, ``.json`` JSON,
+    anything else CSV (UTF-8, a byte-order mark allowed).
+
+    Raises
+    ------
+    InputError
+        When a CSV is not UTF-8 text, or on the reader's own errors.
+    """
+    suffix = filename.rsplit(".", 1)[-1].lower() if "." in filename else "csv"
+    if suffix in ("qif", "xml"):
+        return read_qif(data)
+    if suffix == "json":
+        return read_json_points(data)
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError("file", "the CSV is not UTF-8 text") from exc
+    return read_csv_text(text, type_from_label=type_from_label)
