@@ -164,7 +164,6 @@ def work_loop(settings: Settings, worker: str, stop: threading.Event | None = No
               once: bool = False, parent: int | None = None) -> None:
     """Claim and run jobs until ``stop`` is set, the ``parent`` process is gone, or (with
     ``once``) no job is waiting."""
-    import os
     db = Database(settings.sqlalchemy_url)
     while (stop is None or not stop.is_set()) and (parent is None or os.getppid() == parent):
         job_id = claim(db, worker, settings.job_lease_seconds)

@@ -147,7 +147,8 @@ def _hand_legs(tm: TimeMatrix, i: int, j: int, cube: ClearanceCube,
                checker: CollisionChecker, config: PlanConfig) -> FloatArray:
     """The intermediate points a programmer would put between nodes i and j."""
     qi, qj = tm.points[i], tm.points[j]
-    if checker.segment_is_free(qi, qj):
+    path = tm.local_path(i, j)
+    if path is not None and len(path.dummies) == 0:  # the matrix found the straight move free
         return np.empty((0, 3))
     ri = qi + config.clearance_margin * tm.normals[i]
     rj = qj + config.clearance_margin * tm.normals[j]
@@ -156,7 +157,6 @@ def _hand_legs(tm: TimeMatrix, i: int, j: int, cube: ClearanceCube,
     up = _retract(qi, tm.normals[i], cube, checker)
     down = _retract(qj, tm.normals[j], cube, checker)
     if up is None or down is None:
-        path = tm.local_path(i, j)
         return path.dummies if path is not None else np.empty((0, 3))
     legs = np.vstack([p for p in ([up], cube.surface_path(up, down), [down]) if len(p)])
     keep = np.r_[True, np.linalg.norm(np.diff(legs, axis=0), axis=1) > 1e-9]

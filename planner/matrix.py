@@ -8,6 +8,7 @@ end is inaccessible.
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
 import os
 import time
@@ -329,23 +330,18 @@ def _run_pairs(checker: CollisionChecker, config: PlanConfig, points: FloatArray
     done = 0
     _report(progress, done, len(pairs))
     try:
-        if chunk_runner is not None:
-            for batch in chunk_runner(chunks, points, normals):
-                done += len(batch.pairs)
-                _report(progress, done, len(pairs))
-                yield batch
-        elif workers == 1 or len(chunks) <= 1:
-            results: Iterator[ChunkResult] = map(_pair_chunk, chunks)
+        with contextlib.ExitStack() as stack:
+            if chunk_runner is not None:
+                results: Iterator[ChunkResult] = chunk_runner(chunks, points, normals)
+            elif workers == 1 or len(chunks) <= 1:
+                results = map(_pair_chunk, chunks)
+            else:
+                pool = stack.enter_context(mp.get_context("fork").Pool(workers))
+                results = pool.imap_unordered(_pair_chunk, chunks)
             for batch in results:
                 done += len(batch.pairs)
                 _report(progress, done, len(pairs))
                 yield batch
-        else:
-            with mp.get_context("fork").Pool(workers) as pool:
-                for batch in pool.imap_unordered(_pair_chunk, chunks):
-                    done += len(batch.pairs)
-                    _report(progress, done, len(pairs))
-                    yield batch
     finally:
         _STATE.clear()
 
