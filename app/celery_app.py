@@ -7,7 +7,15 @@ import socket
 
 from celery import Celery
 
+from app.db import Database
+from app.distributed import distributed_runner, help_with
+from app.execution import ChunkRunnerFactory, helper_search, run_job
+from app.queue import claim
 from app.settings import Settings, get_settings
+from planner.config import PlanConfig
+from planner.geometry.collision import CollisionChecker
+from planner.paths.localpath import LocalPathSearch
+from planner.paths.matrix import ChunkRunner
 
 
 def make_celery(settings: Settings) -> Celery:
@@ -18,22 +26,31 @@ def make_celery(settings: Settings) -> Celery:
 
     @celery.task(name="probepath.run_job")  # type: ignore[untyped-decorator]
     def run_job_task(job_id: str) -> str:
-        from app.db import Database
-        from app.execution import run_job
-        from app.queue import claim
         db = Database(settings.sqlalchemy_url)
         worker = f"celery-{socket.gethostname()}-{os.getpid()}"
         if claim(db, worker, settings.job_lease_seconds, job_id=job_id) is None:
             return "not claimable"  # done, running elsewhere, or cancelled
-        return run_job(db, settings, job_id, worker)
+        return run_job(db, settings, job_id, worker, share_chunks=shared_chunks(celery, settings))
 
     @celery.task(name="probepath.matrix_help")  # type: ignore[untyped-decorator]
     def matrix_help_task(tag: str) -> int:
-        from app.distributed import help_with
-        from app.execution import helper_search
         return help_with(settings.broker_url, tag, lambda ctx: helper_search(settings, ctx))
 
     return celery
+
+
+def shared_chunks(celery: Celery, settings: Settings) -> ChunkRunnerFactory:
+    """Chunk runners that share a job's matrix with helper tasks on this Celery app."""
+
+    def make(body_id: str, config_data: dict[str, object], checker: CollisionChecker,
+             config: PlanConfig) -> ChunkRunner:
+        return distributed_runner(
+            settings.broker_url, {"body_id": body_id, "config": config_data},
+            lambda: LocalPathSearch(checker, config),
+            lambda tag: celery.send_task("probepath.matrix_help", args=[tag]),
+            settings.chunk_helpers, settings.job_lease_seconds)
+
+    return make
 
 
 celery = make_celery(get_settings())

@@ -11,7 +11,11 @@ from alembic.config import Config
 from sqlalchemy import Engine, create_engine, event
 from sqlalchemy.orm import Session, sessionmaker
 
-MIGRATIONS = Path(__file__).resolve().parent.parent / "migrations"
+_HERE = Path(__file__).resolve().parent
+MIGRATIONS = next((p for p in (_HERE / "migrations", _HERE.parent / "migrations") if p.is_dir()),
+                  _HERE.parent / "migrations")
+"""The Alembic scripts: inside the installed package (the wheel ships them as
+``app/migrations``), else ``migrations/`` beside ``app/`` in a source checkout."""
 
 
 def make_engine(url: str) -> Engine:

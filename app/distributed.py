@@ -17,10 +17,10 @@ from typing import Any
 import numpy as np
 import redis
 
-from planner.localpath import LocalPathSearch
-from planner.matrix import ChunkResult, ChunkRunner, compute_chunk
+from planner.arrays import FloatArray
+from planner.paths.localpath import LocalPathSearch
+from planner.paths.matrix import ChunkResult, ChunkRunner, compute_chunk
 
-FloatArray = Any
 PREFIX = "probepath:matrix:"
 TTL = 24 * 3600
 
@@ -118,6 +118,5 @@ def help_with(broker_url: str, tag: str,
         pairs = np.asarray(data["pairs"], dtype=np.int64).reshape(-1, 2)
         result = compute_chunk(search, points, normals, pairs)
         r.rpush(done, json.dumps({"i": data["i"], "result": result.to_dict()}))
-        r.incr(f"{PREFIX}helped")
         count += 1
     return count

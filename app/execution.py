@@ -8,6 +8,7 @@ import os
 import threading
 import time
 import traceback
+from collections.abc import Callable
 
 from app.db import Database
 from app.geometry import GeometryCache, geometry_key
@@ -16,16 +17,21 @@ from app.queue import claim, finish, heartbeat
 from app.service import load_stored_body
 from app.settings import Settings
 from app.storage import MeshStore
-from planner.collision import CollisionChecker
 from planner.config import PlanConfig
 from planner.errors import InputError
-from planner.localpath import LocalPathSearch
-from planner.matrix import ChunkRunner
+from planner.geometry.collision import CollisionChecker
+from planner.paths.localpath import LocalPathSearch
+from planner.paths.matrix import ChunkRunner
 from planner.planning import plan
 from planner.points import MPSet
-from planner.tsp import MaxRuntime
+from planner.sequencing import MaxRuntime
 
 log = logging.getLogger("probepath.worker")
+
+ChunkRunnerFactory = Callable[[str, dict[str, object], CollisionChecker, PlanConfig], ChunkRunner]
+"""Makes the chunk runner a large job shares its matrix through: called with the body's id,
+the job's stored configuration, the prepared checker and the configuration. The runner that
+starts the worker hands it in (Celery's, see ``app.celery_app``); execution knows no queue."""
 
 
 _CACHES: dict[str, GeometryCache] = {}
@@ -37,17 +43,6 @@ def _cache(settings: Settings) -> GeometryCache:
     if key not in _CACHES:
         _CACHES[key] = GeometryCache(settings.data_dir)
     return _CACHES[key]
-
-
-def _shared_chunks(settings: Settings, body_id: str, config_data: dict[str, object],
-                   checker: CollisionChecker, config: PlanConfig) -> ChunkRunner:
-    from app.celery_app import celery
-    from app.distributed import distributed_runner
-    return distributed_runner(
-        settings.broker_url, {"body_id": body_id, "config": config_data},
-        lambda: LocalPathSearch(checker, config),
-        lambda tag: celery.send_task("probepath.matrix_help", args=[tag]),
-        settings.chunk_helpers, settings.job_lease_seconds)
 
 
 def helper_search(settings: Settings, context: dict[str, object]) -> LocalPathSearch:
@@ -67,8 +62,13 @@ class JobStopped(Exception):
     """The job was cancelled, or another worker took it over."""
 
 
-def run_job(db: Database, settings: Settings, job_id: str, worker: str) -> str:
-    """Plan the claimed job and record how it ended; returns the final status."""
+def run_job(db: Database, settings: Settings, job_id: str, worker: str,
+            share_chunks: ChunkRunnerFactory | None = None) -> str:
+    """Plan the claimed job and record how it ended; returns the final status.
+
+    With ``share_chunks``, a job of more than ``settings.distribute_pairs`` pairs computes
+    its matrix through the chunk runner it makes.
+    """
     with db.session() as s:
         job = s.get(JobRow, job_id)
         assert job is not None
@@ -135,12 +135,13 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str) -> str:
         checker = _cache(settings).checker(key, body, config)
         runner = None
         n = len(mps) + 1
-        if settings.runner == "celery" and n * (n - 1) // 2 > settings.distribute_pairs:
-            runner = _shared_chunks(settings, body_row.id, config_data, checker, config)
+        if share_chunks is not None and n * (n - 1) // 2 > settings.distribute_pairs:
+            runner = share_chunks(body_row.id, config_data, checker, config)
         result = plan(body, mps, config, solver=solver["name"],
                       stop=MaxRuntime(solver["time_limit"]), seed=solver["seed"],
                       progress=report, checker=checker, chunk_runner=runner,
-                      compare_seconds=solver.get("compare_seconds"))
+                      compare_seconds=solver.get("compare_seconds"),
+                      params=solver.get("params"))
         status = "succeeded"
         finish(db, job_id, worker, status, result=json.dumps(result.to_dict()))
     except JobStopped as stop:

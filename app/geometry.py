@@ -11,10 +11,10 @@ from pathlib import Path
 
 import numpy as np
 
-from planner.body import Body
-from planner.collision import CollisionChecker
 from planner.config import CollisionMode, PlanConfig
-from planner.nodes import refine_nodes
+from planner.geometry.body import Body
+from planner.geometry.collision import CollisionChecker
+from planner.geometry.nodes import refine_nodes
 
 
 def geometry_key(sha256: str, units: str, transform: object, config: PlanConfig) -> str:

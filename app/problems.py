@@ -13,7 +13,7 @@ from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
-from planner.errors import InputError
+from planner.errors import InputError, first_error
 
 PROBLEM = "application/problem+json"
 
@@ -71,7 +71,7 @@ class TooLarge(ProblemError):
 
 
 class Unavailable(ProblemError):
-    """503: the database cannot be reached."""
+    """503: the database cannot be reached (raised for SQLAlchemy's OperationalError)."""
 
     status, title = 503, "Service unavailable"
 
@@ -109,19 +109,18 @@ def install(app: FastAPI) -> None:
 
     @app.exception_handler(RequestValidationError)
     async def _validation(_: Request, exc: RequestValidationError) -> JSONResponse:
-        err = exc.errors()[0]
-        field = ".".join(str(x) for x in err["loc"] if x != "body")
-        return _reply(422, "Invalid input", f"{field}: {err['msg']}", field)
+        field, reason = first_error(exc.errors(), skip={"body"})
+        return _reply(422, "Invalid input", f"{field}: {reason}", field)
 
     @app.exception_handler(OperationalError)
-    async def _database(_: Request, exc: OperationalError) -> JSONResponse:
-        return _reply(503, "Service unavailable", "the database cannot be reached; try again "
-                                                  "later")
+    async def _database(request: Request, exc: OperationalError) -> JSONResponse:
+        return await _problem(request, Unavailable("the database cannot be reached; try again "
+                                                   "later"))
 
     @app.exception_handler(OSError)
-    async def _disk(_: Request, exc: OSError) -> JSONResponse:
+    async def _disk(request: Request, exc: OSError) -> JSONResponse:
         if exc.errno == errno.ENOSPC:
-            return _reply(507, "Insufficient storage", "the disk is full; nothing was stored")
+            return await _problem(request, FullDisk("the disk is full; nothing was stored"))
         return _reply(500, "Internal error", f"storage failed: {exc.strerror or exc}")
 
     @app.exception_handler(StarletteHTTPException)

@@ -5,9 +5,12 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any, Generic, Literal, TypeVar
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from planner.errors import InputError
 from planner.points import MeasuringPoint
+from planner.sequencing import SOLVERS, AnySolverParams, SolverName, solver_params
+from planner.sequencing.params import field_error
 
 
 class BodyRead(BaseModel):
@@ -53,11 +56,28 @@ class SolverOptions(BaseModel):
     """How to sequence."""
 
     model_config = ConfigDict(extra="forbid")
-    name: Literal["default", "sa", "ga", "aco"] = "default"
+    name: SolverName = SolverName.DEFAULT
     time_limit: float = Field(10.0, gt=0, le=3600, description="seconds for sequencing")
     seed: int = Field(0, ge=0, le=2**31 - 1)
     compare_seconds: float | None = Field(None, gt=0, le=600, description="also run every "
                                           "solver this long (Table 3 in the report)")
+    params: AnySolverParams | None = Field(None, description="the named solver's parameters; "
+                                           "missing ones default, unknown ones are refused")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _params_of_the_named_solver(cls, data: Any) -> Any:
+        """Validate ``params`` against the named solver's class; an error names the key."""
+        if not isinstance(data, dict) or data.get("params") is None:
+            return data
+        name = data.get("name", SolverName.DEFAULT)
+        if not isinstance(name, str) or name not in SOLVERS:
+            return data  # the name's own error is the one reported
+        try:
+            return {**data, "params": solver_params(name, data["params"])}
+        except InputError as exc:
+            raise field_error(tuple(exc.field.split(".")[1:]), exc.reason,
+                              data["params"]) from exc
 
 
 class JobCreate(BaseModel):

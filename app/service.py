@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 from sqlalchemy import delete, func, select
@@ -14,11 +14,11 @@ from app.problems import Conflict, Invalid, NotFound, TooLarge
 from app.schemas import JobCreate
 from app.settings import Settings
 from app.storage import MeshStore
-from planner.body import MESH_FORMATS, UNIT_SCALE, Body, load_body
 from planner.config import PlanConfig
 from planner.errors import InputError
-from planner.mpimport import read_mp_file
-from planner.points import CSV_COLUMNS, OPTIONAL_COLUMNS, MPSet
+from planner.geometry.body import MESH_FORMATS, UNIT_SCALE, Body, load_body
+from planner.io.mps import CSV_COLUMNS, OPTIONAL_COLUMNS, read_mp_file
+from planner.points import MPSet
 
 ACTIVE = ("queued", "running")
 
@@ -48,7 +48,11 @@ def create_body(session: Session, store: MeshStore, settings: Settings, name: st
         raise Invalid(f"unknown unit {units!r}; use one of {sorted(UNIT_SCALE)}", "units")
     kind = file_type_of(filename)
     matrix = _transform(transform)
-    body = load_body(data, units=units, transform=matrix, file_type=kind)  # type: ignore[arg-type]
+    try:
+        body = load_body(data, units=units,  # type: ignore[arg-type]
+                         transform=matrix, file_type=kind)
+    except InputError as exc:  # what is wrong with the mesh is wrong with the uploaded file
+        raise Invalid(exc.reason, "file" if exc.field.startswith("body") else exc.field) from exc
     if len(body.faces) > settings.max_triangles:
         raise TooLarge(f"the mesh has {len(body.faces)} triangles; the limit is "
                        f"{settings.max_triangles}", "file")
@@ -81,12 +85,21 @@ def load_stored_body(row: BodyRow, store: MeshStore) -> Body:
                      transform=row.transform, file_type=row.file_type)
 
 
-def get_body(session: Session, body_id: str, tenant: str = DEFAULT_TENANT) -> BodyRow:
-    """The tenant's body, or 404 (another tenant's body does not exist for it)."""
-    row = session.get(BodyRow, body_id)
+Owned = TypeVar("Owned", BodyRow, MPSetRow, JobRow)
+
+
+def _owned(session: Session, model: type[Owned], row_id: str, tenant: str, what: str,
+           field: str) -> Owned:
+    """The tenant's row of ``model``, or 404: another tenant's row does not exist for it."""
+    row = session.get(model, row_id)
     if row is None or row.tenant != tenant:
-        raise NotFound(f"no body {body_id!r}", "body_id")
+        raise NotFound(f"no {what} {row_id!r}", field)
     return row
+
+
+def get_body(session: Session, body_id: str, tenant: str = DEFAULT_TENANT) -> BodyRow:
+    """The tenant's body, or 404."""
+    return _owned(session, BodyRow, body_id, tenant, "body", "body_id")
 
 
 def delete_body(session: Session, body_id: str, tenant: str = DEFAULT_TENANT) -> None:
@@ -129,10 +142,7 @@ def _check_near(mps: MPSet, body: BodyRow, settings: Settings) -> None:
 
 def get_mp_set(session: Session, mp_set_id: str, tenant: str = DEFAULT_TENANT) -> MPSetRow:
     """The tenant's MP set, or 404."""
-    row = session.get(MPSetRow, mp_set_id)
-    if row is None or row.tenant != tenant:
-        raise NotFound(f"no MP set {mp_set_id!r}", "mp_set_id")
-    return row
+    return _owned(session, MPSetRow, mp_set_id, tenant, "MP set", "mp_set_id")
 
 
 def submit_job(session: Session, request: JobCreate, key: str | None,
@@ -162,10 +172,7 @@ def submit_job(session: Session, request: JobCreate, key: str | None,
 
 def get_job(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> JobRow:
     """The tenant's job, or 404."""
-    row = session.get(JobRow, job_id)
-    if row is None or row.tenant != tenant:
-        raise NotFound(f"no job {job_id!r}", "job_id")
-    return row
+    return _owned(session, JobRow, job_id, tenant, "job", "job_id")
 
 
 def job_result(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> dict[str, Any]:

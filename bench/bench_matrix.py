@@ -1,10 +1,13 @@
 """Benchmark of the inspection-time matrix on the 543-MP example body (about 1M nodes).
 
 Prints mesh preparation time, the matrix build time in modes dsv, fcl and both, the pairs
-needing dummy points, the peak resident memory of all processes during each build, and the
-naive per-segment scan of all nodes (the paper's procedure without an index) on a sample of
-pairs, extrapolated to the whole matrix, with the ratio. Run: ``make bench`` or
+needing dummy points, and the peak resident memory of all processes during each build. Then,
+on one core and the same sampled pairs, the local-path search in mode dsv with the naive node
+scan (the paper's procedure without an index) and with the box tree, and their ratio (the
+like-for-like figure); the naive time is also extrapolated to all pairs and set against the
+measured matrix builds, labelled as an extrapolation. Run: ``make bench`` or
 ``.venv/bin/python bench/bench_matrix.py [--modes both,fcl,dsv] [--workers 2] [--sample 150]``.
+The example body is built in memory and home is ``HOME`` below.
 """
 
 from __future__ import annotations
@@ -19,13 +22,13 @@ from typing import TypeVar
 
 import numpy as np
 
-from planner.collision import CollisionChecker
 from planner.config import CollisionMode, PlanConfig
-from planner.dsv import NaiveNodeScan
 from planner.example import example
-from planner.localpath import LocalPathSearch
-from planner.matrix import approach_points, build_time_matrix
-from planner.nodes import refine_nodes
+from planner.geometry.collision import CollisionChecker
+from planner.geometry.dsv import NaiveNodeScan
+from planner.geometry.nodes import refine_nodes
+from planner.paths.localpath import LocalPath, LocalPathSearch
+from planner.paths.matrix import approach_points, build_time_matrix
 
 T = TypeVar("T")
 HOME = (2300.0, -2500.0, 1900.0)
@@ -106,7 +109,8 @@ def main() -> None:
               f"{int((~tm.accessible).sum())} inaccessible MPs); "
               f"peak RSS all processes {mem.peak_kib / 1024**2:.2f} GiB")
 
-    # the paper's procedure without an index, on a sample of pairs, extrapolated
+    # the paper's procedure without an index against the box tree: mode dsv, one core, this
+    # process, the same sampled pairs (the like-for-like ratio); then an extrapolation
     cfg = base.model_copy(update={"collision_mode": CollisionMode.DSV})
     naive = CollisionChecker(body, cfg, nodes=nodes)
     naive.dsv = NaiveNodeScan(nodes, cfg.clearance, cfg.search_margin)
@@ -116,23 +120,43 @@ def main() -> None:
     rng = np.random.default_rng(0)
     pairs = [tuple(rng.choice(len(q), 2, replace=False)) for _ in range(args.sample)]
 
-    def run(checker: CollisionChecker) -> list[object]:
-        search = LocalPathSearch(checker, cfg)
-        return [search.find(q[i], n[i], q[j], n[j]) for i, j in pairs]
+    def find(checker: CollisionChecker, i: int, j: int) -> LocalPath | None:
+        return LocalPathSearch(checker, cfg).find(q[i], n[i], q[j], n[j])
 
-    got_naive, t_naive = timed(lambda: run(naive))
-    got_index, t_index = timed(lambda: run(indexed))
+    find(naive, *pairs[0])  # warm-up (compiled kernels), not timed
+    find(indexed, *pairs[0])
+    # pair by pair, naive then box tree, so both meet the same machine load; the box tree
+    # is fast, so each pair is repeated (a fresh search each time) and the mean taken
+    repeats = 20
+    got_naive: list[LocalPath | None] = []
+    got_index: list[LocalPath | None] = []
+    t_naive = t_index = 0.0
+    for i, j in pairs:
+        t = time.perf_counter()
+        got_naive.append(find(naive, i, j))
+        t_naive += time.perf_counter() - t
+        t = time.perf_counter()
+        for _ in range(repeats):
+            got = find(indexed, i, j)
+        t_index += (time.perf_counter() - t) / repeats
+        got_index.append(got)
     same = all((a is None) == (b is None) for a, b in zip(got_naive, got_index, strict=True))
-    total_pairs = len(q) * (len(q) - 1) // 2
     per_pair = t_naive / len(pairs)
+    per_pair_index = t_index / len(pairs)
+    print(f"sampled pairs, mode dsv, one core: naive scan {per_pair * 1e3:.1f} ms per pair "
+          f"over {len(pairs)} sampled pairs, box tree {per_pair_index * 1e3:.3f} ms per pair on "
+          f"the same pairs (each repeated {repeats}x, interleaved); same verdicts: {same}")
+    print(f"ratio naive / box tree, same {len(pairs)} pairs, one core: "
+          f"{per_pair / per_pair_index:.0f}x")
+    total_pairs = len(q) * (len(q) - 1) // 2
     extrapolated = per_pair * total_pairs
-    print(f"naive scan: {per_pair * 1e3:.1f} ms per pair on one core over {len(pairs)} sampled "
-          f"pairs (indexed: {t_index / len(pairs) * 1e3:.2f} ms; same verdicts: {same}); "
-          f"extrapolated to {total_pairs} pairs: {extrapolated:.0f} s on one core, "
-          f"{extrapolated / args.workers:.0f} s on {args.workers}")
+    print(f"extrapolation (not measured): naive {per_pair * 1e3:.1f} ms x {total_pairs} pairs "
+          f"(home and all {len(mps)} approach points) = {extrapolated:.0f} s on one core, "
+          f"{extrapolated / args.workers:.0f} s if split perfectly over {args.workers}")
     for mode, t in timings.items():
-        print(f"ratio naive / {mode}: {extrapolated / args.workers / t:.0f}x "
-              f"(both on {args.workers} workers)")
+        print(f"extrapolated naive on {args.workers} / measured matrix mode {mode} on "
+              f"{args.workers} workers (not like for like: different pair counts, the matrix "
+              f"includes probe poses): {extrapolated / args.workers / t:.0f}x")
 
 
 if __name__ == "__main__":

@@ -16,8 +16,9 @@ from pathlib import Path
 
 from planner.config import PlanConfig
 from planner.example import example
+from planner.io.tsplib import read_tsplib
 from planner.planning import plan, sequence
-from planner.tsp import FirstOf, MaxRuntime, NoImprovement, TourProblem, read_tsplib, solve
+from planner.sequencing import FirstOf, MaxRuntime, NoImprovement, TourProblem, solve
 
 HOME = (2300.0, -2500.0, 1900.0)
 TSPLIB = Path(__file__).resolve().parents[2] / "shared/data/tsplib"
@@ -41,7 +42,7 @@ def main() -> None:
     print()
 
     # Table 3: the same matrix for every solver, equal budgets
-    from planner.matrix import build_time_matrix, prepare
+    from planner.paths.matrix import build_time_matrix, prepare
     tm = build_time_matrix(prepare(body, cfg), mps, cfg)
     print(f"Table 3: solvers on the example matrix, {args.budget:g} s each, 2 cores available")
     print(f"{'solver':10s}{'cost (s)':>11s}{'runtime (s)':>13s}{'iterations':>12s}"

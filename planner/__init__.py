@@ -4,15 +4,16 @@ The pure library: geometry, collision tests, local paths, the time matrix.
 It never imports the web service.
 """
 
-from planner.body import Body, body_from_arrays, load_body
-from planner.collision import CollisionChecker
 from planner.config import CollisionMode, PlanConfig, ProbeConfig
 from planner.errors import InputError
 from planner.example import example, write_example
-from planner.localpath import LocalPath, LocalPathSearch, PathRule
-from planner.matrix import HOME, MatrixStats, TimeMatrix, build_time_matrix, prepare
-from planner.points import MeasuringPoint, MPSet, MPType, read_mps_csv, write_mps_csv
-from planner.pose import Pose, choose_poses
+from planner.geometry.body import Body, body_from_arrays, load_body
+from planner.geometry.collision import CollisionChecker
+from planner.io.mps import read_mps_csv, write_mps_csv
+from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
+from planner.paths.matrix import HOME, MatrixStats, TimeMatrix, build_time_matrix, prepare
+from planner.points import MeasuringPoint, MPSet, MPType
+from planner.probe.pose import Pose, choose_poses
 
 __all__ = [
     "HOME",

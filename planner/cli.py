@@ -1,4 +1,9 @@
-"""The ``probepath`` command line."""
+"""The ``probepath`` command line: the planner's commands.
+
+:func:`build_parser` makes the command tree; the service (``app.cli``) adds its own
+commands to the same tree, so ``probepath --help`` lists them all. ``python -m planner.cli``
+runs the planner's commands alone.
+"""
 
 from __future__ import annotations
 
@@ -6,83 +11,139 @@ import argparse
 import json
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
-from planner.body import UNIT_SCALE, Body, load_body
 from planner.config import CollisionMode, PlanConfig
-from planner.dmis import write_dmis
 from planner.errors import InputError
 from planner.example import write_example
-from planner.matrix import build_time_matrix, prepare
-from planner.mpimport import read_mp_file
+from planner.geometry.body import UNIT_SCALE, UP_AXES, Body, load_body
+from planner.io.dmis import write_dmis
+from planner.io.mps import read_mps_file
+from planner.paths.matrix import build_time_matrix, prepare
 from planner.planning import plan, sequence
 from planner.points import MPSet
-from planner.report import report_html
-from planner.tsp import SOLVERS, MaxRuntime
+from planner.report.html import report_html
+from planner.sequencing import SOLVERS, MaxRuntime, SolverName
+
+Command = Callable[[argparse.Namespace], int]
 
 
-def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="probepath", description=__doc__)
-    sub = p.add_subparsers(dest="command", required=True)
-    ex = sub.add_parser("example", help="write the example body (STL) and its 543 MPs (CSV)")
+def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction[
+        argparse.ArgumentParser]]:
+    """The parser with the planner's commands, and its sub-command group for more.
+
+    Each command sets ``handler``, a function of the parsed arguments that returns the
+    exit status.
+    """
+    p = argparse.ArgumentParser(prog="probepath", description="Offline programming for CMMs: "
+                                "collision-free, time-optimal probe paths.")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    ex = sub.add_parser("example", help="write the example body (STL) and its 543 MPs (CSV)",
+                        description="Write the example body (STL) and its 543 MPs (CSV).")
     ex.add_argument("-o", "--outdir", type=Path, required=True)
     ex.add_argument("--seed", type=int, default=0)
-    mx = sub.add_parser("matrix", help="compute the inspection-time matrix of a body and MPs")
-    mx.add_argument("body", type=Path, help="mesh file (STL, OBJ, PLY, glTF/GLB, or .gz)")
-    mx.add_argument("mps", type=Path, help="MP CSV file")
-    mx.add_argument("--units", choices=sorted(UNIT_SCALE), default="mm")
-    mx.add_argument("--config", type=Path, help="plan configuration (JSON or TOML)")
-    mx.add_argument("--mode", choices=[m.value for m in CollisionMode])
-    mx.add_argument("--workers", type=int)
-    mx.add_argument("-o", "--output", type=Path, help="save the matrix as .npz")
-    pl = sub.add_parser("plan", help="plan the probe path; writes plan.json and summary.txt")
+    ex.set_defaults(handler=_example)
+    pl = sub.add_parser("plan", help="plan the probe path; writes plan.json, program.dms, "
+                        "report.html and summary.txt",
+                        description="Plan the probe path of a body and its MPs.")
     _inputs(pl)
     pl.add_argument("--solver", choices=sorted(SOLVERS), default="default")
     pl.add_argument("--time-limit", type=float, default=10.0, help="sequencing budget, s")
+    pl.add_argument("--solver-params", type=Path, metavar="FILE",
+                    help="the solver's parameters, a JSON or TOML table (for sa: t0_fraction, "
+                    "moves_per_temperature, cooling); unknown keys are refused")
     pl.add_argument("--seed", type=int, default=0)
     pl.add_argument("--compare", type=float, metavar="S",
                     help="also run every solver for S seconds (Table 3 in the report)")
     pl.add_argument("-o", "--outdir", type=Path, required=True)
-    cp = sub.add_parser("compare", help="compare the solvers on one matrix (the paper's Table 3)")
+    pl.set_defaults(handler=_plan)
+    mx = sub.add_parser("matrix", help="compute the inspection-time matrix of a body and MPs",
+                        description="Compute the inspection-time matrix and print its counts "
+                        "as JSON.")
+    _inputs(mx)
+    mx.add_argument("--mode", choices=[m.value for m in CollisionMode])
+    mx.add_argument("-o", "--output", type=Path, help="save the matrix as .npz")
+    mx.set_defaults(handler=_matrix)
+    cp = sub.add_parser("compare", help="compare the solvers on one matrix (the paper's Table 3)",
+                        description="Run SA, ACO, GA and the default solver on one matrix.")
     _inputs(cp)
     cp.add_argument("--time-limit", type=float, default=10.0, help="budget per solver, s")
     cp.add_argument("--seed", type=int, default=0)
-    return p
+    cp.set_defaults(handler=_compare)
+    return p, sub
 
 
 def _inputs(p: argparse.ArgumentParser) -> None:
     p.add_argument("body", type=Path, help="mesh file (STL, OBJ, PLY, glTF/GLB, or .gz)")
     p.add_argument("mps", type=Path, help="MP file: CSV, JSON or QIF 3.0 plan")
-    p.add_argument("--units", choices=sorted(UNIT_SCALE), default="mm")
+    p.add_argument("--units", choices=sorted(UNIT_SCALE), default="mm",
+                   help="unit of the mesh's coordinates (default mm)")
+    p.add_argument("--up", choices=UP_AXES, default="z",
+                   help="the mesh's up axis: y turns a Y-up file (glTF's convention) into the "
+                   "machine's Z-up frame (default z)")
+    p.add_argument("--transform", type=_matrix_argument, metavar="JSON",
+                   help="rigid 4x4 transform into the machine frame, as JSON (after --up; its "
+                   "translation in --units)")
     p.add_argument("--config", type=Path, help="plan configuration (JSON or TOML)")
-    p.add_argument("--workers", type=int)
+    p.add_argument("--workers", type=int, help="processes for the matrix (default: all cores)")
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
-    args = _parser().parse_args(argv)
+def _matrix_argument(text: str) -> list[list[float]]:
     try:
-        if args.command == "example":
-            mesh, csv = write_example(args.outdir, seed=args.seed)
-            print(f"wrote {mesh} and {csv}")
-            return 0
-        commands = {"matrix": _matrix, "plan": _plan, "compare": _compare}
-        return commands[args.command](args)
+        value = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise argparse.ArgumentTypeError(f"not JSON: {exc}") from exc
+    if (not isinstance(value, list) or len(value) != 4
+            or not all(isinstance(r, list) and len(r) == 4 for r in value)):
+        raise argparse.ArgumentTypeError("expected a JSON 4x4 matrix")
+    return value
+
+
+def run(parser: argparse.ArgumentParser, argv: Sequence[str] | None = None) -> int:
+    """Parse ``argv`` and run its command; returns the exit status.
+
+    Usage errors exit with status 2 (argparse's rule); bad input is reported on
+    standard error naming the field, also with status 2. A command that sets
+    ``passes_on=True`` gets the arguments it does not know as ``args.passed_on``.
+    """
+    args, unknown = parser.parse_known_args(argv)
+    if unknown and not getattr(args, "passes_on", False):
+        parser.error(f"unrecognized arguments: {' '.join(unknown)}")
+    args.passed_on = unknown
+    handler: Command = args.handler
+    try:
+        return handler(args)
     except InputError as exc:
         print(f"probepath: error: {exc}", file=sys.stderr)
         return 2
 
 
-def _matrix(args: argparse.Namespace) -> int:
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the planner's command line; returns the exit status."""
+    parser, _ = build_parser()
+    return run(parser, argv)
+
+
+def _example(args: argparse.Namespace) -> int:
+    mesh, csv = write_example(args.outdir, seed=args.seed)
+    print(f"wrote {mesh} and {csv}")
+    return 0
+
+
+def _load(args: argparse.Namespace) -> tuple[PlanConfig, Body, MPSet]:
     config = PlanConfig.from_file(args.config) if args.config else PlanConfig()
+    body = load_body(args.body, units=args.units, transform=args.transform, up=args.up)
+    return config, body, read_mps_file(args.mps)
+
+
+def _matrix(args: argparse.Namespace) -> int:
+    config, body, mps = _load(args)
     if args.mode:
         config = config.model_copy(update={"collision_mode": CollisionMode(args.mode)})
-    body = load_body(args.body, units=args.units)
-    mps = read_mps_file(args.mps)
     t0 = time.perf_counter()
     checker = prepare(body, config)
     t1 = time.perf_counter()
@@ -105,10 +166,6 @@ def _matrix(args: argparse.Namespace) -> int:
         np.savez_compressed(args.output, times=tm.times, points=tm.points, angles=tm.angles,
                             ids=np.array(["HOME", *mps.ids]))
     return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
 
 
 class _Bar:
@@ -134,22 +191,15 @@ class _Bar:
             self.bar = None
 
 
-def read_mps_file(path: Path, type_from_label: bool = False) -> MPSet:
-    """MPs from a CSV, JSON or QIF file, by its suffix; every rejected row is named."""
-    return read_mp_file(path.name, path.read_bytes(), type_from_label).mpset()
-
-
-def _load(args: argparse.Namespace) -> tuple[PlanConfig, Body, MPSet]:
-    config = PlanConfig.from_file(args.config) if args.config else PlanConfig()
-    return config, load_body(args.body, units=args.units), read_mps_file(args.mps)
-
-
 def _plan(args: argparse.Namespace) -> int:
+    params = None
+    if args.solver_params is not None:  # read before the inputs: a bad file fails at once
+        params = SOLVERS[SolverName(args.solver)].params.from_file(args.solver_params)
     config, body, mps = _load(args)
     bar = _Bar()
     result = plan(body, mps, config, solver=args.solver, stop=MaxRuntime(args.time_limit),
                   seed=args.seed, workers=args.workers, progress=bar,
-                  compare_seconds=args.compare)
+                  compare_seconds=args.compare, params=params)
     bar.close()
     args.outdir.mkdir(parents=True, exist_ok=True)
     result.save(args.outdir / "plan.json")
@@ -177,3 +227,7 @@ def _compare(args: argparse.Namespace) -> int:
         gap = 100 * (r.cost - seq.bound) / seq.bound if seq.bound else 0.0
         print(f"{name:10s}{r.cost:12.1f}{r.runtime:13.1f}{r.iterations:12d}{gap:8.2f}%")
     return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -10,7 +10,32 @@ from typing import Self
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from planner.errors import InputError
+from planner.errors import InputError, first_error
+
+
+def read_table(path: str | Path, field: str) -> dict[str, object]:
+    """The one table of settings in a JSON or TOML file (TOML by the ``.toml`` suffix).
+
+    Parameters
+    ----------
+    path : str or Path
+    field : str
+        What the table configures, named in errors (``config``, ``solver.params``).
+
+    Raises
+    ------
+    InputError
+        When the file cannot be read or parsed, or holds something other than a table.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+        data = tomllib.loads(text) if p.suffix.lower() == ".toml" else json.loads(text)
+    except (OSError, ValueError) as exc:  # the decode errors are ValueErrors
+        raise InputError(field, f"cannot read {p}: {exc}") from exc
+    if not isinstance(data, dict):
+        raise InputError(field, f"{p} must hold one table of settings, not {type(data).__name__}")
+    return data
 
 
 class CollisionMode(StrEnum):
@@ -89,6 +114,11 @@ class PlanConfig(_Model):
     clearance_margin: float = Field(100.0, gt=0, description="baseline clearance cube margin")
     probe: ProbeConfig = ProbeConfig()
 
+    @property
+    def max_local_length(self) -> float:
+        """Longest local path, mm: a path longer than ``max_local_time * speed`` is A_inf."""
+        return self.max_local_time * self.speed
+
     @model_validator(mode="after")
     def _check(self) -> Self:
         if self.search_margin < self.clearance:
@@ -107,10 +137,7 @@ class PlanConfig(_Model):
         InputError
             Naming the field and the reason.
         """
-        p = Path(path)
-        text = p.read_text(encoding="utf-8")
-        data = tomllib.loads(text) if p.suffix.lower() == ".toml" else json.loads(text)
-        return cls.from_dict(data)
+        return cls.from_dict(read_table(path, "config"))
 
     @classmethod
     def from_dict(cls, data: dict[str, object]) -> PlanConfig:
@@ -124,7 +151,5 @@ class PlanConfig(_Model):
         try:
             return cls.model_validate(data)
         except ValidationError as exc:
-            err = exc.errors()[0]
-            field = ".".join(str(x) for x in err["loc"]) or "config"
-            raise InputError(f"config.{field}" if field != "config" else field,
-                             str(err["msg"]).removeprefix("Value error, ")) from exc
+            field, reason = first_error(exc.errors())
+            raise InputError(f"config.{field}" if field else "config", reason) from exc

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Container, Mapping, Sequence
+from typing import Any
+
 
 class InputError(ValueError):
     """Input that cannot be planned with.
@@ -18,3 +21,32 @@ class InputError(ValueError):
         super().__init__(f"{field}: {reason}")
         self.field = field
         self.reason = reason
+
+
+def first_error(errors: Sequence[Mapping[str, Any]], skip: Container[object] = ()) -> tuple[str,
+                                                                                             str]:
+    """The dotted field name and the reason of the first of a validation's errors.
+
+    Parameters
+    ----------
+    errors : sequence of mapping
+        pydantic's ``ValidationError.errors()`` (each with ``loc`` and ``msg``).
+    skip : container
+        Location parts left out of the name (FastAPI's ``"body"``).
+
+    Returns
+    -------
+    field : str
+        E.g. ``"probe.stylus_length"``; empty when the error is about the whole value.
+    reason : str
+        The message without pydantic's ``"Value error, "`` prefix.
+
+    Examples
+    --------
+    >>> first_error([{"loc": ("body", "points", 0, "x"), "msg": "Value error, not finite"}],
+    ...             skip={"body"})
+    ('points.0.x', 'not finite')
+    """
+    err = errors[0]
+    field = ".".join(str(x) for x in err["loc"] if x not in skip)
+    return field, str(err["msg"]).removeprefix("Value error, ")

@@ -21,11 +21,11 @@ import numpy as np
 import numpy.typing as npt
 import trimesh
 
-from planner.body import Body, body_from_arrays
-from planner.points import MPSet, MPType, write_mps_csv
+from planner.arrays import BoolArray, FloatArray
+from planner.geometry.body import Body, body_from_arrays
+from planner.io.mps import write_mps_csv
+from planner.points import MPSet, MPType
 
-FloatArray = npt.NDArray[np.float64]
-BoolArray = npt.NDArray[np.bool_]
 Surface = Callable[[FloatArray, FloatArray], FloatArray]
 
 MP_MIX = {MPType.SURFACE: 360, MPType.TRIM: 34, MPType.HOLE: 88, MPType.THREAD: 14,

@@ -3,24 +3,25 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from planner.baseline import baseline_plan
-from planner.body import Body
-from planner.collision import CollisionChecker
 from planner.config import PlanConfig
 from planner.errors import InputError
-from planner.matrix import ChunkRunner, TimeMatrix, build_time_matrix, prepare
-from planner.plan import Plan, assemble, save_json
+from planner.geometry.body import Body
+from planner.geometry.collision import CollisionChecker
+from planner.paths.assembly import Plan, assemble, save_json
+from planner.paths.baseline import baseline_plan
+from planner.paths.matrix import ChunkRunner, TimeMatrix, build_time_matrix, prepare
 from planner.points import MPSet
-from planner.tsp import (
+from planner.sequencing import (
     MaxRuntime,
     SolveResult,
+    SolverParams,
     StoppingCriterion,
     TourProblem,
     lower_bound,
@@ -125,11 +126,13 @@ class Sequencing:
 
 
 def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
-             stop: StoppingCriterion | None = None, seed: int = 0) -> Sequencing:
+             stop: StoppingCriterion | None = None, seed: int = 0,
+             params: SolverParams | Mapping[str, object] | None = None) -> Sequencing:
     """The tour over accessible, joinable MPs, its cost, a lower bound, and the left-outs.
 
     MPs without a probe pose are left out with their reason; so are MPs that no
     chain of finite local paths joins to home (they cannot be in any finite tour).
+    ``solver``, ``stop``, ``seed`` and ``params`` are :func:`planner.sequencing.solve`'s.
 
     Returns
     -------
@@ -147,7 +150,7 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
                     "no chain of collision-free local paths joins it to home")
     nodes = usable[home_group]
     problem = TourProblem(tm.times[np.ix_(nodes, nodes)])
-    result = solve(problem, solver, stop or MaxRuntime(10.0), seed)
+    result = solve(problem, solver, stop or MaxRuntime(10.0), seed, params)
     if not result.is_feasible():
         t = result.tour
         legs = [(int(nodes[a]), int(nodes[b])) for a, b in zip(t, np.roll(t, -1), strict=True)
@@ -169,7 +172,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
          progress: Progress | None = None,
          checker: CollisionChecker | None = None,
          chunk_runner: ChunkRunner | None = None,
-         compare_seconds: float | None = None) -> PlanResult:
+         compare_seconds: float | None = None,
+         params: SolverParams | Mapping[str, object] | None = None) -> PlanResult:
     """Plan the inspection of ``mps`` on ``body``: matrix, sequence, path and baseline.
 
     Parameters
@@ -178,7 +182,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     mps : MPSet
     config : PlanConfig, optional
     solver : str
-        See :func:`planner.tsp.solve`.
+        See :func:`planner.sequencing.solve`.
     stop : StoppingCriterion, optional
         For the sequencing stage (default 10 s).
     seed : int
@@ -190,9 +194,12 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         The body already prepared with this configuration's node spacing, clearance and
         collision mode (skips the preparation stage).
     chunk_runner : callable, optional
-        Computes the matrix's chunks elsewhere (see :func:`planner.matrix.build_time_matrix`).
+        Computes the matrix's chunks elsewhere (see :func:`planner.paths.matrix.build_time_matrix`).
     compare_seconds : float, optional
         Also run every solver for this long on the same matrix (the paper's Table 3).
+    params : SolverParams or mapping, optional
+        The parameters of ``solver`` (see :func:`planner.sequencing.solve`); the
+        comparison's runs keep their defaults.
 
     Returns
     -------
@@ -211,7 +218,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     times["matrix"] = time.perf_counter() - t
     t = time.perf_counter()
     report("sequence", 0.0)
-    seq = sequence(tm, mps, solver, stop, seed)
+    seq = sequence(tm, mps, solver, stop, seed, params)
     times["sequence"] = time.perf_counter() - t
     comparison = []
     if compare_seconds:

@@ -2,26 +2,16 @@
 
 from __future__ import annotations
 
-import csv
-import math
 from collections.abc import Iterable, Iterator, Sequence
 from enum import StrEnum
-from pathlib import Path
 from typing import Any, Self
 
 import numpy as np
-import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from planner.errors import InputError
-from planner.tolerances import tol
-
-FloatArray = npt.NDArray[np.float64]
-
-CSV_COLUMNS = ("id", "type", "x", "y", "z", "i", "j", "k",
-               "diameter", "width", "length", "ax", "ay", "az")
-OPTIONAL_COLUMNS = ("tolerance",)
-"""Columns of the MP CSV file, in order."""
+from planner.arrays import FloatArray
+from planner.errors import InputError, first_error
+from planner.geometry.tolerances import tol
 
 
 class MPType(StrEnum):
@@ -187,52 +177,7 @@ def _validate_row(row: int, data: dict[str, Any]) -> MeasuringPoint:
     try:
         return MeasuringPoint.model_validate(data)
     except ValidationError as exc:
-        err = exc.errors()[0]
-        loc = ".".join(str(x) for x in err["loc"])
+        loc, reason = first_error(exc.errors())
         name = data.get("id")
         where = f"mps[{row}]" + (f" (id {name!r})" if name else "")
-        raise InputError(f"{where}.{loc}" if loc else where,
-                         str(err["msg"]).removeprefix("Value error, ")) from exc
-
-
-def write_mps_csv(mps: Iterable[MeasuringPoint], path: str | Path) -> None:
-    """Write MPs to a CSV file with the columns of :data:`CSV_COLUMNS`.
-
-    Parameters
-    ----------
-    mps : iterable of MeasuringPoint
-    path : str or Path
-    """
-    with open(path, "w", newline="", encoding="utf-8") as fh:
-        writer = csv.writer(fh)
-        writer.writerow(CSV_COLUMNS)
-        for p in mps:
-            writer.writerow([_cell(getattr(p, c)) for c in CSV_COLUMNS])
-
-
-def _cell(value: object) -> str:
-    if value is None:
-        return ""
-    if isinstance(value, float):
-        return repr(round(value, 6)) if math.isfinite(value) else str(value)
-    return str(value)
-
-
-def read_mps_csv(path: str | Path) -> MPSet:
-    """Read MPs from a CSV file with a header naming the columns of :data:`CSV_COLUMNS`.
-
-    Parameters
-    ----------
-    path : str or Path
-
-    Returns
-    -------
-    MPSet
-
-    Raises
-    ------
-    InputError
-        On a missing required column or any invalid row (all are named).
-    """
-    from planner.mpimport import read_csv_text
-    return read_csv_text(Path(path).read_text(encoding="utf-8-sig")).mpset()
+        raise InputError(f"{where}.{loc}" if loc else where, reason) from exc

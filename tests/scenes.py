@@ -5,10 +5,9 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from planner.body import Body, body_from_arrays
+from planner.arrays import FloatArray
+from planner.geometry.body import Body, body_from_arrays
 from planner.points import MPSet
-
-FloatArray = npt.NDArray[np.float64]
 
 
 def rectangle(corner: tuple[float, float, float], edge_u: tuple[float, float, float],

@@ -2,16 +2,19 @@
 
 from __future__ import annotations
 
+import base64
 import gzip
 import io
+import json
+import pickle
 
 import numpy as np
 import pytest
 import trimesh
 from numpy.testing import assert_allclose
 
-from planner.body import body_from_arrays, load_body
 from planner.errors import InputError
+from planner.geometry.body import Body, body_from_arrays, load_body
 
 
 def _box_bytes(kind: str) -> bytes:
@@ -26,6 +29,14 @@ def test_each_format_loads_the_same_box(kind: str) -> None:
     body = load_body(_box_bytes(kind), file_type=kind)
     assert_allclose(body.bounds, [[-0.5, -1, -1.5], [0.5, 1, 1.5]], atol=1e-6)
     assert body.area == pytest.approx(2 * (2 + 3 + 6))
+
+
+@pytest.mark.parametrize("kind", ["stl", "obj", "ply", "glb"])
+def test_each_format_gives_a_box_eight_corners(kind: str) -> None:
+    """STL repeats each corner for each of its six triangles; the body holds each once, so
+    node refinement does not double the nodes along shared edges."""
+    body = load_body(_box_bytes(kind), file_type=kind)
+    assert len(body.vertices) == 8 and len(body.faces) == 12
 
 
 def test_gzipped_file_loads_by_path(tmp_path) -> None:
@@ -102,3 +113,91 @@ def test_unreadable_files_name_the_problem(tmp_path) -> None:
         load_body(b"x", file_type="step")
     with pytest.raises(InputError, match="no such file"):
         load_body(tmp_path / "missing.stl")
+
+
+TRIANGLE = [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]]
+"""One triangle touching each axis at a different distance."""
+
+
+def _triangle_gltf(uri: str | None = None, texture: str | None = None) -> tuple[dict, bytes]:
+    """A glTF of :data:`TRIANGLE` and its buffer; the buffer is embedded as a data URI
+    unless ``uri`` names a file; ``texture`` adds a material with that image file."""
+    blob = np.asarray(TRIANGLE, np.float32).tobytes() + np.array([0, 1, 2, 0], np.uint16).tobytes()
+    data_uri = "data:application/octet-stream;base64," + base64.b64encode(blob).decode()
+    primitive: dict = {"attributes": {"POSITION": 0}, "indices": 1}
+    doc: dict = {
+        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}], "meshes": [{"primitives": [primitive]}],
+        "buffers": [{"byteLength": len(blob), "uri": uri or data_uri}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                        {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                       "min": [0, 0, 0], "max": [1, 2, 3]},
+                      {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+    }
+    if texture:
+        primitive["material"] = 0
+        doc |= {"images": [{"uri": texture}], "textures": [{"source": 0}],
+                "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]}
+    return doc, blob
+
+
+def _write_gltf(folder, texture: str | None = None):
+    doc, blob = _triangle_gltf(uri="tri.bin", texture=texture)
+    (folder / "tri.bin").write_bytes(blob)
+    path = folder / "tri.gltf"
+    path.write_text(json.dumps(doc))
+    return path
+
+
+def test_gltf_with_an_external_buffer_loads_by_path(tmp_path) -> None:
+    """A .gltf whose buffer is a .bin beside it loads by path, even when its texture
+    image is missing."""
+    body = load_body(_write_gltf(tmp_path, texture="missing/texture.png"))
+    assert_allclose(body.vertices, TRIANGLE, atol=1e-6)
+    assert body.area == pytest.approx(0.5 * np.linalg.norm(np.cross([-1, 2, 0], [-1, 0, 3])))
+
+
+def test_gltf_with_an_external_buffer_is_refused_as_bytes(tmp_path) -> None:
+    """The same .gltf given as bytes is refused, naming the buffer file and what to upload."""
+    data = _write_gltf(tmp_path).read_bytes()
+    with pytest.raises(InputError, match="references external buffers \\('tri.bin'\\)") as err:
+        load_body(data, file_type="gltf")
+    assert err.value.field == "body"
+    assert "upload a .glb or a .gltf with embedded buffers" in err.value.reason
+
+
+def test_gltf_with_embedded_buffers_loads_as_bytes() -> None:
+    """A .gltf whose buffer is a data URI loads from bytes, its image reference ignored."""
+    doc, _ = _triangle_gltf(texture="elsewhere.png")
+    body = load_body(json.dumps(doc).encode(), file_type="gltf")
+    assert_allclose(body.vertices, TRIANGLE, atol=1e-6)
+
+
+def test_gltf_whose_buffer_file_is_missing_names_it(tmp_path) -> None:
+    """A .gltf read by path whose .bin is not beside it is refused, naming the file."""
+    path = _write_gltf(tmp_path)
+    (tmp_path / "tri.bin").unlink()
+    with pytest.raises(InputError, match="buffers not found .*'tri.bin'"):
+        load_body(path)
+
+
+def test_y_up_maps_file_y_to_machine_z_and_file_z_to_minus_y(tmp_path) -> None:
+    """With up="y" the file's +Y becomes +Z and its +Z becomes -Y (X unchanged)."""
+    body = load_body(_write_gltf(tmp_path), units="m", up="y")
+    assert_allclose(body.vertices, [[1000, 0, 0], [0, 0, 2000], [0, -3000, 0]], atol=1e-3)
+    assert body.frame == "mm, Z up (as given: units m, up y, no transform)"
+
+
+def test_frame_says_how_the_body_came_into_the_machine_frame(tmp_path) -> None:
+    """The frame is "as given" for mm and Z up, and names units, up and transform otherwise;
+    it survives pickling."""
+    assert load_body(_box_bytes("stl"), file_type="stl").frame == "mm, Z up, as given"
+    t = np.eye(4)
+    t[:3, 3] = [0.5, 0, 0]
+    moved = load_body(_box_bytes("stl"), file_type="stl", units="m", transform=t)
+    assert moved.frame == ("mm, Z up (as given: units m, up z, transform "
+                           "[[1.0, 0.0, 0.0, 0.5], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]])")
+    copy = pickle.loads(pickle.dumps(moved))
+    assert isinstance(copy, Body) and copy.frame == moved.frame
+    assert_allclose(copy.vertices, moved.vertices)

@@ -7,7 +7,8 @@ import json
 import trimesh
 
 from planner.cli import main
-from planner.points import MPSet, write_mps_csv
+from planner.io.mps import write_mps_csv
+from planner.points import MPSet
 from tests.scenes import mp, plate_with_wall
 
 
@@ -62,3 +63,38 @@ def test_example_writes_the_body_and_mps(tmp_path) -> None:
     assert main(["example", "-o", str(tmp_path)]) == 0
     assert (tmp_path / "example_body.stl").stat().st_size > 1_000_000
     assert len((tmp_path / "example_mps.csv").read_text().splitlines()) == 544
+
+
+def test_a_misspelt_solver_parameter_in_the_file_is_refused_by_name(tmp_path, capsys) -> None:
+    """`--solver sa --solver-params` with ``coolling`` exits 2 naming the key and the valid ones,
+    before any planning."""
+    mesh, csv, _ = _files(tmp_path)
+    params = tmp_path / "sa.toml"
+    params.write_text("coolling = 0.9\n")
+    assert main(["plan", str(mesh), str(csv), "--solver", "sa", "--solver-params", str(params),
+                 "-o", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert "solver.params.coolling" in err and "did you mean 'cooling'" in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_solver_parameters_from_the_file_reach_the_solver(tmp_path, monkeypatch) -> None:
+    """The file's values, completed by the defaults, are what the sequencing stage runs with."""
+    import planner.planning
+    from planner.sequencing import SAParams
+
+    seen = []
+    real = planner.planning.solve
+
+    def spy(problem, solver, stop, seed, params):
+        seen.append((solver, params))
+        return real(problem, solver, stop, seed, params)
+
+    monkeypatch.setattr(planner.planning, "solve", spy)
+    mesh, csv, cfg = _files(tmp_path)
+    params = tmp_path / "sa.json"
+    params.write_text('{"cooling": 0.5, "moves_per_temperature": 3}')
+    assert main(["plan", str(mesh), str(csv), "--config", str(cfg), "--workers", "1",
+                 "--solver", "sa", "--solver-params", str(params), "--time-limit", "0.2",
+                 "-o", str(tmp_path / "out")]) == 0
+    assert seen == [("sa", SAParams(cooling=0.5, moves_per_temperature=3, t0_fraction=1.0))]

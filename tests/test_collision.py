@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from planner.bvh import BodyBVH
-from planner.collision import CollisionChecker
 from planner.config import PlanConfig
-from planner.nodes import refine_nodes
+from planner.geometry.bvh import BodyBVH
+from planner.geometry.collision import CollisionChecker
+from planner.geometry.nodes import refine_nodes
 from tests.scenes import sheet
 
 D0 = 4.0

@@ -49,3 +49,22 @@ def test_config_loads_from_json_and_toml(tmp_path) -> None:
     for name in ("c.json", "c.toml"):
         c = PlanConfig.from_file(tmp_path / name)
         assert c.speed == 100 and c.probe.stylus_length == 80 and c.clearance == 4
+
+
+@pytest.mark.parametrize(("name", "text", "reason"), [
+    ("missing.toml", None, "cannot read"),
+    ("broken.toml", "speed = = 1\n", "cannot read"),
+    ("broken.json", '{"speed": ', "cannot read"),
+    ("list.json", "[1, 2]", "must hold one table of settings, not list"),
+])
+def test_unreadable_config_files_are_input_errors_at_config(tmp_path, name: str,
+                                                            text: str | None,
+                                                            reason: str) -> None:
+    """A missing file, a syntax error or a JSON list are refused at ``config`` with the file's
+    name, not raised as bare OSError or decode errors."""
+    path = tmp_path / name
+    if text is not None:
+        path.write_text(text)
+    with pytest.raises(InputError) as err:
+        PlanConfig.from_file(path)
+    assert err.value.field == "config" and reason in err.value.reason and name in err.value.reason

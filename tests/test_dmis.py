@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from planner.config import PlanConfig
-from planner.dmis import DmisOptions, labels_for, write_dmis
+from planner.io.dmis import DmisOptions, labels_for, write_dmis
 from planner.planning import plan
 from planner.points import MPSet
-from planner.tsp import MaxIterations
+from planner.sequencing import MaxIterations
 from tests.dmis_reader import read
 from tests.scenes import mp, wall_and_pocket
 
@@ -33,7 +33,7 @@ def planned():
 
 
 def _expected(p, precision: int) -> list[tuple[str, object]]:
-    from planner.dmis import sensor_label
+    from planner.io.dmis import sensor_label
     out: list[tuple[str, object]] = [("S", sensor_label(CFG.home_angles))]
     moves = p.moves
     for k, m in enumerate(moves):

@@ -1,4 +1,4 @@
-"""The DSV node test against a k-d tree, and its agreement with the naive scan."""
+"""The DSV node test over its box tree, and its agreement with the naive full scan."""
 
 from __future__ import annotations
 
@@ -7,8 +7,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from planner.dsv import NaiveNodeScan, NodeClearance, naive_segment_is_free, point_segment_distance
-from planner.nodes import refine_nodes
+from planner.geometry.dsv import (
+    NaiveNodeScan,
+    NodeClearance,
+    point_segment_distance,
+)
+from planner.geometry.nodes import refine_nodes
 from tests.scenes import plate_with_wall
 
 D0 = 4.0
@@ -21,7 +25,7 @@ def test_segment_passing_a_node_at_d0_plus_minus_0_1(offset: float, free: bool) 
     test = NodeClearance(nodes, D0)
     a, b = np.array([-100.0, offset, 0]), np.array([100.0, offset, 0])
     assert test.segment_is_free(a, b) is free
-    assert naive_segment_is_free(nodes, a, b, D0, D0) is free
+    assert NaiveNodeScan(nodes, D0, D0).segment_is_free(a, b) is free
 
 
 def test_distance_is_to_the_segment_not_the_line() -> None:
@@ -49,6 +53,7 @@ def test_zero_length_segment_is_a_point_test() -> None:
 
 _NODES = refine_nodes(plate_with_wall(), 4.0)
 _TEST = NodeClearance(_NODES, D0)
+_SCAN = NaiveNodeScan(_NODES, D0, D0)
 coord = st.floats(-20, 220, allow_nan=False)
 height = st.floats(-10, 45, allow_nan=False)
 
@@ -58,7 +63,7 @@ height = st.floats(-10, 45, allow_nan=False)
 def test_index_agrees_with_the_naive_scan(a, b) -> None:
     """On the plate with a wall, the indexed test and the full scan agree on every segment."""
     pa, pb = np.array(a), np.array(b)
-    assert _TEST.segment_is_free(pa, pb) == naive_segment_is_free(_NODES, pa, pb, D0, D0)
+    assert _TEST.segment_is_free(pa, pb) == _SCAN.segment_is_free(pa, pb)
 
 
 def test_batched_segments_match_one_by_one() -> None:
@@ -77,12 +82,3 @@ def test_point_segment_distance_handles_a_degenerate_segment() -> None:
     d = point_segment_distance(np.array([[3.0, 4, 0]]), np.zeros(3), np.zeros(3))
     assert d.tolist() == [5.0]
 
-
-def test_full_scan_reference_matches_its_one_line_definition() -> None:
-    """The benchmark's full-scan node test answers as naive_segment_is_free does."""
-    scan = NaiveNodeScan(_NODES, D0, D0)
-    rng = np.random.default_rng(5)
-    a = rng.uniform([-20, -60, -10], [220, 60, 45], size=(100, 3))
-    b = rng.uniform([-20, -60, -10], [220, 60, 45], size=(100, 3))
-    expect = [naive_segment_is_free(_NODES, p, q, D0, D0) for p, q in zip(a, b, strict=True)]
-    assert scan.segments_free(a, b).tolist() == expect

@@ -8,14 +8,14 @@ import itertools
 import numpy as np
 import pytest
 
-from planner.body import load_body
-from planner.bvh import BodyBVH
 from planner.config import PlanConfig
 from planner.example import CAVITY_MPS, MP_MIX, example, write_example
-from planner.matrix import approach_points
-from planner.nodes import refine_nodes
-from planner.points import read_mps_csv
-from planner.pose import choose_poses
+from planner.geometry.body import load_body
+from planner.geometry.bvh import BodyBVH
+from planner.geometry.nodes import refine_nodes
+from planner.io.mps import read_mps_csv
+from planner.paths.matrix import approach_points
+from planner.probe.pose import choose_poses
 from tests.scenes import point_triangle_distance
 
 
@@ -77,8 +77,8 @@ def test_written_files_load_back(tmp_path, example_side) -> None:
 def test_sampled_local_paths_on_the_example_clear_the_body_by_brute_force(example_side) -> None:
     """On a 40-MP slice of the example, the legs of sampled paths with dummy points keep
     every node (full scan) and the exact closest surface point farther than D0."""
-    from planner.dsv import naive_segment_is_free, point_segment_distance
-    from planner.matrix import build_time_matrix, prepare
+    from planner.geometry.dsv import NaiveNodeScan, point_segment_distance
+    from planner.paths.matrix import build_time_matrix, prepare
     from planner.points import MPSet
 
     body, mps = example_side
@@ -92,11 +92,12 @@ def test_sampled_local_paths_on_the_example_clear_the_body_by_brute_force(exampl
     centroids = tris.mean(axis=1)
     reach = np.linalg.norm(tris - centroids[:, None], axis=2).max(axis=1) + cfg.clearance + 1
     nodes = checker.dsv.nodes  # type: ignore[union-attr]
+    scan = NaiveNodeScan(nodes, cfg.clearance, cfg.search_margin)
     for i, j in with_dummies[:: max(1, len(with_dummies) // 15)]:
         poly = tm.polyline(i, j)
         assert poly is not None
         for p, q in itertools.pairwise(poly):
-            assert naive_segment_is_free(nodes, p, q, cfg.clearance, cfg.search_margin)
+            assert scan.segment_is_free(p, q)
             near = point_segment_distance(centroids, p, q) <= reach
             n = max(2, int(np.linalg.norm(q - p) / 0.5) + 1)
             samples = p + np.linspace(0, 1, n)[:, None] * (q - p)

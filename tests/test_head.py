@@ -7,7 +7,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from planner.config import PlanConfig, ProbeConfig
-from planner.head import index_grid, rotation_angle, rotation_time, stylus_direction
+from planner.probe.head import index_grid, rotation_angle, rotation_time, stylus_direction
 
 
 def test_ph10m_grid_has_one_a0_and_48_b_per_a() -> None:

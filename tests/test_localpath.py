@@ -10,11 +10,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
-from planner.collision import CollisionChecker
 from planner.config import PlanConfig
-from planner.dsv import naive_segment_is_free
-from planner.localpath import LocalPathSearch, PathRule
-from planner.nodes import refine_nodes
+from planner.geometry.collision import CollisionChecker
+from planner.geometry.dsv import NaiveNodeScan
+from planner.geometry.nodes import refine_nodes
+from planner.paths.localpath import LocalPathSearch, PathRule
 from tests.scenes import plate_with_wall, segment_distance, sheet, surface_samples
 
 UP = np.array([0.0, 0, 1])
@@ -109,5 +109,5 @@ def test_every_leg_of_every_found_path_is_free_by_brute_force(a, b, far_side: fl
         return
     poly = np.vstack([qa, path.dummies, qb])
     for p, q in itertools.pairwise(poly):
-        assert naive_segment_is_free(_NODES, p, q, 4.0, 4.0)
+        assert NaiveNodeScan(_NODES, 4.0, 4.0).segment_is_free(p, q)
         assert segment_distance(_SURFACE, p, q) > 4.0 - 0.25

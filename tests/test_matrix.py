@@ -8,12 +8,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
-from planner.body import body_from_arrays
 from planner.config import PlanConfig
 from planner.errors import InputError
-from planner.head import rotation_time
-from planner.matrix import HOME, build_time_matrix, prepare
+from planner.geometry.body import body_from_arrays
+from planner.paths.matrix import HOME, build_time_matrix, prepare
 from planner.points import MPSet
+from planner.probe.head import rotation_time
 from tests.scenes import mp, plate_with_wall, wall_and_pocket
 
 CFG = PlanConfig(home=(100.0, 0.0, 300.0))
@@ -136,8 +136,8 @@ def test_matrix_is_unchanged_by_moving_body_mps_and_home_together(quarters, shif
 def test_chunks_computed_elsewhere_in_any_order_give_the_same_matrix() -> None:
     """A chunk runner that sends each chunk through plain data and returns them in reverse
     order builds exactly the matrix the process pool builds."""
-    from planner.localpath import LocalPathSearch
-    from planner.matrix import ChunkResult, compute_chunk
+    from planner.paths.localpath import LocalPathSearch
+    from planner.paths.matrix import ChunkResult, compute_chunk
 
     body, mps = _scene()
     checker = prepare(body, CFG)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from planner.errors import InputError
-from planner.mpimport import read_csv_text, read_json_points, read_qif
+from planner.io.mps import read_csv_text, read_json_points, read_qif
 from planner.points import MPType
 
 QIF = (Path(__file__).resolve().parents[2]

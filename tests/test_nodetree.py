@@ -8,8 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from planner.dsv import point_segment_distance
-from planner.nodetree import PointTree, morton_order
+from planner.geometry.dsv import point_segment_distance
+from planner.geometry.nodetree import PointTree, morton_order
 
 
 def _brute(points, a, b, r):

@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 
 from planner.config import PlanConfig
-from planner.plan import Plan
+from planner.paths.assembly import Plan
 from planner.planning import PlanResult, plan
 from planner.points import MPSet
-from planner.touches import measuring_path
-from planner.tsp import MaxIterations
+from planner.probe.touches import measuring_path
+from planner.sequencing import MaxIterations
 from tests.scenes import mp, wall_and_pocket
 
 CFG = PlanConfig(home=(100.0, 0.0, 300.0))

@@ -7,7 +7,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from planner.errors import InputError
-from planner.points import MeasuringPoint, MPSet, read_mps_csv, write_mps_csv
+from planner.io.mps import read_mps_csv, write_mps_csv
+from planner.points import MeasuringPoint, MPSet
 from tests.scenes import mp
 
 

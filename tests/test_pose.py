@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from planner.bvh import BodyBVH
 from planner.config import ProbeConfig
-from planner.head import stylus_direction
-from planner.pose import choose_poses
+from planner.geometry.bvh import BodyBVH
+from planner.probe.head import stylus_direction
+from planner.probe.pose import choose_poses
 from tests.scenes import combine, rectangle, sheet
 
 

@@ -1,18 +1,27 @@
-"""Real data: the DrivAer body from ../shared, when present."""
+"""Real data: the DrivAer body and the OpenMATERIAL sedan from ../shared, when present."""
 
 from __future__ import annotations
 
+import csv
+import json
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from planner.body import load_body
 from planner.config import PlanConfig
-from planner.matrix import build_time_matrix, prepare
+from planner.geometry.body import load_body
+from planner.paths.matrix import build_time_matrix, prepare
 from planner.points import MPSet
 
 DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
+SEDAN = (Path(__file__).resolve().parents[2]
+         / "shared/data/openmaterial_vehicle_example/vehicle_example.gltf")
+"""glTF (metres, Y up) whose geometry is in vehicle_example.bin beside it."""
+needs_sedan = pytest.mark.skipif(not SEDAN.with_suffix(".bin").is_file(),
+                                 reason="shared OpenMATERIAL sedan not present")
 
 
 @pytest.mark.skipif(not DRIVAER.is_file(), reason="shared DrivAer data not present")
@@ -45,3 +54,49 @@ def test_drivaer_body_loads_in_metres_and_gives_a_sane_matrix() -> None:
     assert np.all(np.diag(tm.times) == 0)
     assert tm.accessible.sum() >= len(mps) - 2
     assert np.isfinite(tm.times).mean() > 0.3
+
+
+@needs_sedan
+def test_sedan_gltf_with_external_buffer_loads_at_car_size_z_up() -> None:
+    """The OpenMATERIAL sedan (a .gltf with its .bin beside it, metres, Y up) loads by path
+    into mm and Z up: 3.85 m long, 1.62 m wide and 1.30 m high, height the smallest."""
+    body = load_body(SEDAN, units="m", up="y")
+    size = body.bounds[1] - body.bounds[0]
+    np.testing.assert_allclose(size, [3854.6, 1617.7, 1296.4], atol=1.0)
+    assert size.argmin() == 2
+    assert len(body.faces) > 40_000
+    assert body.frame == "mm, Z up (as given: units m, up y, no transform)"
+
+
+@pytest.mark.slow
+@needs_sedan
+def test_sedan_plans_through_the_command_line(tmp_path) -> None:
+    """`probepath plan --units m --up y` on the sedan with eight MPs on its left flank exits 0,
+    measures all eight and says the frame in the report."""
+    mesh = load_body(SEDAN, units="m", up="y").to_trimesh()
+    xs, zs = np.meshgrid([500.0, 1100.0, 1700.0, 2300.0], [200.0, 400.0])
+    origins = np.column_stack([xs.ravel(), np.full(xs.size, 3000.0), zs.ravel()])
+    dirs = np.tile([0.0, -1.0, 0.0], (len(origins), 1))
+    locs, ray_idx, tri = mesh.ray.intersects_location(origins, dirs, multiple_hits=False)
+    assert len(locs) == 8
+    mp_file = tmp_path / "mps.csv"
+    with mp_file.open("w", newline="") as f:
+        out = csv.writer(f)
+        out.writerow(["id", "type", "x", "y", "z", "i", "j", "k"])
+        for k, (p, t) in enumerate(zip(locs, tri, strict=True)):
+            n = mesh.face_normals[t]
+            n = n if n @ dirs[ray_idx[k]] < 0 else -n  # outward: towards the ray's origin
+            out.writerow([f"S{k}", "surface", *p, *n])
+    config = tmp_path / "config.json"
+    config.write_text(json.dumps({"node_spacing": 50.0, "home": [1250.0, 2000.0, 1500.0]}))
+    probepath = Path(sys.executable).parent / "probepath"
+    run = subprocess.run([str(probepath), "plan", str(SEDAN), str(mp_file), "--units", "m",
+                          "--up", "y", "--config", str(config), "--time-limit", "1",
+                          "--workers", "2", "-o", str(tmp_path / "out")],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    plan = json.loads((tmp_path / "out/plan.json").read_text())["plan"]
+    assert sorted(plan["sequence"]) == [f"S{k}" for k in range(8)]
+    assert plan["summary"]["measured"] == 8 and plan["summary"]["inaccessible"] == {}
+    report = (tmp_path / "out/report.html").read_text()
+    assert "Frame: machine coordinates, mm, Z up (as given: units m, up y, no transform)" in report

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 
 from planner.config import PlanConfig
-from planner.pictures import VIEWS, render
 from planner.planning import plan
 from planner.points import MPSet
-from planner.report import report_html
-from planner.tsp import MaxIterations
+from planner.report.html import report_html
+from planner.report.pictures import VIEWS, render
+from planner.sequencing import MaxIterations
 from tests.scenes import mp, wall_and_pocket
 
 CFG = PlanConfig(home=(100.0, 0.0, 300.0))
@@ -52,7 +52,7 @@ def test_report_has_the_table_pictures_and_left_out_mps(planned) -> None:
 def test_display_decimation_keeps_the_shape_with_fewer_triangles() -> None:
     """Vertex clustering brings the example body under the face budget and keeps its box."""
     from planner.example import example_body
-    from planner.scene import decimate
+    from planner.report.scene import decimate
     body, _ = example_body()
     verts, faces = decimate(body, max_faces=8000)
     assert len(faces) <= 8800 and len(faces) > 1000
@@ -64,7 +64,7 @@ def test_display_decimation_keeps_the_shape_with_fewer_triangles() -> None:
 def test_scene_lists_every_mp_and_one_leg_per_transition(planned) -> None:
     """The view's data has all MPs (inaccessible flagged) and a leg per move: transitions,
     dummy-point legs and the approach (measuring) legs."""
-    from planner.scene import scene_data
+    from planner.report.scene import scene_data
     body, mps, result = planned
     data = scene_data(body, mps, result.plan)
     assert len(data["mps"]) == 4 and [m["inaccessible"] for m in data["mps"]].count(True) == 1

@@ -80,7 +80,7 @@ def read_plan(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, 
 def read_program(session: SessionDep, tenant: TenantDep, job_id: str) -> PlainTextResponse:
     """The optimised plan as a DMIS 5.x program (``text/plain``, with a file name)."""
     from planner.config import PlanConfig
-    from planner.dmis import DmisOptions, write_dmis
+    from planner.io.dmis import DmisOptions, write_dmis
     from planner.planning import PlanResult
     from planner.points import MPSet
     data = job_result(session, job_id, tenant)
@@ -110,7 +110,7 @@ def _job_inputs(session: SessionDep, store: StoreDep, tenant: str,
 def read_report(session: SessionDep, store: StoreDep, tenant: TenantDep,
                 job_id: str) -> HTMLResponse:
     """A one-page report: Table 4 against the baseline, gap, pictures, MPs left out."""
-    from planner.report import report_html
+    from planner.report.html import report_html
     result, body, mps = _job_inputs(session, store, tenant, job_id)
     return HTMLResponse(report_html(result, body, mps, title=f"probepath job {job_id}"))
 
@@ -122,7 +122,7 @@ def read_report(session: SessionDep, store: StoreDep, tenant: TenantDep,
 def read_picture(session: SessionDep, store: StoreDep, tenant: TenantDep, job_id: str,
                  view: Literal["side", "top", "front", "iso"] = "side") -> Response:
     """The body, MPs and path from a standard view, as PNG."""
-    from planner.pictures import render
+    from planner.report.pictures import render
     result, body, mps = _job_inputs(session, store, tenant, job_id)
     return Response(render(body, mps, result.plan, view), media_type="image/png")
 
@@ -132,7 +132,7 @@ def read_picture(session: SessionDep, store: StoreDep, tenant: TenantDep, job_id
 def read_scene(session: SessionDep, store: StoreDep, tenant: TenantDep,
                job_id: str) -> dict[str, Any]:
     """What the 3D view draws: the body decimated for display, MPs, path legs, rotations."""
-    from planner.scene import scene_data
+    from planner.report.scene import scene_data
     result, body, mps = _job_inputs(session, store, tenant, job_id)
     return scene_data(body, mps, result.plan)
 

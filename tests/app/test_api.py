@@ -53,6 +53,32 @@ def test_bad_meshes_are_refused_with_problem_json_and_nothing_stored(client: Tes
     assert client.get("/api/v1/bodies").json()["total"] == 0
 
 
+def test_gltf_with_external_buffers_is_refused_and_glb_or_embedded_gltf_is_stored(
+        client: TestClient) -> None:
+    """A .gltf upload whose buffers are separate .bin files is a 422 naming them and
+    stores nothing; the same mesh as .glb or as a .gltf with embedded buffers is stored."""
+    import trimesh
+    from trimesh.exchange.gltf import export_gltf
+
+    from tests.scenes import plate_with_wall
+    plate = plate_with_wall(30.0)
+    mesh = trimesh.Trimesh(plate.vertices, plate.faces)
+    split = mesh.export(file_type="gltf")
+    r = client.post("/api/v1/bodies", files={"file": ("plate.gltf", split["model.gltf"])})
+    assert r.status_code == 422 and r.headers["content-type"] == PROBLEM
+    assert r.json()["field"] == "file"
+    assert "references external buffers ('gltf_buffer_0.bin', 'gltf_buffer_1.bin')" in (
+        r.json()["detail"])
+    assert "upload a .glb or a .gltf with embedded buffers" in r.json()["detail"]
+    assert client.get("/api/v1/bodies").json()["total"] == 0
+    embedded = export_gltf(trimesh.Scene(mesh), embed_buffers=True)["model.gltf"]
+    for name, data in [("plate.glb", mesh.export(file_type="glb")), ("plate.gltf", embedded)]:
+        r = client.post("/api/v1/bodies", files={"file": (name, data)})
+        assert r.status_code == 201, r.text
+        assert r.json()["triangles"] == 4 and r.json()["bounds"] == [[0, -50, 0], [200, 50, 30]]
+    assert client.get("/api/v1/bodies").json()["total"] == 2
+
+
 def test_upload_over_the_limit_is_413(tmp_path) -> None:
     """The size limit is counted on the stream and answered with 413."""
     from app.main import create_app

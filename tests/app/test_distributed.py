@@ -18,8 +18,8 @@ from app.distributed import _keys, distributed_runner, help_with
 from app.main import create_app
 from app.settings import Settings
 from planner.config import PlanConfig
-from planner.localpath import LocalPathSearch
-from planner.matrix import build_time_matrix, prepare
+from planner.paths.localpath import LocalPathSearch
+from planner.paths.matrix import build_time_matrix, prepare
 from planner.points import MPSet
 from tests.app.conftest import upload_body
 from tests.app.test_workers import _redis_up, _wait

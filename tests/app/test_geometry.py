@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import planner.nodes
+import planner.geometry.nodes
 from app import geometry
 from app.geometry import GeometryCache, geometry_key
 from planner.config import PlanConfig
@@ -14,7 +14,7 @@ def test_second_job_on_a_body_reuses_memory_and_a_new_worker_reuses_the_disk(
     """The same key gives the same prepared body; another process (a new cache) loads the
     refined nodes from disk instead of refining again; another spacing is another key."""
     calls = []
-    real = planner.nodes.refine_nodes
+    real = planner.geometry.nodes.refine_nodes
 
     def counting(body, spacing):  # type: ignore[no-untyped-def]
         calls.append(spacing)

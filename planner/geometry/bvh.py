@@ -1,0 +1,128 @@
+"""The body's triangles in an FCL bounding-volume hierarchy.
+
+Two questions are asked of it: does a capsule of radius D0 swept along a
+segment touch a triangle (the swept-capsule test, which catches a thin sheet
+between two sparse nodes), and does the probe in a given pose touch the body.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import fcl
+import numpy as np
+import numpy.typing as npt
+
+from planner.arrays import FloatArray
+from planner.geometry.body import Body
+from planner.geometry.tolerances import tol
+
+_FLIP = np.diag([1.0, -1.0, -1.0])
+
+
+def rotation_z_to(u: FloatArray) -> FloatArray:
+    """Rotation matrix that turns +Z onto the unit vector ``u``.
+
+    Parameters
+    ----------
+    u : (3,) float
+        Unit vector.
+
+    Returns
+    -------
+    (3, 3) float
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> (rotation_z_to(np.array([1.0, 0, 0])) @ [0, 0, 1]).round(6).tolist()
+    [1.0, 0.0, 0.0]
+    """
+    c = float(u[2])
+    if c < -1.0 + tol.cosine:
+        return _FLIP.copy()
+    vx, vy = -u[1], u[0]  # z x u = (-uy, ux, 0)
+    k = 1.0 / (1.0 + c)
+    return np.array([
+        [1.0 - k * vy * vy, k * vx * vy, vy],
+        [k * vx * vy, 1.0 - k * vx * vx, -vx],
+        [-vy, vx, c],
+    ])
+
+
+def quaternion_z_to(ux: float, uy: float, uz: float) -> npt.NDArray[np.float64]:
+    """Unit quaternion (w, x, y, z), FCL's order, that turns +Z onto the unit vector u.
+
+    Examples
+    --------
+    >>> quaternion_z_to(0.0, 0.0, -1.0).tolist()
+    [0.0, 1.0, 0.0, 0.0]
+    """
+    w = 1.0 + uz
+    if w < tol.cosine:
+        return np.array([0.0, 1.0, 0.0, 0.0])
+    s = math.sqrt(w * w + ux * ux + uy * uy)
+    return np.array([w / s, -uy / s, ux / s, 0.0])
+
+
+class BodyBVH:
+    """An FCL BVH of the body's triangles with one reusable swept capsule.
+
+    Parameters
+    ----------
+    body : Body
+    clearance : float
+        Radius D0 of the swept capsule in mm.
+    """
+
+    def __init__(self, body: Body, clearance: float) -> None:
+        model = fcl.BVHModel()
+        model.beginModel(len(body.vertices), len(body.faces))
+        model.addSubModel(np.ascontiguousarray(body.vertices, dtype=np.float64),
+                          np.ascontiguousarray(body.faces, dtype=np.int32))
+        model.endModel()
+        self._model = model
+        self._body = fcl.CollisionObject(model, fcl.Transform())
+        self.clearance = float(clearance)
+        self._capsule = fcl.Capsule(self.clearance, 1.0)
+        self._sphere = fcl.Sphere(self.clearance)
+        self._capsule_obj = fcl.CollisionObject(self._capsule, fcl.Transform())
+        self._sphere_obj = fcl.CollisionObject(self._sphere, fcl.Transform())
+        self._request = fcl.CollisionRequest()
+
+    def segment_is_free(self, a: FloatArray, b: FloatArray) -> bool:
+        """True when no triangle comes within D0 of the segment ab.
+
+        Parameters
+        ----------
+        a, b : (3,) float
+
+        Returns
+        -------
+        bool
+        """
+        ax, ay, az = a.tolist()
+        bx, by, bz = b.tolist()
+        dx, dy, dz = bx - ax, by - ay, bz - az
+        length = math.sqrt(dx * dx + dy * dy + dz * dz)
+        if length <= tol.zero_length:
+            self._sphere_obj.setTranslation(a)
+            return not self._collides(self._sphere_obj)
+        self._capsule.lz = length
+        self._capsule.computeLocalAABB()
+        self._capsule_obj.setTransform(fcl.Transform(
+            quaternion_z_to(dx / length, dy / length, dz / length),
+            np.array([ax + bx, ay + by, az + bz]) * 0.5))
+        return not self._collides(self._capsule_obj)
+
+    def path_is_free(self, points: FloatArray) -> bool:
+        """True when every leg of the polyline is free."""
+        return all(self.segment_is_free(points[i], points[i + 1]) for i in range(len(points) - 1))
+
+    def _collides(self, obj: fcl.CollisionObject) -> bool:
+        return bool(fcl.collide(obj, self._body, self._request, fcl.CollisionResult()) > 0)
+
+    def any_collides(self, objects: Sequence[fcl.CollisionObject]) -> bool:
+        """True when any of the given placed collision objects touches the body."""
+        return any(self._collides(o) for o in objects)

@@ -1,0 +1,127 @@
+"""Is a straight move free? The DSV node test, the FCL capsule test, or both."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+import numpy.typing as npt
+
+from planner.arrays import FloatArray
+from planner.config import CollisionMode, PlanConfig
+from planner.geometry.body import Body
+from planner.geometry.bvh import BodyBVH
+from planner.geometry.dsv import NodeClearance
+from planner.geometry.nodes import refine_nodes
+
+
+class NodeTest(Protocol):
+    """What the collision checker asks of a node test."""
+
+    def segment_is_free(self, a: FloatArray, b: FloatArray) -> bool: ...
+
+    def segments_free(self, a: FloatArray, b: FloatArray) -> npt.NDArray[np.bool_]: ...
+
+    def path_is_free(self, points: FloatArray) -> bool: ...
+
+
+@dataclass
+class SegmentVerdicts:
+    """What each test said of a batch of segments (``None`` where a test did not run)."""
+
+    dsv_free: npt.NDArray[np.bool_] | None
+    fcl_free: npt.NDArray[np.bool_] | None
+
+    @property
+    def free(self) -> npt.NDArray[np.bool_]:
+        """(m,) bool: free where every test that ran says so."""
+        runs = [v for v in (self.dsv_free, self.fcl_free) if v is not None]
+        free: npt.NDArray[np.bool_] = np.logical_and.reduce(runs)
+        return free
+
+    @property
+    def dsv_only_blocked(self) -> int:
+        """Segments the node test blocks and the capsule test lets through."""
+        if self.dsv_free is None or self.fcl_free is None:
+            return 0
+        return int((~self.dsv_free & self.fcl_free).sum())
+
+    @property
+    def fcl_only_blocked(self) -> int:
+        """Segments the capsule test blocks and the node test lets through."""
+        if self.dsv_free is None or self.fcl_free is None:
+            return 0
+        return int((self.dsv_free & ~self.fcl_free).sum())
+
+
+class CollisionChecker:
+    """The body prepared for collision tests: refined nodes in a box tree and a triangle BVH.
+
+    Parameters
+    ----------
+    body : Body
+    config : PlanConfig
+        Supplies node spacing l, clearance D0 and the collision mode.
+    nodes : (n, 3) float, optional
+        Precomputed nodes (skips the refinement).
+
+    Notes
+    -----
+    In mode ``both`` a move is free only when both tests say so. The node test
+    runs first on each move (it is the cheaper one, and rejects most colliding
+    moves); the capsule test runs on what the node test lets through.
+    """
+
+    def __init__(self, body: Body, config: PlanConfig, nodes: FloatArray | None = None) -> None:
+        self.mode = config.collision_mode
+        self.clearance = config.clearance
+        self.body = body
+        need_dsv = self.mode in (CollisionMode.DSV, CollisionMode.BOTH)
+        if need_dsv and nodes is None:
+            nodes = refine_nodes(body, config.node_spacing)
+        self.dsv: NodeTest | None = (None if nodes is None or not need_dsv
+                                     else NodeClearance(nodes, config.clearance))
+        self.bvh = BodyBVH(body, config.clearance)
+
+    @property
+    def node_count(self) -> int:
+        """Number of DSV nodes (0 when the DSV test is off)."""
+        return 0 if not isinstance(self.dsv, NodeClearance) else len(self.dsv.nodes)
+
+    def verdicts(self, a: FloatArray, b: FloatArray) -> SegmentVerdicts:
+        """Run every test the mode asks for on each segment a[k] b[k], without short-cuts.
+
+        Parameters
+        ----------
+        a, b : (m, 3) float
+
+        Returns
+        -------
+        SegmentVerdicts
+        """
+        dsv = self.dsv.segments_free(a, b) if self.dsv is not None else None
+        fcl = None
+        if self.mode != CollisionMode.DSV:
+            fcl = np.array([self.bvh.segment_is_free(p, q) for p, q in zip(a, b, strict=True)],
+                           dtype=bool)
+        return SegmentVerdicts(dsv, fcl)
+
+    def segment_is_free(self, a: FloatArray, b: FloatArray) -> bool:
+        """True when the move ab is free; stops at the first test that says no.
+
+        The node test runs first: it rejects a colliding move fastest.
+        """
+        if self.dsv is not None and not self.dsv.segment_is_free(a, b):
+            return False
+        return self.mode == CollisionMode.DSV or self.bvh.segment_is_free(a, b)
+
+    def path_is_free(self, points: FloatArray) -> bool:
+        """True when every leg of the polyline ``points`` is free.
+
+        The node test checks all legs in one batch first; the capsule test then
+        checks them one by one.
+        """
+        if self.dsv is not None and not self.dsv.path_is_free(points):
+            return False
+        return self.mode == CollisionMode.DSV or self.bvh.path_is_free(points)

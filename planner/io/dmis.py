@@ -1,0 +1,195 @@
+"""The plan as a DMIS 5.x program the CMM runs (see shared/reference/DMIS.md).
+
+Every planned move, dummy points included, is an explicit ``GOTO``; every head orientation
+used is an ``SNSDEF`` and each rotation an ``SNSLCT``; each MP is a feature definition with
+its measurement block.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from planner.config import PlanConfig
+from planner.paths.assembly import Plan
+from planner.points import MeasuringPoint, MPSet, MPType
+from planner.probe.touches import measuring_path
+
+MAX_LINE = 80
+
+
+@dataclass(frozen=True)
+class DmisOptions:
+    """What DMIS consumers disagree on, and the number format.
+
+    Attributes
+    ----------
+    precision : int
+        Decimals of coordinates (vectors get two more).
+    angle_convention : {"native", "b_negated"}
+        ``b_negated`` writes -B in SNSDEF, for wrists whose reader flips B.
+    feedrate : {"speed", "percent"}
+        FEDRAT as mm/s from the configuration, or as a percentage.
+    feedrate_percent : float
+    touches : {"ptmeas", "goto"}
+        ``goto`` writes a GOTO to the point before each touch (hole centre, approach point).
+    program_name : str
+    """
+
+    precision: int = 3
+    angle_convention: Literal["native", "b_negated"] = "native"
+    feedrate: Literal["speed", "percent"] = "speed"
+    feedrate_percent: float = 50.0
+    touches: Literal["ptmeas", "goto"] = "ptmeas"
+    program_name: str = "PROBEPATH"
+
+
+def labels_for(ids: list[str]) -> dict[str, str]:
+    """DMIS labels for MP ids: upper case, letters, digits and underscores, unique.
+
+    Examples
+    --------
+    >>> labels_for(["h-1", "H_1", "7a"])
+    {'h-1': 'H_1', 'H_1': 'H_1_2', '7a': 'P7A'}
+    """
+    out: dict[str, str] = {}
+    used: set[str] = set()
+    for mp_id in ids:
+        base = re.sub(r"[^A-Z0-9_]", "_", mp_id.upper())[:20] or "P"
+        if not base[0].isalpha():
+            base = "P" + base
+        label, n = base, 1
+        while label in used:
+            n += 1
+            label = f"{base}_{n}"
+        used.add(label)
+        out[mp_id] = label
+    return out
+
+
+def sensor_label(angles: tuple[float, float]) -> str:
+    """``A7.5B-90`` style label of a head orientation (as the S(...) name)."""
+    def fmt(v: float) -> str:
+        return (f"{v:.1f}".rstrip("0").rstrip(".")).replace("-", "M").replace(".", "P")
+    return f"A{fmt(angles[0])}B{fmt(angles[1])}"
+
+
+class _Writer:
+    def __init__(self, options: DmisOptions) -> None:
+        self.lines: list[str] = []
+        self.p = options.precision
+
+    def num(self, v: float, extra: int = 0) -> str:
+        text = f"{v:.{self.p + extra}f}"
+        return "0." + "0" * (self.p + extra) if float(text) == 0 else text
+
+    def vec(self, v: np.ndarray, extra: int = 0) -> str:
+        return ",".join(self.num(float(x), extra) for x in v)
+
+    def add(self, statement: str) -> None:
+        """Write a statement, continuing with '$' so no line exceeds 80 characters."""
+        while len(statement) > MAX_LINE:
+            cut = statement.rfind(",", 0, MAX_LINE - 1)
+            if cut <= 0:
+                raise ValueError(f"cannot wrap: {statement}")
+            self.lines.append(statement[: cut + 1] + "$")
+            statement = statement[cut + 1:]
+        self.lines.append(statement)
+
+
+def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
+               options: DmisOptions | None = None) -> str:
+    """The DMIS program of a plan.
+
+    Parameters
+    ----------
+    plan : Plan
+    mps : MPSet
+        The MPs the plan measures (looked up by id).
+    config : PlanConfig
+        For the probe (stylus length, tip), the speed and the safety distance.
+    options : DmisOptions, optional
+
+    Returns
+    -------
+    str
+    """
+    opt = options or DmisOptions()
+    w = _Writer(opt)
+    by_id = {p.id: p for p in mps}
+    labels = labels_for([p.id for p in mps])
+    probe = config.probe
+    name = re.sub(r"[^A-Z0-9_]", "_", opt.program_name.upper())
+    w.add(f"DMISMN/'{name}',05.2")
+    w.add("UNITS/MM,ANGDEC,MMPS")
+    w.add("MODE/PROG,MAN")
+    if opt.feedrate == "speed":
+        w.add(f"FEDRAT/POSVEL,MMPS,{w.num(config.speed)}")
+    else:
+        w.add(f"FEDRAT/POSVEL,PCENT,{w.num(opt.feedrate_percent)}")
+    w.add(f"SNSET/APPRCH,{w.num(config.safety_distance)}")
+    w.add(f"SNSET/RETRCT,{w.num(config.safety_distance)}")
+    orientations = [config.home_angles]
+    for m in plan.moves:
+        if m.angles is not None and m.angles not in orientations:
+            orientations.append(m.angles)
+    for a, b in orientations:
+        b_out = -b if opt.angle_convention == "b_negated" else b
+        w.add(f"S({sensor_label((a, b))})=SNSDEF/PROBE,INDEX,POL,{w.num(a)},{w.num(b_out)},"
+              f"0,0,1,{w.num(probe.stylus_length)},{w.num(probe.tip_diameter)}")
+    w.add(f"SNSLCT/S({sensor_label(config.home_angles)})")
+    measured: set[str] = set()
+    for m in plan.moves:
+        if m.kind == "rotate":
+            assert m.angles is not None
+            w.add(f"SNSLCT/S({sensor_label(m.angles)})")
+        elif m.kind in ("transition", "dummy"):
+            w.add(f"GOTO/CART,{w.vec(np.array(m.end))}")
+        elif m.mp is not None and m.mp not in measured:
+            measured.add(m.mp)
+            _feature(w, by_id[m.mp], labels[m.mp], config, opt)
+    w.add("ENDFIL")
+    return "\n".join(w.lines) + "\n"
+
+
+def _feature(w: _Writer, mp: MeasuringPoint, label: str, config: PlanConfig,
+             opt: DmisOptions) -> None:
+    """Definition, measurement block and output of one MP (the probe is at its approach
+    point); the retract back to it closes the block."""
+    points, kinds = measuring_path(mp, config)
+    touches = [(points[k + 1], points[k]) for k, kind in enumerate(kinds) if kind == "touch"]
+    n = mp.normal
+    pos = mp.position
+    if mp.type in (MPType.SURFACE, MPType.TRIM):
+        w.add(f"F({label})=FEAT/POINT,CART,{w.vec(pos)},{w.vec(n, 2)}")
+        kind = "POINT"
+    elif mp.type.needs_diameter:
+        assert mp.diameter is not None
+        if mp.type == MPType.THREAD:
+            w.add(f"TEXT/OPER,'{label}: thread, tap hole measured as a circle'")
+        w.add(f"F({label})=FEAT/CIRCLE,INNER,CART,{w.vec(pos)},{w.vec(n, 2)},"
+              f"{w.num(mp.diameter)}")
+        kind = "CIRCLE"
+    else:
+        assert mp.width is not None and mp.length is not None
+        ends = "ROUND" if mp.type == MPType.CIRCULAR_SLOT else "FLAT"
+        axis = np.array([mp.ax, mp.ay, mp.az], dtype=np.float64)
+        w.add(f"F({label})=FEAT/CPARLN,INNER,{ends},CART,{w.vec(pos)},{w.vec(axis, 2)},"
+              f"{w.vec(n, 2)},{w.num(mp.length)},{w.num(mp.width)}")
+        kind = "CPARLN"
+    w.add(f"MEAS/{kind},F({label}),{len(touches)}")
+    for touch, before in touches:
+        if opt.touches == "goto":
+            w.add(f"GOTO/CART,{w.vec(before)}")
+        out = before - touch  # the surface normal at the touch, out of the material
+        out = out / np.linalg.norm(out)
+        w.add(f"PTMEAS/CART,{w.vec(touch)},{w.vec(out, 2)}")
+    w.add("ENDMES")
+    if mp.tolerance is not None:
+        tol = "DIAM" if kind == "CIRCLE" else ("WIDTH" if kind == "CPARLN" else "PROFP")
+        w.add(f"T({label})=TOL/{tol},{w.num(-mp.tolerance)},{w.num(mp.tolerance)}")
+        w.add(f"OUTPUT/FA({label}),TA({label})")
+    w.add(f"GOTO/CART,{w.vec(points[-1])}")

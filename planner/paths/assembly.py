@@ -1,0 +1,218 @@
+"""The assembled probe path: every move from home through the MPs and back, and its summary
+in the shape of the paper's Table 4."""
+
+from __future__ import annotations
+
+import itertools
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from planner.arrays import FloatArray
+from planner.config import PlanConfig
+from planner.geometry.tolerances import tol
+from planner.paths.matrix import TimeMatrix
+from planner.points import MPSet
+from planner.probe.head import rotation_angle, rotation_time
+from planner.probe.touches import measuring_path
+
+MOVE_KINDS = ("rotate", "transition", "dummy", "touch", "retract", "position")
+"""``transition`` ends at an approach point or home, ``dummy`` at a dummy point."""
+
+
+@dataclass(frozen=True)
+class Move:
+    """One step of the probe.
+
+    Attributes
+    ----------
+    kind : str
+        One of :data:`MOVE_KINDS`.
+    end : (x, y, z)
+        Where the tip centre is after the move (mm).
+    length : float
+        mm (0 for a rotation).
+    time : float
+        s.
+    mp : str or None
+        The MP the move belongs to (the one being measured, or approached).
+    angles : (A, B) or None
+        Head angles after the move; for a rotation ``from_angles`` holds the start.
+    from_angles : (A, B) or None
+    """
+
+    kind: str
+    end: tuple[float, float, float]
+    length: float
+    time: float
+    mp: str | None = None
+    angles: tuple[float, float] | None = None
+    from_angles: tuple[float, float] | None = None
+
+
+@dataclass(frozen=True)
+class Summary:
+    """The paper's Table 4 rows for one path, plus what else an engineer asks."""
+
+    transition_time: float
+    measuring_time: float
+    rotation_time: float
+    rotations: int
+    dummy_points: int
+    probe_directions: int
+    translation_segments: int
+    total_time: float
+    measured: int
+    inaccessible: dict[str, str] = field(default_factory=dict)
+
+    def rows(self) -> list[tuple[str, float]]:
+        """(label, value) rows in Table 4's order."""
+        return [("probe transition time (s)", self.transition_time),
+                ("measuring moves time (s)", self.measuring_time),
+                ("rotation time (s)", self.rotation_time),
+                ("number of rotations", self.rotations),
+                ("number of dummy points", self.dummy_points),
+                ("number of probe directions", self.probe_directions),
+                ("number of translation segments", self.translation_segments),
+                ("total inspection time (s)", self.total_time)]
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A complete probe path.
+
+    Attributes
+    ----------
+    name : str
+        ``optimised`` or ``baseline``.
+    sequence : list of str
+        MP ids in measuring order.
+    moves : list of Move
+    summary : Summary
+    """
+
+    name: str
+    sequence: list[str]
+    moves: list[Move]
+    summary: Summary
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data for JSON."""
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Plan:
+        """The inverse of :meth:`to_dict`."""
+        moves = [Move(**{**m, "end": tuple(m["end"]),
+                         "angles": _pair(m["angles"]), "from_angles": _pair(m["from_angles"])})
+                 for m in data["moves"]]
+        return cls(data["name"], list(data["sequence"]), moves, Summary(**data["summary"]))
+
+
+def _pair(v: Any) -> tuple[float, float] | None:
+    return None if v is None else (float(v[0]), float(v[1]))
+
+
+def _pt(p: FloatArray) -> tuple[float, float, float]:
+    return (float(p[0]), float(p[1]), float(p[2]))
+
+
+class PathBuilder:
+    """Collects moves, counting as the paper's Table 4 does."""
+
+    def __init__(self, config: PlanConfig, start: FloatArray, angles: tuple[float, float]):
+        self.config = config
+        self.moves: list[Move] = []
+        self.position = np.asarray(start, dtype=np.float64)
+        self.angles = angles
+        self.directions: set[tuple[float, float]] = set()
+
+    def rotate_to(self, angles: tuple[float, float], mp: str | None) -> None:
+        """Turn the head (nothing when already there)."""
+        if rotation_angle(self.angles, angles) <= tol.angle_deg:
+            return
+        t = float(rotation_time(self.angles, angles, self.config))
+        self.moves.append(Move("rotate", _pt(self.position), 0.0, t, mp, angles, self.angles))
+        self.angles = angles
+
+    def go(self, kind: str, point: FloatArray, mp: str | None) -> None:
+        """A straight move to ``point``."""
+        length = float(np.linalg.norm(point - self.position))
+        self.moves.append(Move(kind, _pt(point), length, length / self.config.speed, mp,
+                               self.angles))
+        self.position = np.asarray(point, dtype=np.float64)
+
+    def measure(self, mps: MPSet, index: int) -> None:
+        """The measuring moves of MP ``index`` (the probe is at its approach point)."""
+        mp = mps[index]
+        points, kinds = measuring_path(mp, self.config)
+        self.directions.add(self.angles)
+        for p, kind in zip(points[1:], kinds, strict=True):
+            self.go(kind, p, mp.id)
+
+    def summary(self, measured: int, inaccessible: dict[str, str]) -> Summary:
+        """Table 4 of the moves so far."""
+        def total(*kinds: str) -> float:
+            return float(sum(m.time for m in self.moves if m.kind in kinds))
+        rot = [m for m in self.moves if m.kind == "rotate"]
+        trans = [m for m in self.moves if m.kind in ("transition", "dummy")]
+        return Summary(
+            transition_time=total("transition", "dummy"),
+            measuring_time=total("touch", "retract", "position"),
+            rotation_time=total("rotate"), rotations=len(rot),
+            dummy_points=sum(m.kind == "dummy" for m in self.moves),
+            probe_directions=len(self.directions), translation_segments=len(trans),
+            total_time=float(sum(m.time for m in self.moves)), measured=measured,
+            inaccessible=inaccessible)
+
+
+def assemble(tm: TimeMatrix, mps: MPSet, tour: list[int], config: PlanConfig,
+             inaccessible: dict[str, str], name: str = "optimised") -> Plan:
+    """The full path for a tour over matrix nodes (0 = home, i = MP i - 1).
+
+    Parameters
+    ----------
+    tm : TimeMatrix
+    mps : MPSet
+    tour : list of int
+        Starts at 0; the return home is added.
+    config : PlanConfig
+    inaccessible : dict
+        MP id to the reason it is left out.
+    name : str
+
+    Returns
+    -------
+    Plan
+
+    Raises
+    ------
+    ValueError
+        When a leg of the tour has no local path (A_inf).
+    """
+    home = tm.points[0]
+    b = PathBuilder(config, home, config.home_angles)
+    nodes = [*tour, 0]
+    for i, j in itertools.pairwise(nodes):
+        path = tm.local_path(i, j)
+        if path is None:
+            raise ValueError(f"no local path between nodes {i} and {j} (A_inf)")
+        mp_id = mps[j - 1].id if j else None
+        target = config.home_angles if j == 0 else tm.poses[j - 1].angles
+        assert target is not None
+        b.rotate_to(target, mp_id)
+        for d in path.dummies:
+            b.go("dummy", d, mp_id)
+        b.go("transition", tm.points[j], mp_id)
+        if j:
+            b.measure(mps, j - 1)
+    sequence = [mps[j - 1].id for j in tour if j]
+    return Plan(name, sequence, b.moves, b.summary(len(sequence), inaccessible))
+
+
+def save_json(data: dict[str, Any], path: str | Path) -> None:
+    """Write plain data as indented JSON."""
+    Path(path).write_text(json.dumps(data, indent=1), encoding="utf-8")

@@ -1,0 +1,354 @@
+"""The inspection-time matrix T (paper section 4.1, eqs. 6-7), built with all cores.
+
+Node 0 is the home position, node i >= 1 the approach point of MP i-1. Entry
+T[i, j] is the local path's length over v plus, when the head orientation
+changes, the rotation time; ``inf`` (A_inf) where no local path exists or an
+end is inaccessible.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing as mp
+import os
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from planner.arrays import FloatArray, IntArray
+from planner.config import PlanConfig
+from planner.errors import InputError
+from planner.geometry.body import Body
+from planner.geometry.collision import CollisionChecker
+from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
+from planner.points import MPSet
+from planner.probe.head import rotation_time
+from planner.probe.pose import Pose, choose_poses
+
+Progress = Callable[[float], None]
+
+HOME = 0
+"""Index of the home position in the matrix."""
+
+
+@dataclass
+class MatrixStats:
+    """Counts and stage times of one matrix build.
+
+    Attributes
+    ----------
+    pairs : int
+        Unordered pairs of accessible nodes examined.
+    direct : int
+        Pairs joined by a straight move.
+    with_dummies : int
+        Pairs that needed dummy points and got a path.
+    infeasible : int
+        Pairs with no local path (A_inf) among the accessible ones.
+    dsv_only_blocked, fcl_only_blocked : int
+        Straight moves that only the DSV test, or only the FCL test, found blocked
+        (the two tests disagreeing; counted in mode ``both`` only).
+    pose_seconds, paths_seconds : float
+        Wall-clock time of the pose stage and of the local-path stage.
+    workers : int
+    """
+
+    pairs: int = 0
+    direct: int = 0
+    with_dummies: int = 0
+    infeasible: int = 0
+    dsv_only_blocked: int = 0
+    fcl_only_blocked: int = 0
+    pose_seconds: float = 0.0
+    paths_seconds: float = 0.0
+    workers: int = 1
+
+
+@dataclass
+class TimeMatrix:
+    """The inspection-time matrix with the local path behind every finite entry.
+
+    Attributes
+    ----------
+    times : (N, N) float
+        Seconds; ``inf`` is A_inf; N = number of MPs + 1 (home is node 0).
+    translation, rotation : (N, N) float
+        The two parts of ``times``.
+    points : (N, 3) float
+        Home, then the approach points Q_i.
+    normals : (N, 3) float
+        Home's configured normal, then the MP normals.
+    angles : (N, 2) float
+        Head (A, B) per node; NaN where inaccessible.
+    poses : list of Pose
+        Per MP (not home).
+    paths : dict
+        ``(i, j)`` with ``i < j`` to the :class:`LocalPath` from i to j.
+    stats : MatrixStats
+    """
+
+    times: FloatArray
+    translation: FloatArray
+    rotation: FloatArray
+    points: FloatArray
+    normals: FloatArray
+    angles: FloatArray
+    poses: list[Pose]
+    paths: dict[tuple[int, int], LocalPath]
+    stats: MatrixStats = field(default_factory=MatrixStats)
+
+    @property
+    def accessible(self) -> npt.NDArray[np.bool_]:
+        """(N,) bool: home and the MPs with a feasible probe pose."""
+        return np.concatenate([[True], [p.accessible for p in self.poses]])
+
+    def local_path(self, i: int, j: int) -> LocalPath | None:
+        """The local path from node i to node j, or None for A_inf."""
+        if i == j:
+            return LocalPath(np.empty((0, 3)), 0.0)
+        if i < j:
+            return self.paths.get((i, j))
+        found = self.paths.get((j, i))
+        return None if found is None else found.reversed()
+
+    def polyline(self, i: int, j: int) -> FloatArray | None:
+        """(k, 3) float: Q_i, the dummy points, Q_j; None for A_inf."""
+        path = self.local_path(i, j)
+        if path is None:
+            return None
+        return np.vstack([self.points[i], path.dummies, self.points[j]])
+
+
+def prepare(body: Body, config: PlanConfig) -> CollisionChecker:
+    """Prepare the body for the matrix: refined nodes, their box tree and the triangle BVH.
+
+    Parameters
+    ----------
+    body : Body
+    config : PlanConfig
+
+    Returns
+    -------
+    CollisionChecker
+    """
+    return CollisionChecker(body, config)
+
+
+def approach_points(mps: MPSet, config: PlanConfig) -> FloatArray:
+    """Q_i = MP_i + d n_i for every MP.
+
+    Parameters
+    ----------
+    mps : MPSet
+    config : PlanConfig
+
+    Returns
+    -------
+    (n, 3) float
+    """
+    result: FloatArray = mps.positions + config.safety_distance * mps.normals
+    return result
+
+
+def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
+                      workers: int | None = None,
+                      progress: Progress | None = None,
+                      chunk_runner: ChunkRunner | None = None) -> TimeMatrix:
+    """Compute every local path and the inspection-time matrix.
+
+    Parameters
+    ----------
+    checker : CollisionChecker
+        The prepared body (see :func:`prepare`).
+    mps : MPSet
+    config : PlanConfig
+    workers : int, optional
+        Processes to use; defaults to all cores. 1 computes in this process.
+    progress : callable, optional
+        Called with the fraction done, from 0 to 1.
+    chunk_runner : callable, optional
+        Computes the chunks of pairs elsewhere (e.g. on other machines): called with the
+        chunks, the node points and the normals, it yields a :class:`ChunkResult` per
+        chunk, in any order. Default: this machine's process pool.
+
+    Returns
+    -------
+    TimeMatrix
+
+    Raises
+    ------
+    InputError
+        When the home position is closer than D0 to the body.
+    """
+    workers = max(1, workers or os.cpu_count() or 1)
+    stats = MatrixStats(workers=workers)
+    home = np.asarray(config.home, dtype=np.float64)
+    if not checker.segment_is_free(home, home):
+        raise InputError("config.home", f"the home position is within D0 = {config.clearance} mm "
+                                        "of the body")
+    t0 = time.perf_counter()
+    q = approach_points(mps, config)
+    poses = _poses(checker, q, mps, config)
+    stats.pose_seconds = time.perf_counter() - t0
+    points = np.vstack([home, q])
+    home_n = np.asarray(config.home_normal, dtype=np.float64)
+    normals = np.vstack([home_n / np.linalg.norm(home_n), mps.normals])
+    angles = np.vstack([config.home_angles,
+                        [p.angles if p.angles else (np.nan, np.nan) for p in poses]])
+    usable = np.flatnonzero(np.concatenate([[True], [p.accessible for p in poses]]))
+    ii, jj = np.triu_indices(len(usable), k=1)
+    pairs = np.stack([usable[ii], usable[jj]], axis=1)
+    stats.pairs = len(pairs)
+
+    t1 = time.perf_counter()
+    paths: dict[tuple[int, int], LocalPath] = {}
+    for batch in _run_pairs(checker, config, points, normals, pairs, workers, progress,
+                            chunk_runner):
+        stats.dsv_only_blocked += batch.dsv_only_blocked
+        stats.fcl_only_blocked += batch.fcl_only_blocked
+        for (i, j), path in zip(batch.pairs.tolist(), batch.paths, strict=True):
+            if path is None:
+                stats.infeasible += 1
+                continue
+            paths[(i, j)] = path
+            if len(path.dummies):
+                stats.with_dummies += 1
+            else:
+                stats.direct += 1
+    stats.paths_seconds = time.perf_counter() - t1
+    return _assemble(points, normals, angles, poses, paths, config, stats)
+
+
+def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet,
+           config: PlanConfig) -> list[Pose]:
+    poses = choose_poses(q, mps.normals, config.probe, checker.bvh)
+    out = []
+    for i, pose in enumerate(poses):
+        if pose.accessible and not checker.segment_is_free(q[i], q[i]):
+            pose = Pose(None, float("nan"), f"the approach point is within D0 = "
+                                            f"{config.clearance:g} mm of the body")
+        out.append(pose)
+    return out
+
+
+def _assemble(points: FloatArray, normals: FloatArray, angles: FloatArray, poses: list[Pose],
+              paths: dict[tuple[int, int], LocalPath], config: PlanConfig,
+              stats: MatrixStats) -> TimeMatrix:
+    n = len(points)
+    trans = np.full((n, n), np.inf)
+    np.fill_diagonal(trans, 0.0)
+    for (i, j), path in paths.items():
+        trans[i, j] = trans[j, i] = path.length / config.speed
+    rot = rotation_time(angles[:, None, :], angles[None, :, :], config)
+    rot = np.where(np.isnan(rot), np.inf, rot)
+    times = trans + rot
+    np.fill_diagonal(times, 0.0)
+    return TimeMatrix(times, trans, rot, points, normals, angles, poses, paths, stats)
+
+
+# --- the pair loop, in this process or in forked workers -------------------------------------
+
+@dataclass
+class ChunkResult:
+    """The local paths of one chunk of pairs, and where the two tests disagreed."""
+
+    pairs: IntArray
+    paths: list[LocalPath | None]
+    dsv_only_blocked: int
+    fcl_only_blocked: int
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data (for sending between machines)."""
+        return {"pairs": self.pairs.tolist(), "dsv_only_blocked": self.dsv_only_blocked,
+                "fcl_only_blocked": self.fcl_only_blocked,
+                "paths": [None if p is None else
+                          {"dummies": p.dummies.tolist(), "length": p.length,
+                           "rule": p.rule.value, "direction": p.direction, "steps": p.steps}
+                          for p in self.paths]}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> ChunkResult:
+        """The inverse of :meth:`to_dict`."""
+        paths = [None if p is None else
+                 LocalPath(np.asarray(p["dummies"], dtype=np.float64).reshape(-1, 3),
+                           float(p["length"]), PathRule(p["rule"]), int(p["direction"]),
+                           int(p["steps"])) for p in data["paths"]]
+        return cls(np.asarray(data["pairs"], dtype=np.int64).reshape(-1, 2), paths,
+                   int(data["dsv_only_blocked"]), int(data["fcl_only_blocked"]))
+
+
+ChunkRunner = Callable[[list[IntArray], FloatArray, FloatArray], Iterator[ChunkResult]]
+_STATE: dict[str, Any] = {}
+
+
+def compute_chunk(search: LocalPathSearch, points: FloatArray, normals: FloatArray,
+                  chunk: IntArray) -> ChunkResult:
+    """The local paths of a chunk of pairs (node indices into ``points``).
+
+    Parameters
+    ----------
+    search : LocalPathSearch
+    points, normals : (N, 3) float
+        Home and the approach points; their normals.
+    chunk : (k, 2) int
+
+    Returns
+    -------
+    ChunkResult
+    """
+    cap = search.config.max_local_length
+    a, b = points[chunk[:, 0]], points[chunk[:, 1]]
+    length = np.linalg.norm(b - a, axis=1)
+    verdicts = search.checker.verdicts(a, b)
+    paths: list[LocalPath | None] = []
+    for (i, j), ln, ok in zip(chunk.tolist(), length.tolist(), verdicts.free.tolist(),
+                              strict=True):
+        if ln > cap:
+            paths.append(None)
+        elif ok:
+            paths.append(LocalPath(np.empty((0, 3)), ln))
+        else:
+            paths.append(search.search_dummies(points[i], normals[i], points[j], normals[j],
+                                               i, j))
+    return ChunkResult(chunk, paths, verdicts.dsv_only_blocked, verdicts.fcl_only_blocked)
+
+
+def _run_pairs(checker: CollisionChecker, config: PlanConfig, points: FloatArray,
+               normals: FloatArray, pairs: IntArray, workers: int,
+               progress: Progress | None,
+               chunk_runner: ChunkRunner | None) -> Iterator[ChunkResult]:
+    rng = np.random.default_rng(0)
+    order = rng.permutation(len(pairs))  # spread the expensive pairs over the chunks
+    size = max(16, min(1000, len(pairs) // (workers * 64) + 1))
+    chunks = [pairs[order[s:s + size]] for s in range(0, len(pairs), size)]
+    _STATE.update(search=LocalPathSearch(checker, config), points=points, normals=normals)
+    done = 0
+    _report(progress, done, len(pairs))
+    try:
+        with contextlib.ExitStack() as stack:
+            if chunk_runner is not None:
+                results: Iterator[ChunkResult] = chunk_runner(chunks, points, normals)
+            elif workers == 1 or len(chunks) <= 1:
+                results = map(_pair_chunk, chunks)
+            else:
+                pool = stack.enter_context(mp.get_context("fork").Pool(workers))
+                results = pool.imap_unordered(_pair_chunk, chunks)
+            for batch in results:
+                done += len(batch.pairs)
+                _report(progress, done, len(pairs))
+                yield batch
+    finally:
+        _STATE.clear()
+
+
+def _report(progress: Progress | None, done: int, total: int) -> None:
+    if progress is not None:
+        progress(done / total if total else 1.0)
+
+
+def _pair_chunk(chunk: IntArray) -> ChunkResult:
+    return compute_chunk(_STATE["search"], _STATE["points"], _STATE["normals"], chunk)

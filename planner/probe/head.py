@@ -1,0 +1,114 @@
+"""The indexing head: its grid of orientations, stylus directions and rotation times."""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+
+from planner.arrays import FloatArray
+from planner.config import PlanConfig, ProbeConfig
+from planner.geometry.tolerances import tol
+
+
+def index_grid(probe: ProbeConfig) -> FloatArray:
+    """All head orientations the probe can index to.
+
+    A = 0 points straight down whatever B is, so it appears once (with B = 0,
+    or the B of the range closest to 0). B = -180 and B = 180 are the same
+    orientation and appear once.
+
+    Parameters
+    ----------
+    probe : ProbeConfig
+
+    Returns
+    -------
+    (k, 2) float
+        (A, B) pairs in degrees.
+    """
+    step = probe.index_step
+    a_values = _range(probe.a_min, probe.a_max, step)
+    b_values = _range(probe.b_min, probe.b_max, step)
+    if probe.b_max - probe.b_min >= 360 - tol.angle_deg:
+        b_values = b_values[b_values < probe.b_min + 360 - step / 2]
+    pairs = []
+    for a in a_values:
+        if abs(a) <= tol.angle_deg:
+            pairs.append((0.0, float(b_values[np.argmin(np.abs(b_values))])))
+        else:
+            pairs.extend((float(a), float(b)) for b in b_values)
+    return np.array(pairs)
+
+
+def _range(lo: float, hi: float, step: float) -> FloatArray:
+    first = np.ceil((lo - tol.angle_deg) / step) * step
+    return np.arange(first, hi + tol.angle_deg, step)
+
+
+def stylus_direction(angles: npt.ArrayLike) -> FloatArray:
+    """Unit vector from the head towards the tip for head angles (A, B).
+
+    Parameters
+    ----------
+    angles : (..., 2) float
+        A and B in degrees.
+
+    Returns
+    -------
+    (..., 3) float
+
+    Examples
+    --------
+    >>> stylus_direction([0, 0]).round(6).tolist()
+    [0.0, -0.0, -1.0]
+    >>> stylus_direction([90, 90]).round(6).tolist()
+    [1.0, -0.0, -0.0]
+    """
+    ab = np.radians(np.asarray(angles, dtype=np.float64))
+    a, b = ab[..., 0], ab[..., 1]
+    return np.stack([np.sin(a) * np.sin(b), -np.sin(a) * np.cos(b), -np.cos(a)], axis=-1)
+
+
+def rotation_angle(from_angles: npt.ArrayLike, to_angles: npt.ArrayLike) -> FloatArray:
+    """|dA| + |dB| in degrees, B taking the short way round.
+
+    Parameters
+    ----------
+    from_angles, to_angles : (..., 2) float
+        Head angles (A, B) in degrees; broadcast against each other.
+
+    Returns
+    -------
+    (...) float
+
+    Examples
+    --------
+    >>> float(rotation_angle([30, 170], [30, -175]))
+    15.0
+    """
+    f = np.asarray(from_angles, dtype=np.float64)
+    t = np.asarray(to_angles, dtype=np.float64)
+    da = np.abs(t[..., 0] - f[..., 0])
+    db = np.abs((t[..., 1] - f[..., 1] + 180.0) % 360.0 - 180.0)
+    result: FloatArray = da + db
+    return result
+
+
+def rotation_time(from_angles: npt.ArrayLike, to_angles: npt.ArrayLike,
+                  config: PlanConfig) -> FloatArray:
+    """Time of a head rotation (paper eq. 7): angle / omega + t_s, zero when no rotation.
+
+    Parameters
+    ----------
+    from_angles, to_angles : (..., 2) float
+    config : PlanConfig
+
+    Returns
+    -------
+    (...) float
+        Seconds.
+    """
+    angle = rotation_angle(from_angles, to_angles)
+    moving = angle > tol.angle_deg
+    result: FloatArray = np.where(moving, angle / config.angular_speed + config.rotation_pause, 0.0)
+    return result

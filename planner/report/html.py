@@ -1,0 +1,75 @@
+"""A one-page HTML report of a plan: Table 4 against the baseline, the sequencing result,
+pictures from standard views and the MPs left out."""
+
+from __future__ import annotations
+
+import base64
+import html
+
+from planner.geometry.body import Body
+from planner.planning import PlanResult
+from planner.points import MPSet
+from planner.report.pictures import VIEWS, View, render
+
+
+def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probepath plan",
+                views: tuple[str, ...] = ("side", "top", "iso")) -> str:
+    """The report as one self-contained HTML page (pictures embedded as PNG).
+
+    Parameters
+    ----------
+    result : PlanResult
+    body : Body
+    mps : MPSet
+    title : str
+    views : tuple of str
+        Which of :data:`planner.report.pictures.VIEWS` to include.
+
+    Returns
+    -------
+    str
+    """
+    esc = html.escape
+    rows = "".join(
+        f"<tr><td>{esc(label)}</td><td>{base:,.1f}</td><td>{opt:,.1f}</td>"
+        f"<td>{rate:+.1f}%</td></tr>" for label, base, opt, rate in result.comparison())
+    left = result.plan.summary.inaccessible
+    left_rows = "".join(f"<tr><td>{esc(k)}</td><td>{esc(v)}</td></tr>" for k, v in left.items())
+    shown: list[View] = [v for v in VIEWS if v in views]
+    pictures = "".join(
+        f'<figure><img alt="{v} view" src="data:image/png;base64,'
+        f'{base64.b64encode(render(body, mps, result.plan, v, (1200, 650))).decode()}">'
+        f"<figcaption>{v} view</figcaption></figure>" for v in shown)
+    stages = ", ".join(f"{esc(k)} {v:.1f} s" for k, v in result.stage_seconds.items())
+    solver_rows = "".join(
+        f"<tr><td>{esc(r['solver'])}</td><td>{r['cost']:,.1f}</td><td>{r['runtime']:.1f}</td>"
+        f"<td>{r['iterations']}</td><td>{100 * r['gap']:.2f}%</td></tr>"
+        for r in result.solver_comparison)
+    solvers = (f"<h2>Solvers on this matrix (Table 3)</h2><table><tr><th>solver</th>"
+               f"<th>cost (s)</th><th>runtime (s)</th><th>iterations</th><th>gap</th></tr>"
+               f"{solver_rows}</table>" if solver_rows else
+               "<p>No solver comparison was asked for (<code>--compare</code>, or the job's "
+               "<code>solver.compare_seconds</code>).</p>")
+    return f"""<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>{esc(title)}</title>
+<style>
+body {{ font-family: sans-serif; margin: 2em; color: #222; }}
+table {{ border-collapse: collapse; margin: 1em 0; }}
+td, th {{ border: 1px solid #bbb; padding: 0.3em 0.7em; text-align: right; }}
+td:first-child, th:first-child {{ text-align: left; }}
+figure {{ margin: 1em 0; }} img {{ max-width: 100%; border: 1px solid #ddd; }}
+</style></head><body>
+<h1>{esc(title)}</h1>
+<p>{result.plan.summary.measured} MPs measured, {len(left)} left out.
+Solver <b>{esc(result.solver)}</b>: tour {result.tour_cost:,.1f} s, lower bound
+{result.lower_bound:,.1f} s, gap {100 * result.gap:.2f}%. Stages: {stages}.</p>
+<p>Frame: machine coordinates, {esc(body.frame)}.</p>
+<h2>Inspection time against hand programming (Table 4)</h2>
+<table><tr><th>metric</th><th>baseline</th><th>optimised</th><th>change</th></tr>{rows}</table>
+{solvers}
+<h2>Pictures</h2>{pictures}
+<h2>MPs left out</h2>
+<table><tr><th>MP</th><th>reason</th></tr>{left_rows or '<tr><td colspan="2">none</td></tr>'}
+</table>
+</body></html>
+"""

@@ -1,0 +1,110 @@
+"""Pictures of the body, the MPs and the probe path from standard views (no display needed)."""
+
+from __future__ import annotations
+
+import io
+from typing import Literal
+
+import numpy as np
+import numpy.typing as npt
+
+from planner.geometry.body import Body
+from planner.paths.assembly import Plan
+from planner.points import MPSet, MPType
+
+View = Literal["side", "top", "front", "iso"]
+VIEWS: tuple[View, ...] = ("side", "top", "front", "iso")
+"""side: from -Y (x right, z up); top: from +Z; front: from -X; iso: from (-1, -1, 1)."""
+
+TYPE_COLOURS = {MPType.SURFACE: "#1f77b4", MPType.TRIM: "#2ca02c", MPType.HOLE: "#d62728",
+                MPType.THREAD: "#9467bd", MPType.CIRCULAR_SLOT: "#ff7f0e",
+                MPType.SQUARE_SLOT: "#17becf"}
+MAX_FACES = 40000
+
+
+def _axes(view: View) -> npt.NDArray[np.float64]:
+    """Rows: the screen's right and up directions and the viewing direction (into the page)."""
+    if view == "side":
+        return np.array([[1.0, 0, 0], [0, 0, 1], [0, 1, 0]])
+    if view == "top":
+        return np.array([[1.0, 0, 0], [0, 1, 0], [0, 0, -1]])
+    if view == "front":
+        return np.array([[0.0, -1, 0], [0, 0, 1], [1, 0, 0]])
+    look = np.array([1.0, 1, -1]) / np.sqrt(3)
+    right = np.cross(look, [0, 0, 1.0])
+    right /= np.linalg.norm(right)
+    return np.array([right, np.cross(right, look), look])
+
+
+def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
+           size: tuple[int, int] = (1600, 900)) -> bytes:
+    """A PNG of the body (decimated when large), MPs coloured by type, the path with its
+    dummy points and head rotations, and inaccessible MPs circled in red.
+
+    Parameters
+    ----------
+    body : Body
+    mps : MPSet
+    plan : Plan, optional
+    view : {"side", "top", "front", "iso"}
+    size : (width, height) in pixels
+
+    Returns
+    -------
+    bytes
+        PNG data.
+    """
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        from matplotlib.collections import PolyCollection
+    except ImportError as exc:  # pragma: no cover
+        raise ImportError("pictures need matplotlib: pip install matplotlib") from exc
+    axes = _axes(view)
+    faces = body.faces
+    if len(faces) > MAX_FACES:
+        faces = faces[np.linspace(0, len(faces) - 1, MAX_FACES).astype(int)]
+    tri = body.vertices[faces] @ axes.T  # (m, 3, 3) screen x, y, depth
+    order = np.argsort(-tri[:, :, 2].mean(axis=1))  # far to near
+    dpi = 100
+    fig = plt.figure(figsize=(size[0] / dpi, size[1] / dpi), dpi=dpi)
+    ax = fig.add_axes((0.01, 0.01, 0.98, 0.94))
+    ax.add_collection(PolyCollection(list(tri[order][:, :, :2]), facecolors="#c8ccd4",
+                                     edgecolors="none", alpha=0.6))
+    left_out = set(plan.summary.inaccessible) if plan else set()
+    pos = mps.positions @ axes.T
+    for t, colour in TYPE_COLOURS.items():
+        k = np.array([p.type == t for p in mps])
+        if k.any():
+            ax.scatter(pos[k, 0], pos[k, 1], s=9, c=colour, label=t.value, zorder=3)
+    bad = np.array([p.id in left_out for p in mps])
+    if bad.any():
+        ax.scatter(pos[bad, 0], pos[bad, 1], s=80, facecolors="none", edgecolors="red",
+                   linewidths=1.5, label="inaccessible", zorder=4)
+    if plan is not None:
+        pts = np.array([m.end for m in plan.moves if m.kind in ("transition", "dummy")])
+        if len(pts):
+            path = pts @ axes.T
+            ax.plot(path[:, 0], path[:, 1], lw=0.6, c="#333333", zorder=2, label="path")
+        dummies = np.array([m.end for m in plan.moves if m.kind == "dummy"]).reshape(-1, 3)
+        if len(dummies):
+            d = dummies @ axes.T
+            ax.scatter(d[:, 0], d[:, 1], marker="x", s=14, c="black", zorder=4,
+                       label="dummy points")
+        turns = np.array([m.end for m in plan.moves if m.kind == "rotate"]).reshape(-1, 3)
+        if len(turns):
+            r = turns @ axes.T
+            ax.scatter(r[:, 0], r[:, 1], marker="^", s=22, c="#e377c2", zorder=4,
+                       label="head rotations")
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    ax.axis("off")
+    ax.legend(loc="upper right", fontsize=8, ncols=2, framealpha=0.8)
+    title = f"{view} view" + (f", {plan.summary.measured} MPs, "
+                              f"{plan.summary.total_time:.0f} s" if plan else "")
+    fig.suptitle(title, fontsize=11)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    plt.close(fig)
+    return buf.getvalue()

@@ -1,0 +1,95 @@
+"""The ``probepath`` console script as users run it: one command tree, usage errors, serve."""
+
+from __future__ import annotations
+
+import os
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+import pytest
+
+SCRIPT = Path(sys.executable).parent / "probepath"
+COMMANDS = ("serve", "worker", "hash-key", "example", "plan", "matrix", "compare")
+
+pytestmark = pytest.mark.skipif(not SCRIPT.exists(), reason="the console script is not installed")
+
+
+def _run(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([str(SCRIPT), *args], capture_output=True, text=True, timeout=120)
+
+
+def test_help_lists_all_seven_commands() -> None:
+    """`probepath --help` exits 0 and names every command of the planner and the service."""
+    done = _run("--help")
+    assert done.returncode == 0
+    listed = done.stdout.split("positional arguments:")[1]
+    for name in COMMANDS:
+        assert f"\n    {name} " in listed, name
+
+
+@pytest.mark.parametrize("name", COMMANDS)
+def test_every_command_has_its_own_help(name: str) -> None:
+    """`probepath COMMAND --help` exits 0 with that command's usage line."""
+    done = _run(name, "--help")
+    assert done.returncode == 0
+    assert done.stdout.startswith(f"usage: probepath {name} ")
+
+
+def test_the_planners_module_runs_with_python_m() -> None:
+    """`python -m planner.cli --help` exits 0 and lists the planner's commands."""
+    done = subprocess.run([sys.executable, "-m", "planner.cli", "--help"], capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0
+    assert "plan" in done.stdout and "matrix" in done.stdout
+
+
+@pytest.mark.parametrize("args", [("frobnicate",), ("plan",), ("hash-key",),
+                                  ("plan", "a.stl", "b.csv", "-o", "x", "--bogus"),
+                                  ("serve", "--port", "eighty")])
+def test_usage_errors_go_to_stderr_with_status_2(args: tuple[str, ...]) -> None:
+    """An unknown command, a missing or unknown argument, a bad value: exit 2, the usage on
+    standard error, nothing on standard output."""
+    done = _run(*args)
+    assert done.returncode == 2
+    assert done.stdout == ""
+    assert "usage: probepath" in done.stderr and "error:" in done.stderr
+
+
+def test_bad_input_names_the_file(tmp_path: Path) -> None:
+    """A mesh that does not exist: exit 2 and the field on standard error."""
+    done = _run("plan", str(tmp_path / "none.stl"), str(tmp_path / "none.csv"), "-o",
+                str(tmp_path))
+    assert done.returncode == 2
+    assert "probepath: error: body: no such file" in done.stderr
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def test_serve_listens_on_the_port_given(tmp_path: Path) -> None:
+    """`probepath serve --host 127.0.0.1 --port N` answers /healthz on N, whatever
+    PROBEPATH_PORT says."""
+    port = _free_port()
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_WORKERS": "0",
+           "PROBEPATH_SEED_EXAMPLE": "0", "PROBEPATH_PORT": str(_free_port())}
+    server = subprocess.Popen([str(SCRIPT), "serve", "--host", "127.0.0.1", "--port", str(port)],
+                              env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        status = None
+        for _ in range(150):
+            try:
+                status = httpx.get(f"http://127.0.0.1:{port}/healthz", timeout=1).status_code
+                break
+            except httpx.HTTPError:
+                time.sleep(0.2)
+        assert status == 200
+    finally:
+        server.terminate()
+        server.wait(timeout=30)

@@ -1,0 +1,90 @@
+"""The import graph of planner/ and app/: no circles, lazy imports included."""
+
+from __future__ import annotations
+
+import ast
+import graphlib
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def module_names(package: str, root: Path = ROOT) -> dict[str, Path]:
+    """Every module of a package under ``root``, by dotted name (a package by its
+    ``__init__``)."""
+    names = {}
+    for path in sorted((root / package).rglob("*.py")):
+        parts = list(path.relative_to(root).with_suffix("").parts)
+        if parts[-1] == "__init__":
+            parts.pop()
+        names[".".join(parts)] = path
+    return names
+
+
+def imported_modules(name: str, path: Path, known: set[str]) -> set[str]:
+    """The known modules that ``name`` imports anywhere in its file (at module level, in
+    functions, under ``TYPE_CHECKING``): ``from a import b`` counts as ``a.b`` when that is a
+    module, else as ``a``."""
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                anchor = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
+                base = f"{anchor}.{base}" if base else anchor
+            for alias in node.names:
+                found.add(f"{base}.{alias.name}" if f"{base}.{alias.name}" in known else base)
+    return {m for m in found if m in known and m != name}
+
+
+def import_graph(*packages: str, root: Path = ROOT) -> dict[str, set[str]]:
+    """Module -> the modules it imports, within ``packages``."""
+    modules = {n: p for pkg in packages for n, p in module_names(pkg, root).items()}
+    return {n: imported_modules(n, p, set(modules)) for n, p in modules.items()}
+
+
+def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    """One circle of the graph, or None."""
+    try:
+        tuple(graphlib.TopologicalSorter(graph).static_order())
+    except graphlib.CycleError as exc:
+        return list(exc.args[1])
+    return None
+
+
+@pytest.mark.parametrize("package", ["planner", "app"])
+def test_no_import_circles(package: str) -> None:
+    """No chain of imports, lazy ones included, leads from a module back to itself."""
+    graph = import_graph("planner", "app")
+    assert find_cycle({m: d for m, d in graph.items() if m.split(".")[0] == package}) is None
+
+
+def test_the_checker_finds_a_lazy_circle(tmp_path: Path) -> None:
+    """The check sees a circle closed by an import inside a function (as points <-> mpimport
+    was), and a relative one."""
+    pkg = tmp_path / "pkg"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("")
+    (pkg / "a.py").write_text("from pkg.b import f\n")
+    (pkg / "b.py").write_text("def f():\n    from . import a\n")
+    names = module_names("pkg", tmp_path)
+    graph = {n: imported_modules(n, p, set(names)) for n, p in names.items()}
+    assert graph["pkg.b"] == {"pkg.a"}
+    assert sorted(set(find_cycle(graph) or [])) == ["pkg.a", "pkg.b"]
+
+
+def test_planner_never_imports_the_service() -> None:
+    """planner/ is the pure library: no module of it imports app, lazily or not."""
+    modules = module_names("planner")
+    for name, path in modules.items():
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import)
+                     else [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            assert not any(n == "app" or n.startswith("app.") for n in names), name
+

@@ -1,0 +1,86 @@
+"""The wheel as users install it: alone it plans the example; with the service extra it serves."""
+
+from __future__ import annotations
+
+import os
+import socket
+import subprocess
+import sys
+import time
+import venv
+from pathlib import Path
+
+import httpx
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _run(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([str(a) for a in args], capture_output=True, text=True, cwd=cwd,
+                          timeout=900)
+
+
+@pytest.mark.slow
+def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path: Path) -> None:
+    """`pip install probepath` (the wheel, no extras) in a fresh venv: no fastapi, `probepath
+    example` and `probepath plan` work, and `probepath serve` names the extra to install; after
+    `pip install probepath[service]` the service migrates its database and is ready."""
+    built = _run(sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", tmp_path / "whl",
+                 ROOT, cwd=tmp_path)
+    assert built.returncode == 0, built.stderr
+    wheel = next((tmp_path / "whl").glob("probepath-*.whl"))
+    venv.create(tmp_path / "venv", with_pip=True)
+    bin_dir = tmp_path / "venv" / "bin"
+    installed = _run(bin_dir / "python", "-m", "pip", "install", "-q", wheel, cwd=tmp_path)
+    if installed.returncode != 0 and ("No matching distribution" in installed.stderr
+                                      or "NewConnectionError" in installed.stderr):
+        pytest.skip(f"the package registry cannot be reached: {installed.stderr[-300:]}")
+    assert installed.returncode == 0, installed.stderr
+    for module in ("fastapi", "sqlalchemy", "celery", "uvicorn", "app.settings"):
+        probe = _run(bin_dir / "python", "-c", f"import {module}", cwd=tmp_path)
+        assert probe.returncode != 0, f"{module} is importable without the service extra"
+    example = _run(bin_dir / "probepath", "example", "-o", tmp_path / "ex", cwd=tmp_path)
+    assert example.returncode == 0, example.stderr
+    planned = _run(bin_dir / "probepath", "plan", tmp_path / "ex" / "example_body.stl",
+                   tmp_path / "ex" / "example_mps.csv", "--time-limit", "1", "-o",
+                   tmp_path / "plan", cwd=tmp_path)
+    assert planned.returncode == 0, planned.stderr[-2000:]
+    assert "total inspection time" in (tmp_path / "plan" / "summary.txt").read_text()
+    assert (tmp_path / "plan" / "program.dms").read_text().startswith("DMISMN/")
+    serve = _run(bin_dir / "probepath", "serve", cwd=tmp_path)
+    assert serve.returncode == 2
+    assert "pip install 'probepath[service]'" in serve.stderr
+
+    # the same wheel with the service extra runs the service: its migrations are inside it
+    extra = _run(bin_dir / "python", "-m", "pip", "install", "-q", f"{wheel}[service]",
+                 cwd=tmp_path)
+    assert extra.returncode == 0, extra.stderr
+    port = _free_port()
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path / "data"), "PROBEPATH_WORKERS": "0",
+           "PROBEPATH_SEED_EXAMPLE": "0"}
+    server = subprocess.Popen([bin_dir / "probepath", "serve", "--port", str(port)], env=env,
+                              cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                              text=True)
+    try:
+        status = _poll(f"http://127.0.0.1:{port}/readyz")
+    finally:
+        server.terminate()
+        _, err = server.communicate(timeout=30)
+    assert status == 200, err[-2000:]
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _poll(url: str, seconds: float = 60) -> int | None:
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        try:
+            return httpx.get(url, timeout=1).status_code
+        except httpx.HTTPError:
+            time.sleep(0.3)
+    return None
