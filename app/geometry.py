@@ -16,10 +16,14 @@ from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
 from planner.geometry.nodes import refine_nodes
 
+GEOMETRY_VERSION = 2
+"""Raised whenever the nodes made from one stored file change (2: coincident vertices are
+merged on loading), so nodes cached on disk by an earlier version are not reused."""
+
 
 def geometry_key(sha256: str, units: str, transform: object, config: PlanConfig) -> str:
     """What the prepared geometry depends on, as one digest."""
-    parts = [sha256, units, transform, config.node_spacing, config.clearance,
+    parts = [GEOMETRY_VERSION, sha256, units, transform, config.node_spacing, config.clearance,
              config.collision_mode.value]
     return hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()[:32]
 

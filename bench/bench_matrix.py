@@ -125,9 +125,8 @@ def main() -> None:
 
     find(naive, *pairs[0])  # warm-up (compiled kernels), not timed
     find(indexed, *pairs[0])
-    # pair by pair, naive then box tree, so both meet the same machine load; the box tree
-    # is fast, so each pair is repeated (a fresh search each time) and the mean taken
-    repeats = 20
+    # pair by pair, naive then box tree, so both meet the same machine load; each search once
+    # and fresh (no verdict is cached), both after the warm-up above
     got_naive: list[LocalPath | None] = []
     got_index: list[LocalPath | None] = []
     t_naive = t_index = 0.0
@@ -136,16 +135,14 @@ def main() -> None:
         got_naive.append(find(naive, i, j))
         t_naive += time.perf_counter() - t
         t = time.perf_counter()
-        for _ in range(repeats):
-            got = find(indexed, i, j)
-        t_index += (time.perf_counter() - t) / repeats
-        got_index.append(got)
+        got_index.append(find(indexed, i, j))
+        t_index += time.perf_counter() - t
     same = all((a is None) == (b is None) for a, b in zip(got_naive, got_index, strict=True))
     per_pair = t_naive / len(pairs)
     per_pair_index = t_index / len(pairs)
     print(f"sampled pairs, mode dsv, one core: naive scan {per_pair * 1e3:.1f} ms per pair "
           f"over {len(pairs)} sampled pairs, box tree {per_pair_index * 1e3:.3f} ms per pair on "
-          f"the same pairs (each repeated {repeats}x, interleaved); same verdicts: {same}")
+          f"the same pairs (interleaved, each once); same verdicts: {same}")
     print(f"ratio naive / box tree, same {len(pairs)} pairs, one core: "
           f"{per_pair / per_pair_index:.0f}x")
     total_pairs = len(q) * (len(q) - 1) // 2

@@ -4,7 +4,9 @@ Prints the paper's Table 3 (SA, ACO, GA and the default solver at equal budgets 
 matrix, with the lower bound and each gap), the optimised plan against the
 hand-programming baseline (Table 4), and the default solver's gap to the proven optimum
 on every TSPLIB instance in ../shared/data/tsplib. Run:
-``.venv/bin/python bench/bench_sequence.py [--budget 10] [--skip-tsplib]``.
+``.venv/bin/python bench/bench_sequence.py [--budget 10] [--skip-tsplib] [--home X,Y,Z]``
+(home defaults to ``HOME`` below, a corner beside the body; ``probepath plan``'s is
+PlanConfig's).
 """
 
 from __future__ import annotations
@@ -28,10 +30,15 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--budget", type=float, default=10.0, help="seconds per solver")
     ap.add_argument("--skip-tsplib", action="store_true")
+    ap.add_argument("--home", default=",".join(f"{c:g}" for c in HOME),
+                    help="home position X,Y,Z in mm (probepath plan's default is "
+                    f"{','.join(f'{c:g}' for c in PlanConfig().home)})")
     args = ap.parse_args()
+    home = tuple(float(c) for c in args.home.split(","))
 
     body, mps = example()
-    cfg = PlanConfig(home=HOME)
+    cfg = PlanConfig(home=home)
+    print(f"example: {len(mps)} MPs, home ({args.home}), other settings PlanConfig's defaults")
     result = plan(body, mps, cfg, stop=MaxRuntime(args.budget))
     print(f"plan: {result.plan.summary.measured} MPs measured, "
           f"{len(result.plan.summary.inaccessible)} left out; stages "

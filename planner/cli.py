@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -100,6 +101,8 @@ def _matrix_argument(text: str) -> list[list[float]]:
     if (not isinstance(value, list) or len(value) != 4
             or not all(isinstance(r, list) and len(r) == 4 for r in value)):
         raise argparse.ArgumentTypeError("expected a JSON 4x4 matrix")
+    if not all(type(x) in (int, float) and math.isfinite(x) for r in value for x in r):
+        raise argparse.ArgumentTypeError("the 4x4 matrix must hold finite numbers only")
     return value
 
 

@@ -11,7 +11,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from planner.arrays import FloatArray
 from planner.errors import InputError, first_error
-from planner.geometry.tolerances import tol
+from planner.tolerances import tol
 
 
 class MPType(StrEnum):

@@ -37,6 +37,12 @@ def test_each_format_gives_a_box_eight_corners(kind: str) -> None:
     node refinement does not double the nodes along shared edges."""
     body = load_body(_box_bytes(kind), file_type=kind)
     assert len(body.vertices) == 8 and len(body.faces) == 12
+    box = trimesh.creation.box(extents=(1.0, 2.0, 3.0))
+    # the same triangles, corner by corner in the same order (so the same orientation)
+    def triangles(v, f) -> list[tuple[float, ...]]:
+        return sorted(tuple(row) for row in np.round(v[f].reshape(-1, 9), 6) + 0.0)
+    assert triangles(body.vertices, body.faces) == triangles(box.vertices, box.faces)
+    assert body.to_trimesh().volume == pytest.approx(6.0)
 
 
 def test_gzipped_file_loads_by_path(tmp_path) -> None:

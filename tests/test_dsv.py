@@ -66,6 +66,23 @@ def test_index_agrees_with_the_naive_scan(a, b) -> None:
     assert _TEST.segment_is_free(pa, pb) == _SCAN.segment_is_free(pa, pb)
 
 
+def test_the_naive_scan_is_every_nodes_distance_to_the_segment() -> None:
+    """The reference scan (searching only the box grown by epsilon = D0) agrees with the
+    distance from every node to the segment, computed here from its definition: the closest
+    point of the segment is a + t (b - a) with t the node's projection clipped to [0, 1]."""
+    rng = np.random.default_rng(11)
+    a = rng.uniform([-20, -60, -10], [220, 60, 45], size=(300, 3))
+    b = a + rng.normal(0.0, 40.0, size=(300, 3))
+    blocked = 0
+    for p, q in zip(a, b, strict=True):
+        d = q - p
+        t = np.clip((_NODES - p) @ d / (d @ d), 0.0, 1.0)
+        nearest = np.linalg.norm(_NODES - (p + t[:, None] * d), axis=1).min()
+        assert _SCAN.segment_is_free(p, q) == (nearest > D0)
+        blocked += nearest <= D0
+    assert 30 < blocked < 270  # both verdicts are exercised
+
+
 def test_batched_segments_match_one_by_one() -> None:
     """Testing many segments at once gives the same answers as one at a time."""
     rng = np.random.default_rng(3)

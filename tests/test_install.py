@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import socket
 import subprocess
 import sys
@@ -26,8 +27,12 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
     """`pip install probepath` (the wheel, no extras) in a fresh venv: no fastapi, `probepath
     example` and `probepath plan` work, and `probepath serve` names the extra to install; after
     `pip install probepath[service]` the service migrates its database and is ready."""
+    # built from a copy: setuptools' build/ folder in the tree could hold modules since removed
+    source = tmp_path / "source"
+    shutil.copytree(ROOT, source, ignore=shutil.ignore_patterns(
+        ".venv", "build", "*.egg-info", "data", "node_modules", "__pycache__", ".*_cache", ".git"))
     built = _run(sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", tmp_path / "whl",
-                 ROOT, cwd=tmp_path)
+                 source, cwd=tmp_path)
     assert built.returncode == 0, built.stderr
     wheel = next((tmp_path / "whl").glob("probepath-*.whl"))
     venv.create(tmp_path / "venv", with_pip=True)

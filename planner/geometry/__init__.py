@@ -1,8 +1,7 @@
 """Geometry: the body mesh, its refined nodes, and the two collision tests.
 
 The DSV node test (:class:`NodeClearance` over a :class:`PointTree` of the nodes)
-and the FCL swept-capsule test (:class:`BodyBVH`) meet in :class:`CollisionChecker`;
-every tolerance lives in :data:`tol`.
+and the FCL swept-capsule test (:class:`BodyBVH`) meet in :class:`CollisionChecker`.
 """
 
 from planner.geometry.body import MESH_FORMATS, UNIT_SCALE, Body, body_from_arrays, load_body
@@ -11,7 +10,6 @@ from planner.geometry.collision import CollisionChecker, SegmentVerdicts
 from planner.geometry.dsv import NodeClearance
 from planner.geometry.nodes import refine_nodes
 from planner.geometry.nodetree import PointTree
-from planner.geometry.tolerances import tol
 
 __all__ = [
     "MESH_FORMATS",
@@ -25,5 +23,4 @@ __all__ = [
     "body_from_arrays",
     "load_body",
     "refine_nodes",
-    "tol",
 ]

@@ -16,7 +16,7 @@ import trimesh
 
 from planner.arrays import FloatArray, IntArray
 from planner.errors import InputError
-from planner.geometry.tolerances import tol
+from planner.tolerances import tol
 
 Units = Literal["mm", "m", "inch"]
 Up = Literal["y", "z"]

@@ -12,11 +12,10 @@ from collections.abc import Sequence
 
 import fcl
 import numpy as np
-import numpy.typing as npt
 
 from planner.arrays import FloatArray
 from planner.geometry.body import Body
-from planner.geometry.tolerances import tol
+from planner.tolerances import tol
 
 _FLIP = np.diag([1.0, -1.0, -1.0])
 
@@ -51,7 +50,7 @@ def rotation_z_to(u: FloatArray) -> FloatArray:
     ])
 
 
-def quaternion_z_to(ux: float, uy: float, uz: float) -> npt.NDArray[np.float64]:
+def quaternion_z_to(ux: float, uy: float, uz: float) -> FloatArray:
     """Unit quaternion (w, x, y, z), FCL's order, that turns +Z onto the unit vector u.
 
     Examples

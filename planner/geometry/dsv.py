@@ -15,7 +15,7 @@ import numpy.typing as npt
 
 from planner.arrays import FloatArray
 from planner.geometry.nodetree import PointTree
-from planner.geometry.tolerances import tol
+from planner.tolerances import tol
 
 
 def point_segment_distance(points: FloatArray, a: FloatArray, b: FloatArray) -> FloatArray:

@@ -15,7 +15,7 @@ import numpy as np
 import numpy.typing as npt
 
 from planner.arrays import BoolArray, FloatArray
-from planner.geometry.tolerances import tol
+from planner.tolerances import tol
 
 LEAF_SIZE = 32
 """Points per leaf."""

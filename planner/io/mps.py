@@ -256,5 +256,15 @@ def read_mps_csv(path: str | Path) -> MPSet:
 
 
 def read_mps_file(path: Path, type_from_label: bool = False) -> MPSet:
-    """MPs from a CSV, JSON or QIF file, by its suffix; every rejected row is named."""
-    return read_mp_file(path.name, path.read_bytes(), type_from_label).mpset()
+    """MPs from a CSV, JSON or QIF file, by its suffix; every rejected row is named.
+
+    Raises
+    ------
+    InputError
+        At ``mps`` when the file cannot be read; for a bad row, naming it.
+    """
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise InputError("mps", f"cannot read {path}: {exc.strerror or exc}") from exc
+    return read_mp_file(path.name, data, type_from_label).mpset()

@@ -6,9 +6,8 @@ import math
 from pathlib import Path
 
 import numpy as np
-import numpy.typing as npt
 
-from planner.arrays import IntArray
+from planner.arrays import FloatArray, IntArray
 
 
 def read_tsplib(path: str | Path) -> tuple[str, IntArray]:
@@ -72,7 +71,7 @@ def _explicit(values: IntArray, n: int, fmt: str) -> IntArray:
     return m
 
 
-def _coordinate_costs(xy: npt.NDArray[np.float64], kind: str) -> IntArray:
+def _coordinate_costs(xy: FloatArray, kind: str) -> IntArray:
     dx = xy[:, None, 0] - xy[None, :, 0]
     dy = xy[:, None, 1] - xy[None, :, 1]
     if kind == "EUC_2D":
@@ -84,7 +83,7 @@ def _coordinate_costs(xy: npt.NDArray[np.float64], kind: str) -> IntArray:
         t = np.floor(r + 0.5)
         return np.where(t < r, t + 1, t).astype(np.int64)
     if kind == "GEO":
-        def rad(v: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+        def rad(v: FloatArray) -> FloatArray:
             deg = np.trunc(v)
             return math.pi * (deg + 5.0 * (v - deg) / 3.0) / 180.0
         lat, lon = rad(xy[:, 0]), rad(xy[:, 1])

@@ -13,11 +13,11 @@ import numpy as np
 
 from planner.arrays import FloatArray
 from planner.config import PlanConfig
-from planner.geometry.tolerances import tol
 from planner.paths.matrix import TimeMatrix
 from planner.points import MPSet
 from planner.probe.head import rotation_angle, rotation_time
 from planner.probe.touches import measuring_path
+from planner.tolerances import tol
 
 MOVE_KINDS = ("rotate", "transition", "dummy", "touch", "retract", "position")
 """``transition`` ends at an approach point or home, ``dummy`` at a dummy point."""

@@ -22,11 +22,11 @@ from scipy.sparse.csgraph import dijkstra
 from planner.arrays import FloatArray
 from planner.config import PlanConfig
 from planner.geometry.collision import CollisionChecker
-from planner.geometry.tolerances import tol
 from planner.paths.assembly import PathBuilder, Plan
 from planner.paths.localpath import AXES
 from planner.paths.matrix import TimeMatrix
 from planner.points import MPSet
+from planner.tolerances import tol
 
 
 class ClearanceCube:
@@ -58,7 +58,7 @@ class ClearanceCube:
     def faces_of(self, p: FloatArray) -> npt.NDArray[np.bool_]:
         """(6,) bool: which faces (-x, +x, -y, +y, -z, +z) the point lies on."""
         span = float(np.max(self.hi - self.lo))
-        eps = tol.relative * span
+        eps = tol.fraction * span
         return np.array([abs(p[k] - [self.lo, self.hi][s][k]) <= eps
                          for k in range(3) for s in (0, 1)])
 

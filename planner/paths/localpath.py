@@ -28,7 +28,7 @@ from planner.config import CollisionMode, PlanConfig
 from planner.geometry.collision import CollisionChecker
 from planner.geometry.dsv import NodeClearance
 from planner.geometry.nodetree import segment_clear
-from planner.geometry.tolerances import tol
+from planner.tolerances import tol
 
 AXES = np.array([[1.0, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]])
 """The six axis directions of scenario 2."""

@@ -7,7 +7,7 @@ import numpy.typing as npt
 
 from planner.arrays import FloatArray
 from planner.config import PlanConfig, ProbeConfig
-from planner.geometry.tolerances import tol
+from planner.tolerances import tol
 
 
 def index_grid(probe: ProbeConfig) -> FloatArray:
@@ -41,8 +41,8 @@ def index_grid(probe: ProbeConfig) -> FloatArray:
 
 
 def _range(lo: float, hi: float, step: float) -> FloatArray:
-    first = np.ceil((lo - tol.angle_deg) / step) * step
-    return np.arange(first, hi + tol.angle_deg, step)
+    first = np.ceil(lo / step - tol.relative) * step
+    return np.arange(first, hi + step * tol.fraction, step)
 
 
 def stylus_direction(angles: npt.ArrayLike) -> FloatArray:

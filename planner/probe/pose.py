@@ -10,8 +10,8 @@ import numpy as np
 from planner.arrays import FloatArray
 from planner.config import ProbeConfig
 from planner.geometry.bvh import BodyBVH, rotation_z_to
-from planner.geometry.tolerances import tol
 from planner.probe.head import index_grid, stylus_direction
+from planner.tolerances import tol
 
 
 @dataclass(frozen=True)

@@ -6,8 +6,8 @@ import io
 from typing import Literal
 
 import numpy as np
-import numpy.typing as npt
 
+from planner.arrays import FloatArray
 from planner.geometry.body import Body
 from planner.paths.assembly import Plan
 from planner.points import MPSet, MPType
@@ -22,7 +22,7 @@ TYPE_COLOURS = {MPType.SURFACE: "#1f77b4", MPType.TRIM: "#2ca02c", MPType.HOLE: 
 MAX_FACES = 40000
 
 
-def _axes(view: View) -> npt.NDArray[np.float64]:
+def _axes(view: View) -> FloatArray:
     """Rows: the screen's right and up directions and the viewing direction (into the page)."""
     if view == "side":
         return np.array([[1.0, 0, 0], [0, 0, 1], [0, 1, 0]])

@@ -7,12 +7,13 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from planner.arrays import FloatArray
 from planner.geometry.body import Body
 from planner.paths.assembly import Plan
 from planner.points import MPSet
 
 
-def decimate(body: Body, max_faces: int = 60000) -> tuple[npt.NDArray[np.float64],
+def decimate(body: Body, max_faces: int = 60000) -> tuple[FloatArray,
                                                           npt.NDArray[np.int64]]:
     """Vertex clustering: snap vertices to a grid coarse enough to keep at most about
     ``max_faces`` triangles, merge them, and drop the triangles that collapse.

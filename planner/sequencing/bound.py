@@ -8,8 +8,8 @@ import numpy.typing as npt
 from scipy.optimize import linear_sum_assignment
 
 from planner.arrays import FloatArray
-from planner.geometry.tolerances import tol
 from planner.sequencing.problem import TourProblem
+from planner.tolerances import tol
 
 _RELATIVE = tol.relative  # a plain float: numba freezes it into the kernel
 

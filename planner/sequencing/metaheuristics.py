@@ -10,7 +10,7 @@ import numba
 import numpy as np
 
 from planner.arrays import FloatArray, IntArray
-from planner.geometry.tolerances import tol
+from planner.tolerances import tol
 
 _TIME = tol.time  # a plain float: numba freezes it into the kernels
 

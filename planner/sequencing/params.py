@@ -18,7 +18,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from planner.config import read_table
-from planner.errors import InputError
+from planner.errors import InputError, first_error
 
 
 class SolverName(StrEnum):
@@ -89,9 +89,8 @@ class SolverParams(BaseModel):
         try:
             return cls.model_validate(data)
         except ValidationError as exc:
-            err = exc.errors()[0]
-            field = ".".join(["solver", "params", *(str(x) for x in err["loc"])])
-            raise InputError(field, str(err["msg"]).removeprefix("Value error, ")) from exc
+            field, reason = first_error(exc.errors())
+            raise InputError(".".join(filter(None, ["solver.params", field])), reason) from exc
 
     @classmethod
     def from_file(cls, path: str | Path) -> Self:

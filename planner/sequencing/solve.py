@@ -17,7 +17,6 @@ import numpy.typing as npt
 
 from planner.arrays import FloatArray, IntArray
 from planner.errors import InputError
-from planner.geometry.tolerances import tol
 from planner.sequencing import metaheuristics as mh
 from planner.sequencing.params import (
     ACOParams,
@@ -36,6 +35,7 @@ from planner.sequencing.stop import (
     NoImprovement,
     StoppingCriterion,
 )
+from planner.tolerances import tol
 
 _Found = tuple[IntArray, int, list[tuple[float, float]]]
 MIN_TEMPERATURE = 1e-12

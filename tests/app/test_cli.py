@@ -67,6 +67,27 @@ def test_bad_input_names_the_file(tmp_path: Path) -> None:
     assert "probepath: error: body: no such file" in done.stderr
 
 
+def test_a_missing_mp_file_names_the_mps(tmp_path: Path) -> None:
+    """A mesh that exists and an MP file that does not: exit 2 naming the MP file."""
+    assert _run("example", "-o", str(tmp_path)).returncode == 0
+    done = _run("matrix", str(tmp_path / "example_body.stl"), str(tmp_path / "none.csv"))
+    assert done.returncode == 2, done.stderr
+    assert "probepath: error: mps: cannot read" in done.stderr and "none.csv" in done.stderr
+    assert "Traceback" not in done.stderr
+
+
+@pytest.mark.parametrize("transform", ['[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,"a"]]',
+                                       "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,NaN]]",
+                                       "[[1,0,0],[0,1,0],[0,0,1]]"])
+def test_a_transform_that_is_not_a_4x4_of_numbers_is_a_usage_error(tmp_path: Path,
+                                                                   transform: str) -> None:
+    """Text, NaN or a 3x3 in --transform: exit 2 with the option named, no traceback."""
+    done = _run("plan", str(tmp_path / "b.stl"), str(tmp_path / "m.csv"), "--transform",
+                transform, "-o", str(tmp_path))
+    assert done.returncode == 2
+    assert "argument --transform" in done.stderr and "Traceback" not in done.stderr
+
+
 def _free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))

@@ -29,7 +29,11 @@ class Tolerances:
         Times (s) closer than this are equal: an improvement of a tour must be larger.
     relative : float
         Relative change below which a value counts as unchanged (a lower bound that
-        stopped improving); also the box-face test's fraction of the box size.
+        stopped improving, an angle just below a grid angle in grid steps).
+    fraction : float
+        A position within this fraction of a size counts as on it: an angle within this
+        fraction of the index step above a range's end is in the range, a point within
+        this fraction of a box's largest side is on the box's face.
     """
 
     zero_length: float = 1e-9
@@ -40,6 +44,7 @@ class Tolerances:
     cosine: float = 1e-12
     time: float = 1e-9
     relative: float = 1e-9
+    fraction: float = 1e-6
 
 
 tol = Tolerances()
