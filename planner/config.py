@@ -75,7 +75,6 @@ class ProbeConfig(_Model):
     head_length: float = Field(60.0, ge=0)
     max_touch_angle: float = Field(45.0, ge=0, lt=90,
                                    description="largest angle between stylus and -normal")
-    pose_clearance: float = Field(1.0, ge=0, description="gap kept between probe and body")
 
     @model_validator(mode="after")
     def _check_ranges(self) -> Self:
@@ -85,6 +84,81 @@ class ProbeConfig(_Model):
             raise ValueError("b_max is smaller than b_min")
         if self.stylus_diameter > self.tip_diameter:
             raise ValueError("stylus_diameter is larger than tip_diameter")
+        return self
+
+
+class MachineKind(StrEnum):
+    """How the indexing head is carried."""
+
+    BRIDGE = "bridge"
+    """A vertical ram from above; the ram axis is +Z and A0 points down (-Z)."""
+    HORIZONTAL_ARM = "horizontal_arm"
+    """A horizontal cantilever arm from the body's side (the paper's cell); A0 points along
+    the arm, away from its column."""
+
+
+class PartClearances(_Model):
+    """The gap each part of the probe assembly keeps from the body, mm.
+
+    ``tip`` is measured from the tip centre (the paper's D0 on the tip path); the others
+    from the part's surface.
+    """
+
+    tip: float = Field(4.0, ge=0, description="tip centre to the body (D0)")
+    stem: float = Field(2.0, ge=0)
+    probe_body: float = Field(3.0, ge=0)
+    head: float = Field(5.0, ge=0)
+    ram: float = Field(10.0, ge=0)
+    touch: float = Field(0.5, ge=0, description="parts entering a feature during its touches")
+
+
+class AxisRange(_Model):
+    """A closed interval, mm."""
+
+    min: float
+    max: float
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Self:
+        if self.max < self.min:
+            raise ValueError("max is smaller than min")
+        return self
+
+
+class MachineConfig(_Model):
+    """The machine that carries the head: its kind, ram, travel and clearances.
+
+    The kinematic chain from the tip: the tip centre T; the stylus stem and the probe body
+    along -s (s = stylus direction, head to tip, see :mod:`planner.machine`); the head's
+    pivot P at ``probe.stylus_length + probe.body_length`` behind T; the head housing
+    (``probe.head_diameter`` x ``probe.head_length``) on the ram axis from P back along the
+    ram; the ram, a square ``ram_width`` section, ``ram_length`` behind the housing.
+    """
+
+    kind: MachineKind = MachineKind.BRIDGE
+    ram_direction: tuple[float, float, float] | None = Field(
+        None, description="unit vector from the head back along the ram; default +Z for a "
+        "bridge, for a horizontal arm the horizontal axis the MPs face most")
+    ram_width: float = Field(100.0, gt=0, description="side of the ram's square section")
+    ram_length: float = Field(800.0, ge=0, description="ram modelled behind the housing")
+    b_wraps: bool = Field(False, description="B may turn through +-180 deg (else it moves "
+                          "within [b_min, b_max] only)")
+    travel_x: AxisRange | None = Field(None, description="pivot X travel; None: unlimited")
+    travel_y: AxisRange | None = None
+    travel_z: AxisRange | None = None
+    clearances: PartClearances = PartClearances()
+
+    @model_validator(mode="after")
+    def _check_ram(self) -> Self:
+        if self.ram_direction is not None:
+            r = self.ram_direction
+            if sum(c * c for c in r) == 0:
+                raise ValueError("ram_direction is zero")
+            if self.kind == MachineKind.BRIDGE and abs(r[2]) < 0.999 * sum(c * c for c in r) ** .5:
+                raise ValueError("a bridge's ram is vertical: ram_direction must be +-Z")
+            if (self.kind == MachineKind.HORIZONTAL_ARM
+                    and abs(r[2]) > 1e-6 * sum(c * c for c in r) ** .5):
+                raise ValueError("a horizontal arm's ram_direction must be horizontal (z = 0)")
         return self
 
 
@@ -113,6 +187,7 @@ class PlanConfig(_Model):
     hole_touches: int = Field(4, ge=3, le=64, description="touches around a hole or thread")
     clearance_margin: float = Field(100.0, gt=0, description="baseline clearance cube margin")
     probe: ProbeConfig = ProbeConfig()
+    machine: MachineConfig = MachineConfig()
 
     @property
     def max_local_length(self) -> float:

@@ -2,20 +2,24 @@
 
 from __future__ import annotations
 
+import itertools
 import time
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from planner.arrays import FloatArray
 from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
+from planner.machine import describe_machine, head_frame
 from planner.paths.assembly import Plan, assemble, save_json
 from planner.paths.baseline import baseline_plan
+from planner.paths.legs import LegPlanner
 from planner.paths.matrix import ChunkRunner, TimeMatrix, build_time_matrix, prepare
 from planner.points import MPSet
 from planner.sequencing import (
@@ -27,6 +31,7 @@ from planner.sequencing import (
     lower_bound,
     solve,
 )
+from planner.verify import verify_plan
 
 Progress = Callable[[str, float], None]
 
@@ -59,6 +64,11 @@ class PlanResult:
     solver_comparison: list[dict[str, Any]] = field(default_factory=list)
     """The paper's Table 3 on this matrix, when asked for: solver, cost, runtime,
     iterations and gap to the lower bound."""
+    verification: dict[str, Any] = field(default_factory=dict)
+    """The independent verifier's report on the optimised plan (see
+    :class:`planner.verify.Verification`); empty when it was not run."""
+    machine: dict[str, Any] = field(default_factory=dict)
+    """The machine model the plan is for (see :func:`planner.machine.describe_machine`)."""
 
     @property
     def gap(self) -> float:
@@ -84,6 +94,12 @@ class PlanResult:
         lines.extend(f"  {k}: {why}" for k, why in s.inaccessible.items())
         lines.append(f"solver {self.solver}: tour {self.tour_cost:.1f} s, lower bound "
                      f"{self.lower_bound:.1f} s, gap {100 * self.gap:.2f}%")
+        if self.verification:
+            v = self.verification
+            least = {part: min(kinds.values()) for part, kinds in v["min_distance"].items()}
+            lines.append(f"verifier: {v['moves']} moves replayed with the whole probe, "
+                         f"{len(v['contacts'])} with a contact; least distance (mm) "
+                         + ", ".join(f"{p} {d:.1f}" for p, d in least.items()))
         lines.append("stages: " + ", ".join(f"{k} {v:.1f} s" for k, v in
                                             self.stage_seconds.items()))
         return "\n".join(lines)
@@ -93,7 +109,8 @@ class PlanResult:
         return {"plan": self.plan.to_dict(), "baseline": self.baseline.to_dict(),
                 "solver": self.solver, "tour_cost": self.tour_cost,
                 "lower_bound": self.lower_bound, "stage_seconds": self.stage_seconds,
-                "matrix_stats": self.matrix_stats, "solver_comparison": self.solver_comparison}
+                "matrix_stats": self.matrix_stats, "solver_comparison": self.solver_comparison,
+                "verification": self.verification, "machine": self.machine}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> PlanResult:
@@ -101,7 +118,8 @@ class PlanResult:
         return cls(Plan.from_dict(data["plan"]), Plan.from_dict(data["baseline"]),
                    data["solver"], data["tour_cost"], data["lower_bound"],
                    dict(data["stage_seconds"]), dict(data["matrix_stats"]),
-                   list(data.get("solver_comparison", [])))
+                   list(data.get("solver_comparison", [])), dict(data.get("verification", {})),
+                   dict(data.get("machine", {})))
 
     def save(self, path: str | Path) -> None:
         """Write the result as JSON."""
@@ -127,20 +145,24 @@ class Sequencing:
 
 def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
              stop: StoppingCriterion | None = None, seed: int = 0,
-             params: SolverParams | Mapping[str, object] | None = None) -> Sequencing:
+             params: SolverParams | Mapping[str, object] | None = None,
+             times: FloatArray | None = None, bound: bool = True) -> Sequencing:
     """The tour over accessible, joinable MPs, its cost, a lower bound, and the left-outs.
 
     MPs without a probe pose are left out with their reason; so are MPs that no
     chain of finite local paths joins to home (they cannot be in any finite tour).
     ``solver``, ``stop``, ``seed`` and ``params`` are :func:`planner.sequencing.solve`'s.
+    ``times`` replaces the matrix's times (legs found unsafe or dearer since); without
+    ``bound`` the lower bound is not computed (0).
 
     Returns
     -------
     Sequencing
     """
+    times = tm.times if times is None else times
     inaccessible = {mps[i].id: p.reason for i, p in enumerate(tm.poses) if not p.accessible}
     usable = np.flatnonzero(tm.accessible)
-    sub = TourProblem(tm.times[np.ix_(usable, usable)])
+    sub = TourProblem(times[np.ix_(usable, usable)])
     groups = sub.components()
     home_group = next(g for g in groups if 0 in g)
     for g in groups:
@@ -149,7 +171,7 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
                 inaccessible[mps[int(usable[k]) - 1].id] = (
                     "no chain of collision-free local paths joins it to home")
     nodes = usable[home_group]
-    problem = TourProblem(tm.times[np.ix_(nodes, nodes)])
+    problem = TourProblem(times[np.ix_(nodes, nodes)])
     result = solve(problem, solver, stop or MaxRuntime(10.0), seed, params)
     if not result.is_feasible():
         t = result.tour
@@ -159,8 +181,79 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
         raise InputError("mps", f"no tour without an A_inf leg was found; legs without a "
                                 f"collision-free local path: {names}. Raise max_steps or "
                                 "dummy_step, or leave these MPs out")
-    bound = lower_bound(problem, upper=result.cost)
-    return Sequencing([int(nodes[k]) for k in result.tour], result, bound, inaccessible)
+    found = lower_bound(problem, upper=result.cost) if bound else 0.0
+    return Sequencing([int(nodes[k]) for k in result.tour], result, found, inaccessible)
+
+
+INSERT_TRIES = 30
+"""Positions tried, cheapest first, when an MP is moved off an unsafe leg."""
+
+MOVES_PER_MP = 3
+"""Times an MP is moved off unsafe legs before it is left out."""
+
+
+def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner,
+                  seq: Sequencing) -> tuple[Sequencing, FloatArray, int]:
+    """Realise every leg of the tour with the whole assembly and move MPs off unsafe ones.
+
+    An MP at the end of a leg that no safe route realises is taken out and put back where
+    both its new legs are safe, trying the :data:`INSERT_TRIES` cheapest places (by the
+    matrix); an MP that fits nowhere is left out with that reason. The tour's cost is then
+    the realised legs' time.
+
+    Returns
+    -------
+    Sequencing
+        The safe tour (its result's cost is the realised time, its left-outs include the
+        MPs no safe leg reaches).
+    times : (N, N) float
+        The matrix with the realised legs' times (A_inf for unsafe ones).
+    moved : int
+        MPs moved or left out.
+    """
+    times = tm.times.copy()
+    tour = list(seq.tour)
+    dropped: dict[str, str] = {}
+    moved = 0
+    tries: dict[int, int] = {}
+
+    def safe(i: int, j: int) -> bool:
+        leg = legs.leg(i, j)
+        times[i, j] = np.inf if leg is None else leg.time
+        return leg is not None
+
+    for _ in range(5 * len(tour) + 10):
+        cycle = [*tour, 0]
+        bad = next(((i, j) for i, j in itertools.pairwise(cycle) if not safe(i, j)), None)
+        if bad is None:
+            break
+        node = bad[1] or bad[0]
+        tour.remove(node)
+        moved += 1
+        tries[node] = tries.get(node, 0) + 1
+        cycle = [*tour, 0]
+        if tries[node] > MOVES_PER_MP:  # it keeps landing next to unsafe legs
+            dropped[mps[node - 1].id] = ("no safe place in the tour: the legs to and from "
+                                         "it keep meeting unsafe neighbours")
+            continue
+        before, after = np.array(cycle[:-1]), np.array(cycle[1:])
+        with np.errstate(invalid="ignore"):  # inf - inf where both legs are A_inf
+            extra = tm.times[before, node] + tm.times[node, after] - tm.times[before, after]
+        gaps = np.argsort(np.where(np.isfinite(extra), extra, np.inf), kind="stable").tolist()
+        for p in gaps[:INSERT_TRIES]:
+            if safe(cycle[p], node) and safe(node, cycle[p + 1]):
+                tour.insert(p + 1, node)
+                break
+        else:
+            dropped[mps[node - 1].id] = ("no safe place in the tour: every leg tried to or "
+                                         "from it brings a part of the probe assembly "
+                                         "closer to the body than its clearance")
+    else:
+        raise RuntimeError("the tour repair did not settle")  # pragma: no cover
+    cost = float(sum(times[i, j] for i, j in itertools.pairwise([*tour, 0])))
+    result = replace(seq.result, cost=cost)
+    return replace(seq, tour=tour, result=result,
+                   inaccessible={**seq.inaccessible, **dropped}), times, moved
 
 
 def _name(mps: MPSet, node: int) -> str:
@@ -173,7 +266,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
          checker: CollisionChecker | None = None,
          chunk_runner: ChunkRunner | None = None,
          compare_seconds: float | None = None,
-         params: SolverParams | Mapping[str, object] | None = None) -> PlanResult:
+         params: SolverParams | Mapping[str, object] | None = None,
+         verify: bool = True) -> PlanResult:
     """Plan the inspection of ``mps`` on ``body``: matrix, sequence, path and baseline.
 
     Parameters
@@ -200,6 +294,9 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     params : SolverParams or mapping, optional
         The parameters of ``solver`` (see :func:`planner.sequencing.solve`); the
         comparison's runs keep their defaults.
+    verify : bool
+        Replay the optimised plan with the whole probe assembly (:func:`planner.verify.
+        verify_plan`) and keep its report in the result.
 
     Returns
     -------
@@ -218,8 +315,19 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     times["matrix"] = time.perf_counter() - t
     t = time.perf_counter()
     report("sequence", 0.0)
-    seq = sequence(tm, mps, solver, stop, seed, params)
+    legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
+    seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
     times["sequence"] = time.perf_counter() - t
+    t = time.perf_counter()
+    report("legs", 0.0)
+    seq, _, rounds = safe_sequence(tm, mps, legs, seq)
+    # the bound is the tip-only matrix's over the MPs the safe tour visits: realised legs
+    # cost at least as much but for the few a swung start shortens, so it is a close bound,
+    # not a certified one
+    nodes = np.array(sorted(seq.tour))
+    seq = replace(seq, bound=lower_bound(TourProblem(tm.times[np.ix_(nodes, nodes)]),
+                                         upper=seq.result.cost))
+    times["legs"] = time.perf_counter() - t
     comparison = []
     if compare_seconds:
         t = time.perf_counter()
@@ -232,10 +340,15 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
             report("compare", (k + 1) / 4)
         times["compare"] = time.perf_counter() - t
     t = time.perf_counter()
-    optimised = assemble(tm, mps, seq.tour, config, seq.inaccessible)
+    optimised = assemble(tm, mps, seq.tour, config, seq.inaccessible, legs=legs.leg)
     base = baseline_plan(tm, mps, checker, config, body.bounds, seq.inaccessible)
     times["assemble"] = time.perf_counter() - t
+    t = time.perf_counter()
+    report("verify", 0.0)
+    verification = verify_plan(optimised, mps, body, config).to_dict() if verify else {}
+    times["verify"] = time.perf_counter() - t
     report("done", 1.0)
     stats = {k: v for k, v in vars(tm.stats).items()}
+    stats["mps_moved_off_unsafe_legs"] = rounds
     return PlanResult(optimised, base, solver, seq.result.cost, seq.bound, times, stats,
-                      comparison)
+                      comparison, verification, describe_machine(config, mps.normals))

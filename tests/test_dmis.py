@@ -34,7 +34,8 @@ def planned():
 
 def _expected(p, precision: int) -> list[tuple[str, object]]:
     from planner.io.dmis import sensor_label
-    out: list[tuple[str, object]] = [("S", sensor_label(CFG.home_angles))]
+    out: list[tuple[str, object]] = [("S", sensor_label(CFG.home_angles)),
+                                     ("GOTO", tuple(round(c, precision) for c in CFG.home))]
     moves = p.moves
     for k, m in enumerate(moves):
         if m.kind == "rotate":
@@ -102,3 +103,22 @@ def test_reader_catches_an_unbalanced_block() -> None:
     with pytest.raises(AssertionError, match="not closed|ENDFIL"):
         read(text)
     assert np.isfinite(1.0)
+
+
+def test_every_sensor_is_followed_by_its_stylus_direction_and_the_header_names_the_machine(
+        planned) -> None:
+    """Each SNSDEF line is followed by a $$ comment with the unit stylus direction of its A and
+    B (for a bridge: sin A sin B, -sin A cos B, -cos A), and the header names the kind."""
+    import numpy as np
+    p, mps = planned
+    lines = write_dmis(p, mps, CFG).splitlines()
+    assert "$$ machine bridge, ram direction e3" in lines
+    defs = [k for k, line in enumerate(lines) if "=SNSDEF/PROBE,INDEX,POL," in line]
+    assert defs
+    for k in defs:
+        a, b = (float(x) for x in lines[k].split("POL,")[1].split(",")[:2])
+        ra, rb = np.radians(a), np.radians(b)
+        expected = [np.sin(ra) * np.sin(rb), -np.sin(ra) * np.cos(rb), -np.cos(ra)]
+        assert lines[k + 1].startswith("$$ stylus direction ")
+        got = [float(x) for x in lines[k + 1].removeprefix("$$ stylus direction ").split(",")]
+        np.testing.assert_allclose(got, expected, atol=1e-6)

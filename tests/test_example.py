@@ -47,19 +47,29 @@ def test_about_a_million_nodes_at_l_4(example_side) -> None:
     assert 0.9e6 <= len(refine_nodes(body, 4.0)) <= 1.1e6
 
 
-def test_mps_lie_on_the_body_and_only_cavity_ones_are_unreachable(example_side) -> None:
-    """Every MP is on a triangle; exactly the MPs in the closed sill and B-pillar have no
-    probe pose, and every other approach point clears the body."""
+def test_mps_lie_on_the_body_and_the_ram_decides_what_a_bridge_reaches(example_side) -> None:
+    """Every MP is on a triangle. With the probe and head alone (no ram), the MPs without a
+    pose are the ones in the closed sill and B-pillar and one hole whose head housing meets
+    a flange; the default bridge's vertical ram also blocks MPs with body above them (under
+    the roof, the rail and the wheel arches)."""
     body, mps = example_side
     mesh = body.to_trimesh()
     _, dist, _ = mesh.nearest.on_surface(mps.positions)
     assert dist.max() < 1e-6
-    cfg = PlanConfig()
-    poses = choose_poses(approach_points(mps, cfg), mps.normals, cfg.probe,
-                         BodyBVH(body, cfg.clearance))
-    blocked = [p.id for p, pose in zip(mps, poses, strict=True) if not pose.accessible]
-    assert len(blocked) == CAVITY_MPS
-    assert all(mps[mps.ids.index(i)].type.value == "surface" for i in blocked)
+
+    def blocked(cfg: PlanConfig) -> list[int]:
+        poses = choose_poses(approach_points(mps, cfg), mps.normals, cfg,
+                             BodyBVH(body, cfg.clearance))
+        return [i for i, pose in enumerate(poses) if not pose.accessible]
+
+    no_ram = blocked(PlanConfig(machine={"ram_length": 0}))
+    cavity = [i for i in no_ram if mps[i].type.value == "surface"]
+    assert len(cavity) == CAVITY_MPS and len(no_ram) == CAVITY_MPS + 1
+    with_ram = blocked(PlanConfig())
+    assert set(no_ram) < set(with_ram)
+    for i in set(with_ram) - set(no_ram):  # something of the body stands above the MP
+        near = np.abs(body.vertices[:, :2] - mps.positions[i, :2]).max(axis=1) < 250
+        assert (body.vertices[near, 2] > mps.positions[i, 2] + 30).any(), mps[i].id
 
 
 def test_written_files_load_back(tmp_path, example_side) -> None:

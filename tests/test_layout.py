@@ -19,3 +19,18 @@ def test_docstring_examples_run(name: str) -> None:
     module = importlib.import_module(name)
     result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0
+
+
+def test_every_package_is_in_the_wheels_package_list() -> None:
+    """pyproject.toml lists its packages by hand (migrations/ ships as app.migrations): every
+    folder of planner/ and app/ with an __init__.py must be in that list, or the installed
+    wheel misses it."""
+    import tomllib
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    listed = set(tomllib.loads((root / "pyproject.toml").read_text())["tool"]["setuptools"]
+                 ["packages"])
+    found = {".".join(p.parent.relative_to(root).parts)
+             for top in ("planner", "app") for p in (root / top).rglob("__init__.py")}
+    assert found <= listed, sorted(found - listed)

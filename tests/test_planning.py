@@ -53,12 +53,23 @@ def test_reported_tour_cost_equals_the_cost_recomputed_from_the_moves(result) ->
 
 
 def test_path_is_continuous_and_starts_and_ends_at_home(result) -> None:
-    """Each move starts where the previous ended; the last ends at home."""
+    """Each move starts where the previous ended; the last ends at home. A rotation turns
+    the stylus about the pivot 90 mm behind the tip, so the tip ends 90 mm from that pivot
+    along the new stylus direction (bridge: (sin A sin B, -sin A cos B, -cos A))."""
+    def stylus(angles):
+        a, b = np.radians(angles)
+        return np.array([np.sin(a) * np.sin(b), -np.sin(a) * np.cos(b), -np.cos(a)])
+
     moves = result.plan.moves
     assert np.allclose(moves[-1].end, CFG.home)
     pos = np.array(CFG.home)
     for m in moves:
-        assert m.length == pytest.approx(float(np.linalg.norm(np.array(m.end) - pos)))
+        if m.kind == "rotate":
+            pivot = pos - 90.0 * stylus(m.from_angles)
+            np.testing.assert_allclose(m.end, pivot + 90.0 * stylus(m.angles), atol=1e-9)
+            assert m.length == 0.0
+        else:
+            assert m.length == pytest.approx(float(np.linalg.norm(np.array(m.end) - pos)))
         pos = np.array(m.end)
 
 

@@ -71,8 +71,9 @@ def test_sedan_gltf_with_external_buffer_loads_at_car_size_z_up() -> None:
 @pytest.mark.slow
 @needs_sedan
 def test_sedan_plans_through_the_command_line(tmp_path) -> None:
-    """`probepath plan --units m --up y` on the sedan with eight MPs on its left flank exits 0,
-    measures all eight and says the frame in the report."""
+    """`probepath plan --units m --up y` on the sedan with eight MPs on its flank, for a
+    horizontal arm on that side, exits 0, measures all eight, the verifier finds no contact,
+    and the report says the frame."""
     mesh = load_body(SEDAN, units="m", up="y").to_trimesh()
     xs, zs = np.meshgrid([500.0, 1100.0, 1700.0, 2300.0], [200.0, 400.0])
     origins = np.column_stack([xs.ravel(), np.full(xs.size, 3000.0), zs.ravel()])
@@ -88,7 +89,8 @@ def test_sedan_plans_through_the_command_line(tmp_path) -> None:
             n = n if n @ dirs[ray_idx[k]] < 0 else -n  # outward: towards the ray's origin
             out.writerow([f"S{k}", "surface", *p, *n])
     config = tmp_path / "config.json"
-    config.write_text(json.dumps({"node_spacing": 50.0, "home": [1250.0, 2000.0, 1500.0]}))
+    config.write_text(json.dumps({"node_spacing": 50.0, "home": [1250.0, 2000.0, 1500.0],
+                                  "machine": {"kind": "horizontal_arm"}}))
     probepath = Path(sys.executable).parent / "probepath"
     run = subprocess.run([str(probepath), "plan", str(SEDAN), str(mp_file), "--units", "m",
                           "--up", "y", "--config", str(config), "--time-limit", "1",
@@ -98,5 +100,7 @@ def test_sedan_plans_through_the_command_line(tmp_path) -> None:
     plan = json.loads((tmp_path / "out/plan.json").read_text())["plan"]
     assert sorted(plan["sequence"]) == [f"S{k}" for k in range(8)]
     assert plan["summary"]["measured"] == 8 and plan["summary"]["inaccessible"] == {}
+    verified = json.loads((tmp_path / "out/plan.json").read_text())["verification"]
+    assert verified["moves"] == len(plan["moves"]) and verified["contacts"] == []
     report = (tmp_path / "out/report.html").read_text()
     assert "Frame: machine coordinates, mm, Z up (as given: units m, up y, no transform)" in report

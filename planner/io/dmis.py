@@ -14,6 +14,7 @@ from typing import Literal
 import numpy as np
 
 from planner.config import PlanConfig
+from planner.machine.model import head_frame, place_parts
 from planner.paths.assembly import Plan
 from planner.points import MeasuringPoint, MPSet, MPType
 from planner.probe.touches import measuring_path
@@ -130,6 +131,17 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
         w.add(f"FEDRAT/POSVEL,MMPS,{w.num(config.speed)}")
     else:
         w.add(f"FEDRAT/POSVEL,PCENT,{w.num(opt.feedrate_percent)}")
+    frame = head_frame(config.machine, mps.normals)
+    parts = place_parts(np.zeros(3), frame.stylus([0.0, 0.0]), frame, config)
+    w.lines.append(f"$$ machine {config.machine.kind.value}, ram direction e3")
+    w.lines.append("$$ stylus s = sinA sinB e1 - sinA cosB e2 - cosA e3")
+    for k, axis in enumerate(frame.axes):
+        w.lines.append(f"$$ e{k + 1} {w.vec(axis, 2)}")
+    w.lines.append(f"$$ pivot {probe.stylus_length + probe.body_length:.6g} mm behind "
+                   "the tip centre along -s")
+    for part in parts:
+        w.lines.append(f"$$ part {part.name}: {part.shape}, radius {part.radius:.6g}, "
+                       f"length {part.length:.6g}, clearance {part.clearance:.6g}")
     w.add(f"SNSET/APPRCH,{w.num(config.safety_distance)}")
     w.add(f"SNSET/RETRCT,{w.num(config.safety_distance)}")
     orientations = [config.home_angles]
@@ -140,7 +152,10 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
         b_out = -b if opt.angle_convention == "b_negated" else b
         w.add(f"S({sensor_label((a, b))})=SNSDEF/PROBE,INDEX,POL,{w.num(a)},{w.num(b_out)},"
               f"0,0,1,{w.num(probe.stylus_length)},{w.num(probe.tip_diameter)}")
+        w.lines.append("$$ stylus direction " + ",".join(
+            f"{x:.6f}" for x in frame.stylus([a, b]) + 0.0))
     w.add(f"SNSLCT/S({sensor_label(config.home_angles)})")
+    w.add(f"GOTO/CART,{w.vec(np.asarray(config.home, dtype=np.float64))}")  # start at home
     measured: set[str] = set()
     for m in plan.moves:
         if m.kind == "rotate":

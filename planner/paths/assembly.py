@@ -5,9 +5,10 @@ from __future__ import annotations
 
 import itertools
 import json
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -18,6 +19,9 @@ from planner.points import MPSet
 from planner.probe.head import rotation_angle, rotation_time
 from planner.probe.touches import measuring_path
 from planner.tolerances import tol
+
+if TYPE_CHECKING:
+    from planner.paths.legs import Leg
 
 MOVE_KINDS = ("rotate", "transition", "dummy", "touch", "retract", "position")
 """``transition`` ends at an approach point or home, ``dummy`` at a dummy point."""
@@ -130,11 +134,15 @@ class PathBuilder:
         self.angles = angles
         self.directions: set[tuple[float, float]] = set()
 
-    def rotate_to(self, angles: tuple[float, float], mp: str | None) -> None:
-        """Turn the head (nothing when already there)."""
-        if rotation_angle(self.angles, angles) <= tol.angle_deg:
+    def rotate_to(self, angles: tuple[float, float], mp: str | None,
+                  tip_after: FloatArray | None = None) -> None:
+        """Turn the head (nothing when already there). ``tip_after`` is where the tip is
+        after the turn (it swings about the pivot); the move's end records it."""
+        if rotation_angle(self.angles, angles, self.config.machine.b_wraps) <= tol.angle_deg:
             return
         t = float(rotation_time(self.angles, angles, self.config))
+        if tip_after is not None:
+            self.position = np.asarray(tip_after, dtype=np.float64)
         self.moves.append(Move("rotate", _pt(self.position), 0.0, t, mp, angles, self.angles))
         self.angles = angles
 
@@ -170,7 +178,8 @@ class PathBuilder:
 
 
 def assemble(tm: TimeMatrix, mps: MPSet, tour: list[int], config: PlanConfig,
-             inaccessible: dict[str, str], name: str = "optimised") -> Plan:
+             inaccessible: dict[str, str], name: str = "optimised",
+             legs: Callable[[int, int], Leg | None] | None = None) -> Plan:
     """The full path for a tour over matrix nodes (0 = home, i = MP i - 1).
 
     Parameters
@@ -183,6 +192,10 @@ def assemble(tm: TimeMatrix, mps: MPSet, tour: list[int], config: PlanConfig,
     inaccessible : dict
         MP id to the reason it is left out.
     name : str
+    legs : callable, optional
+        The leg from node i to node j as the machine runs it (see
+        :class:`planner.paths.legs.LegPlanner`): lift, turn about the pivot, travel. Without
+        it the head turns at the start point with the tip held still (the tip-only model).
 
     Returns
     -------
@@ -197,6 +210,9 @@ def assemble(tm: TimeMatrix, mps: MPSet, tour: list[int], config: PlanConfig,
     b = PathBuilder(config, home, config.home_angles)
     nodes = [*tour, 0]
     for i, j in itertools.pairwise(nodes):
+        if legs is not None:
+            _run_leg(b, legs(i, j), tm, mps, config, i, j)
+            continue
         path = tm.local_path(i, j)
         if path is None:
             raise ValueError(f"no local path between nodes {i} and {j} (A_inf)")
@@ -211,6 +227,24 @@ def assemble(tm: TimeMatrix, mps: MPSet, tour: list[int], config: PlanConfig,
             b.measure(mps, j - 1)
     sequence = [mps[j - 1].id for j in tour if j]
     return Plan(name, sequence, b.moves, b.summary(len(sequence), inaccessible))
+
+
+def _run_leg(b: PathBuilder, leg: Leg | None, tm: TimeMatrix, mps: MPSet, config: PlanConfig,
+             i: int, j: int) -> None:
+    if leg is None:
+        raise ValueError(f"no safe leg between nodes {i} and {j}")
+    mp_id = mps[j - 1].id if j else None
+    target = config.home_angles if j == 0 else tm.poses[j - 1].angles
+    assert target is not None
+    for p in leg.lift:
+        b.go("dummy", p, mp_id)
+    if leg.rotates:
+        b.rotate_to(target, mp_id, leg.after_turn)
+    for p in leg.path[:-1]:
+        b.go("dummy", p, mp_id)
+    b.go("transition", leg.path[-1], mp_id)
+    if j:
+        b.measure(mps, j - 1)
 
 
 def save_json(data: dict[str, Any], path: str | Path) -> None:

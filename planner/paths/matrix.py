@@ -225,7 +225,7 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
 
 def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet,
            config: PlanConfig) -> list[Pose]:
-    poses = choose_poses(q, mps.normals, config.probe, checker.bvh)
+    poses = choose_poses(q, mps.normals, config, checker.bvh, mps=mps)
     out = []
     for i, pose in enumerate(poses):
         if pose.accessible and not checker.segment_is_free(q[i], q[i]):

@@ -69,13 +69,16 @@ def stylus_direction(angles: npt.ArrayLike) -> FloatArray:
     return np.stack([np.sin(a) * np.sin(b), -np.sin(a) * np.cos(b), -np.cos(a)], axis=-1)
 
 
-def rotation_angle(from_angles: npt.ArrayLike, to_angles: npt.ArrayLike) -> FloatArray:
-    """|dA| + |dB| in degrees, B taking the short way round.
+def rotation_angle(from_angles: npt.ArrayLike, to_angles: npt.ArrayLike,
+                   b_wraps: bool = True) -> FloatArray:
+    """|dA| + |dB| in degrees; B takes the short way round only when it may wrap.
 
     Parameters
     ----------
     from_angles, to_angles : (..., 2) float
         Head angles (A, B) in degrees; broadcast against each other.
+    b_wraps : bool
+        True when B may turn through +-180 deg; else it moves within its range.
 
     Returns
     -------
@@ -85,11 +88,14 @@ def rotation_angle(from_angles: npt.ArrayLike, to_angles: npt.ArrayLike) -> Floa
     --------
     >>> float(rotation_angle([30, 170], [30, -175]))
     15.0
+    >>> float(rotation_angle([30, 170], [30, -175], b_wraps=False))
+    345.0
     """
     f = np.asarray(from_angles, dtype=np.float64)
     t = np.asarray(to_angles, dtype=np.float64)
     da = np.abs(t[..., 0] - f[..., 0])
-    db = np.abs((t[..., 1] - f[..., 1] + 180.0) % 360.0 - 180.0)
+    db = t[..., 1] - f[..., 1]
+    db = np.abs((db + 180.0) % 360.0 - 180.0) if b_wraps else np.abs(db)
     result: FloatArray = da + db
     return result
 
@@ -108,7 +114,7 @@ def rotation_time(from_angles: npt.ArrayLike, to_angles: npt.ArrayLike,
     (...) float
         Seconds.
     """
-    angle = rotation_angle(from_angles, to_angles)
+    angle = rotation_angle(from_angles, to_angles, config.machine.b_wraps)
     moving = angle > tol.angle_deg
     result: FloatArray = np.where(moving, angle / config.angular_speed + config.rotation_pause, 0.0)
     return result

@@ -6,11 +6,16 @@ from dataclasses import dataclass
 
 import fcl
 import numpy as np
+import numpy.typing as npt
 
 from planner.arrays import FloatArray
-from planner.config import ProbeConfig
-from planner.geometry.bvh import BodyBVH, rotation_z_to
-from planner.probe.head import index_grid, stylus_direction
+from planner.config import MachineConfig, PlanConfig
+from planner.geometry.bvh import BodyBVH
+from planner.machine.model import PART_NAMES, HeadFrame, Part, head_frame, place_parts
+from planner.machine.sweep import AssemblySweep, grown_solid
+from planner.points import MeasuringPoint, MPSet, MPType
+from planner.probe.head import index_grid
+from planner.probe.touches import measuring_path
 from planner.tolerances import tol
 
 
@@ -38,58 +43,97 @@ class Pose:
 
 
 class ProbeShape:
-    """The probe as FCL solids: stylus stem, probe body and head housing.
+    """The whole probe assembly (tip, stem, probe body, head housing, ram) as FCL solids,
+    each grown by its clearance, placed pose by pose.
 
-    Radii grow by the configured pose clearance. The solids are created once
-    and moved by :meth:`place`.
+    A cylinder grown by c is inside a cylinder of radius r + c and length L + 2c; a box
+    likewise; so a pose whose grown solids touch nothing keeps every clearance. The solids
+    are created once and moved by :meth:`place`.
     """
 
-    def __init__(self, probe: ProbeConfig) -> None:
-        gap = probe.pose_clearance
-        self._parts: list[tuple[fcl.CollisionObject, float, float]] = []
-        start = 0.0
-        for geom, length in (
-            (fcl.Capsule(probe.stylus_diameter / 2 + gap, probe.stylus_length),
-             probe.stylus_length),
-            (fcl.Cylinder(probe.body_diameter / 2 + gap, probe.body_length), probe.body_length),
-            (fcl.Cylinder(probe.head_diameter / 2 + gap, probe.head_length), probe.head_length),
-        ):
-            if length > 0:
-                self._parts.append((fcl.CollisionObject(geom, fcl.Transform()),
-                                    start + length / 2, length))
-            start += length
-        self._tip = fcl.CollisionObject(fcl.Sphere(probe.tip_diameter / 2 + gap), fcl.Transform())
+    def __init__(self, config: PlanConfig, frame: HeadFrame) -> None:
+        self.config = config
+        self.frame = frame
+        self._objects: dict[str, fcl.CollisionObject] = {}
 
-    def place(self, tip: FloatArray, direction: FloatArray) -> list[fcl.CollisionObject]:
-        """Put the probe with its tip centre at ``tip`` and stylus along ``direction``.
+    def _solid(self, part: Part) -> fcl.CollisionObject:
+        obj = self._objects.get(part.name)
+        if obj is None:
+            obj = self._objects[part.name] = fcl.CollisionObject(grown_solid(part, 0.0),
+                                                                 fcl.Transform())
+        return obj
+
+    def place(self, tip: FloatArray, direction: FloatArray,
+              parts: tuple[str, ...] = PART_NAMES) -> list[fcl.CollisionObject]:
+        """Put the assembly with its tip centre at ``tip`` and stylus along ``direction``.
 
         Parameters
         ----------
         tip : (3,) float
         direction : (3,) float
             Unit vector from the head towards the tip.
+        parts : tuple of str
+            Which parts to return.
 
         Returns
         -------
         list of fcl.CollisionObject
-            Tip, stem, body and head, placed.
+            The parts asked for, placed.
         """
-        rot = rotation_z_to(direction)
-        self._tip.setTransform(fcl.Transform(np.eye(3), tip))
-        placed = [self._tip]
-        for obj, offset, _ in self._parts:
-            obj.setTransform(fcl.Transform(rot, tip - offset * direction))
-            placed.append(obj)
+        placed = []
+        for part in place_parts(tip, direction, self.frame, self.config):
+            if part.name in parts:
+                obj = self._solid(part)
+                obj.setTransform(fcl.Transform(part.rotation, part.centre))
+                placed.append(obj)
         return placed
 
 
-def choose_poses(approach: FloatArray, normals: FloatArray, probe: ProbeConfig,
-                 bvh: BodyBVH) -> list[Pose]:
+def in_travel(pivots: FloatArray, machine: MachineConfig) -> npt.NDArray[np.bool_]:
+    """(n,) bool: which pivot positions (n, 3) lie within the machine's travel."""
+    ok = np.ones(len(pivots), dtype=bool)
+    for axis, limits in enumerate((machine.travel_x, machine.travel_y, machine.travel_z)):
+        if limits is not None:
+            ok &= (pivots[:, axis] >= limits.min) & (pivots[:, axis] <= limits.max)
+    return ok
+
+
+FEATURE_TYPES = (MPType.HOLE, MPType.THREAD, MPType.CIRCULAR_SLOT, MPType.SQUARE_SLOT)
+"""Tip and stem enter these features on their measuring moves (the mesh need not model
+the hole), so only the parts behind them are checked against the mesh there."""
+
+
+def measuring_moves_free(mp: MeasuringPoint, stylus: FloatArray, sweep: AssemblySweep,
+                         config: PlanConfig) -> bool:
+    """True when the assembly clears the body on every measuring move of ``mp``: touches
+    stop where the ball meets the material; the stem keeps the touch clearance on touches
+    and retracts; tip and stem are not checked inside a feature."""
+    points, kinds = measuring_path(mp, config)
+    radius = config.probe.tip_diameter / 2
+    feature = mp.type in FEATURE_TYPES
+    parts = ("probe_body", "head", "ram") if feature else ("stem", "probe_body", "head", "ram")
+    touch = {"stem": config.machine.clearances.touch}
+    start = points[0]
+    for end, kind in zip(points[1:], kinds, strict=True):
+        if kind == "touch":
+            travel = end - start
+            end = end - radius * travel / max(float(np.linalg.norm(travel)), radius)
+        lowered = touch if kind in ("touch", "retract") else None
+        if not sweep.translation_is_free(start, end, stylus, parts, lowered):
+            return False
+        start = end
+    return True
+
+
+def choose_poses(approach: FloatArray, normals: FloatArray, config: PlanConfig,
+                 bvh: BodyBVH, frame: HeadFrame | None = None,
+                 mps: MPSet | None = None) -> list[Pose]:
     """Choose the head orientation of every MP.
 
     Candidates are the index-grid orientations within ``probe.max_touch_angle``
-    of -normal, tried from the closest; the first whose probe, with the tip at
-    the approach point, keeps clear of the body wins.
+    of -normal whose pivot lies within the machine's travel, tried from the closest;
+    the first whose whole assembly, with the tip at the approach point, keeps every part's
+    clearance wins.
 
     Parameters
     ----------
@@ -97,17 +141,27 @@ def choose_poses(approach: FloatArray, normals: FloatArray, probe: ProbeConfig,
         Approach points Q_i.
     normals : (n, 3) float
         Unit MP normals.
-    probe : ProbeConfig
+    config : PlanConfig
+        The probe, the machine and the clearances.
     bvh : BodyBVH
+    frame : HeadFrame, optional
+        The head frame (default: the machine's, from ``normals``).
+    mps : MPSet, optional
+        The MPs: when given, an orientation must also keep the assembly clear on the MP's
+        measuring moves (:func:`measuring_moves_free`).
 
     Returns
     -------
     list of Pose
     """
+    probe = config.probe
+    frame = frame or head_frame(config.machine, normals)
     grid = index_grid(probe)
-    dirs = stylus_direction(grid)
-    shape = ProbeShape(probe)
+    dirs = frame.stylus(grid)
+    shape = ProbeShape(config, frame)
+    sweep = AssemblySweep(bvh, config, frame)
     limit = np.cos(np.radians(probe.max_touch_angle))
+    reach = probe.stylus_length + probe.body_length
     cosines = -normals @ dirs.T
     poses = []
     for i in range(len(approach)):
@@ -119,13 +173,23 @@ def choose_poses(approach: FloatArray, normals: FloatArray, probe: ProbeConfig,
                               f"no head orientation within {probe.max_touch_angle:g} deg of the "
                               f"normal (closest {best:.1f} deg)"))
             continue
+        reachable = within[in_travel(approach[i] - reach * dirs[within], config.machine)]
+        if len(reachable) == 0:
+            poses.append(Pose(None, float("nan"),
+                              f"out of the machine's travel: the head's pivot would be outside "
+                              f"it in all {len(within)} orientations within "
+                              f"{probe.max_touch_angle:g} deg"))
+            continue
         pose = None
-        for g in within:
-            if not bvh.any_collides(shape.place(approach[i], dirs[g])):
+        for g in reachable:
+            if bvh.any_collides(shape.place(approach[i], dirs[g])):
+                continue
+            if mps is None or measuring_moves_free(mps[i], dirs[g], sweep, config):
                 angle = float(np.degrees(np.arccos(np.clip(cosines[i, g], -1, 1))))
                 pose = Pose((float(grid[g, 0]), float(grid[g, 1])), angle)
                 break
         poses.append(pose or Pose(None, float("nan"),
-                                  f"the probe collides with the body in all {len(within)} head "
-                                  f"orientations within {probe.max_touch_angle:g} deg"))
+                                  f"the probe collides with the body in all {len(reachable)} "
+                                  f"head orientations (at the approach point or on the "
+                                  f"measuring moves) within {probe.max_touch_angle:g} deg"))
     return poses

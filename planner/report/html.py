@@ -64,6 +64,7 @@ figure {{ margin: 1em 0; }} img {{ max-width: 100%; border: 1px solid #ddd; }}
 Solver <b>{esc(result.solver)}</b>: tour {result.tour_cost:,.1f} s, lower bound
 {result.lower_bound:,.1f} s, gap {100 * result.gap:.2f}%. Stages: {stages}.</p>
 <p>Frame: machine coordinates, {esc(body.frame)}.</p>
+{_verification(result)}
 <h2>Inspection time against hand programming (Table 4)</h2>
 <table><tr><th>metric</th><th>baseline</th><th>optimised</th><th>change</th></tr>{rows}</table>
 {solvers}
@@ -73,3 +74,28 @@ Solver <b>{esc(result.solver)}</b>: tour {result.tour_cost:,.1f} s, lower bound
 </table>
 </body></html>
 """
+
+
+def _verification(result: PlanResult) -> str:
+    """The verifier's table: least distance of each part per move kind, and its contacts."""
+    v = result.verification
+    if not v:
+        return "<p>The plan was not verified with the whole probe assembly.</p>"
+    esc = html.escape
+    kinds = sorted({k for per in v["min_distance"].values() for k in per})
+    head = "".join(f"<th>{esc(k)}</th>" for k in kinds)
+    body = "".join(
+        f"<tr><td>{esc(part)}</td>" + "".join(
+            f"<td>{per[k]:.2f}</td>" if k in per else "<td>-</td>" for k in kinds) + "</tr>"
+        for part, per in v["min_distance"].items())
+    contacts = "".join(
+        f"<tr><td>{c['move']}</td><td>{esc(c['kind'])}</td><td>{esc(str(c['mp']))}</td>"
+        f"<td>{esc(c['part'])}</td><td>{c['distance']:.2f}</td><td>{c['clearance']:.2f}</td>"
+        f"</tr>" for c in v["contacts"][:200])
+    return (f"<h2>Verification with the whole probe</h2><p>{v['moves']} moves replayed "
+            f"(tip, stem, probe body, head and ram, exact distances); "
+            f"<b>{len(v['contacts'])}</b> with a part closer than its clearance. Not checked: "
+            f"{esc('; '.join(v['exempt']))}.</p>"
+            f"<table><tr><th>least distance (mm)</th>{head}</tr>{body}</table>"
+            + (f"<table><tr><th>move</th><th>kind</th><th>MP</th><th>part</th>"
+               f"<th>distance</th><th>clearance</th></tr>{contacts}</table>" if contacts else ""))

@@ -1,0 +1,48 @@
+"""The example planned for each machine kind with whole-assembly checks, and verified.
+
+Prints, per machine kind: MPs measured and left out (by reason), the verifier's contacts and
+least distance per part, the plan's time, and the stage times (prepare, matrix, sequence,
+legs: realising the tour's legs with the whole assembly, verify). Run:
+``.venv/bin/python bench/bench_safety.py [--kinds bridge,horizontal_arm] [--time-limit 10]``.
+The example is built in memory; everything else is ``PlanConfig``'s defaults.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import time
+
+from planner.config import PlanConfig
+from planner.example import example
+from planner.planning import plan
+from planner.sequencing import MaxRuntime
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--kinds", default="bridge,horizontal_arm")
+    ap.add_argument("--time-limit", type=float, default=10.0)
+    args = ap.parse_args()
+    body, mps = example()
+    for kind in args.kinds.split(","):
+        config = PlanConfig(machine={"kind": kind})
+        t = time.perf_counter()
+        result = plan(body, mps, config, stop=MaxRuntime(args.time_limit))
+        wall = time.perf_counter() - t
+        s = result.plan.summary
+        reasons = collections.Counter(why.split(":")[0].split(" in all")[0].split(" (")[0]
+                                      for why in s.inaccessible.values())
+        v = result.verification
+        least = {p: min(k.values()) for p, k in v["min_distance"].items()}
+        print(f"{kind}: {s.measured} of {len(mps)} MPs measured, {len(s.inaccessible)} left "
+              f"out; plan {s.total_time:.1f} s; wall {wall:.1f} s")
+        for why, n in reasons.most_common():
+            print(f"  {n:4d} {why}")
+        print(f"  verifier: {v['moves']} moves, {len(v['contacts'])} with a contact; least "
+              "distance " + ", ".join(f"{p} {d:.1f} mm" for p, d in least.items()))
+        print("  stages: " + ", ".join(f"{k} {x:.1f} s" for k, x in result.stage_seconds.items()))
+
+
+if __name__ == "__main__":
+    main()

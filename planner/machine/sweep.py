@@ -1,0 +1,168 @@
+"""The planner's whole-assembly checks of a move: every part of the probe, swept.
+
+A part's sweep over an interval of the move lies inside the part placed at the interval's
+middle and grown by its clearance plus the farthest any of its points moves in half the
+interval; when that grown solid touches nothing, the whole interval is free for the part.
+Otherwise the interval is halved, down to ``resolution`` of travel, where the move is
+blocked. (The verifier in :mod:`planner.verify` certifies plans by another road: exact
+distances and conservative advancement.)
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import fcl
+import numpy as np
+
+from planner.arrays import FloatArray
+from planner.config import PlanConfig
+from planner.geometry.bvh import BodyBVH
+from planner.machine.model import (
+    MOVING_IN_ROTATION,
+    PART_NAMES,
+    HeadFrame,
+    Part,
+    pivot,
+    place_parts,
+    reach_from_pivot,
+)
+
+SLENDER = ("stem", "probe_body")
+"""Parts grown as capsules: a capsule of radius r + c contains the cylinder grown by c, and
+unlike a cylinder of length L + 2c it does not add corners where a tilted stylus nears a
+surface."""
+
+
+def grown_solid(part: Part, extra: float) -> fcl.CollisionGeometry:
+    """An FCL solid containing every point within ``part.clearance + extra`` of the part
+    (centred on the part, its axis along local z)."""
+    c = part.clearance + extra
+    if part.shape == "sphere":
+        return fcl.Sphere(part.radius + c)
+    if part.shape == "cylinder" and part.name in SLENDER:
+        return fcl.Capsule(part.radius + c, part.length)
+    if part.shape == "cylinder":
+        return fcl.Cylinder(part.radius + c, part.length + 2 * c)
+    return fcl.Box(2 * (part.radius + c), 2 * (part.radius + c), part.length + 2 * c)
+
+
+TRAVEL_PARTS = PART_NAMES[1:]
+"""The parts a translation checks: the tip's own path is the node and capsule tests'."""
+
+
+class AssemblySweep:
+    """Whole-assembly checks of translations and head rotations against the body.
+
+    Parameters
+    ----------
+    bvh : BodyBVH
+    config : PlanConfig
+    frame : HeadFrame
+    resolution : float
+        mm: the finest interval of travel a blocked part is narrowed down to.
+    """
+
+    def __init__(self, bvh: BodyBVH, config: PlanConfig, frame: HeadFrame,
+                 resolution: float = 1.0) -> None:
+        self.bvh = bvh
+        self.config = config
+        self.frame = frame
+        self.resolution = resolution
+        self.reach = config.probe.stylus_length + config.probe.body_length
+
+    def _free(self, part: Part, grow: float) -> bool:
+        obj = fcl.CollisionObject(grown_solid(part, grow),
+                                  fcl.Transform(part.rotation, part.centre))
+        return not self.bvh.any_collides([obj])
+
+    def _sweep(self, place: dict[str, object], names: tuple[str, ...],
+               travel: dict[str, float]) -> bool:
+        for name in names:
+            per_u = travel[name]
+            stack = [(0.0, 1.0)]
+            while stack:
+                u0, u1 = stack.pop()
+                half = 0.5 * (u1 - u0) * per_u
+                part = place[name](0.5 * (u0 + u1))  # type: ignore[operator]
+                if self._free(part, half):
+                    continue
+                if half <= 0.5 * self.resolution:
+                    return False
+                mid = 0.5 * (u0 + u1)
+                stack += [(u0, mid), (mid, u1)]
+        return True
+
+    def _placer(self, name: str, tip_at: object, stylus_at: object) -> object:
+        def place(u: float) -> Part:
+            parts = place_parts(tip_at(u), stylus_at(u), self.frame, self.config)  # type: ignore[operator]
+            return next(p for p in parts if p.name == name)
+        return place
+
+    def translation_is_free(self, a: FloatArray, b: FloatArray, stylus: FloatArray,
+                            parts: tuple[str, ...] = TRAVEL_PARTS,
+                            clearances: dict[str, float] | None = None) -> bool:
+        """True when the parts keep their clearances while the tip moves from a to b.
+
+        Parameters
+        ----------
+        a, b : (3,) float
+        stylus : (3,) float
+            Unit stylus direction during the move.
+        parts : tuple of str
+        clearances : dict, optional
+            Part name to the clearance it keeps on this move instead of its own (the touch
+            clearance of parts that enter a feature).
+        """
+        # a translation moves every part rigidly: place once, then shift the centres
+        start = {p.name: p for p in place_parts(a, stylus, self.frame, self.config)}
+        for name, c in (clearances or {}).items():
+            if name in start:
+                start[name] = replace(start[name], clearance=c)
+        names = tuple(n for n in parts if n in start)
+        travel = b - a
+        length = float(np.linalg.norm(travel))
+
+        def shifted(part: Part) -> object:
+            return lambda u: replace(part, centre=part.centre + u * travel)
+
+        place = {n: shifted(start[n]) for n in names}
+        return self._sweep(place, names, dict.fromkeys(names, length))
+
+    def path_is_free(self, points: FloatArray, stylus: FloatArray) -> bool:
+        """True when every leg of the tip polyline ``points`` is free for the assembly."""
+        return all(self.translation_is_free(points[k], points[k + 1], stylus)
+                   for k in range(len(points) - 1))
+
+    def rotation(self, tip: FloatArray, start: FloatArray,
+                 end: FloatArray) -> tuple[bool, FloatArray]:
+        """Turn the head about its pivot from ``start`` to ``end`` (A, B in degrees, B within
+        its range unless it may wrap), the machine standing still.
+
+        Returns
+        -------
+        free : bool
+            True when every part keeps its clearance throughout.
+        tip : (3,) float
+            Where the tip centre is after the turn.
+        """
+        delta = np.asarray(end, dtype=np.float64) - np.asarray(start, dtype=np.float64)
+        if self.config.machine.b_wraps:
+            delta[1] = (delta[1] + 180.0) % 360.0 - 180.0
+        p = pivot(tip, self.frame.stylus(start), self.config)
+        turn = float(np.radians(np.abs(delta).sum()))
+
+        def stylus_at(u: float) -> FloatArray:
+            result: FloatArray = self.frame.stylus(np.asarray(start) + u * delta)
+            return result
+
+        def tip_at(u: float) -> FloatArray:
+            result: FloatArray = p + self.reach * stylus_at(u)
+            return result
+
+        present = {q.name for q in place_parts(tip, stylus_at(0.0), self.frame, self.config)}
+        moving = tuple(n for n in MOVING_IN_ROTATION if n in present)
+        place = {n: self._placer(n, tip_at, stylus_at) for n in moving}
+        travel = {n: reach_from_pivot(n, self.config) * turn for n in moving}
+        free = self._sweep(place, moving, travel)
+        return free, tip_at(1.0)

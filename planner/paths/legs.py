@@ -1,0 +1,151 @@
+"""Legs as the machine runs them: where the head turns, and a tip path the whole assembly
+clears.
+
+A leg from node i to node j turns the head from i's orientation to j's, the machine
+standing still (so the tip swings about the pivot), then travels in j's orientation to
+Q_j. The turn is made at Q_i when its sweep is free; else the probe first lifts along n_i
+by steps of h (up to k0), turns there, and travels on: straight through the local path's
+dummy points, or back past the lift point. A leg that no lift makes safe is A_inf.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from planner.arrays import FloatArray
+from planner.config import PlanConfig
+from planner.geometry.collision import CollisionChecker
+from planner.machine.model import HeadFrame
+from planner.machine.sweep import AssemblySweep
+from planner.paths.matrix import TimeMatrix
+from planner.probe.head import rotation_angle, rotation_time
+from planner.tolerances import tol
+
+
+@dataclass(frozen=True)
+class Leg:
+    """How the probe goes from one node to the next.
+
+    Attributes
+    ----------
+    lift : (k, 3) float
+        Tip points visited in the start orientation before the turn (empty: the head
+        turns at the start point, or does not turn).
+    rotates : bool
+    after_turn : (3,) float
+        Where the tip is after the turn (the start point when there is none).
+    path : (m, 3) float
+        Tip points after the turn, in the end orientation; the last is the end node.
+    time : float
+        Lift, turn and travel, s.
+    """
+
+    lift: FloatArray
+    rotates: bool
+    after_turn: FloatArray
+    path: FloatArray
+    time: float
+
+
+class LegPlanner:
+    """Realises the legs of a tour with the whole assembly (see the module's docstring).
+
+    Parameters
+    ----------
+    tm : TimeMatrix
+    checker : CollisionChecker
+        The tip path's tests (node test and swept capsule, D0).
+    config : PlanConfig
+    frame : HeadFrame
+    """
+
+    def __init__(self, tm: TimeMatrix, checker: CollisionChecker, config: PlanConfig,
+                 frame: HeadFrame) -> None:
+        self.tm = tm
+        self.checker = checker
+        self.config = config
+        self.frame = frame
+        self.sweep = AssemblySweep(checker.bvh, config, frame)
+        self._cache: dict[tuple[int, int], Leg | None] = {}
+
+    def leg(self, i: int, j: int) -> Leg | None:
+        """The leg from node i to node j, or None when none is safe (cached)."""
+        if (i, j) not in self._cache:
+            self._cache[(i, j)] = self._realise(i, j)
+        return self._cache[(i, j)]
+
+    def _time(self, lift: FloatArray, start: FloatArray, rotates: bool, i: int, j: int,
+              after: FloatArray, path: FloatArray) -> float:
+        lifted = np.vstack([start, lift]) if len(lift) else start[None]
+        moves = np.vstack([after, path])
+        length = (float(np.linalg.norm(np.diff(lifted, axis=0), axis=1).sum())
+                  + float(np.linalg.norm(np.diff(moves, axis=0), axis=1).sum()))
+        turn = float(rotation_time(self.tm.angles[i], self.tm.angles[j], self.config)) \
+            if rotates else 0.0
+        return length / self.config.speed + turn
+
+    def _realise(self, i: int, j: int) -> Leg | None:
+        tm, config = self.tm, self.config
+        base = tm.local_path(i, j)
+        if base is None:
+            return None
+        q_i, q_j, n_i = tm.points[i], tm.points[j], tm.normals[i]
+        a_i, a_j = tm.angles[i], tm.angles[j]
+        s_i, s_j = self.frame.stylus(a_i), self.frame.stylus(a_j)
+        dummies = base.dummies
+        empty = np.empty((0, 3))
+        rotates = float(rotation_angle(a_i, a_j, config.machine.b_wraps)) > tol.angle_deg
+        if not rotates:
+            path = np.vstack([dummies, q_j[None]])
+            if self.sweep.path_is_free(np.vstack([q_i, path]), s_j):
+                return Leg(empty, False, q_i, path, self._time(empty, q_i, False, i, j, q_i,
+                                                                path))
+            return self._lifted(i, j, s_j)
+        for k, up in self._lifts(n_i):
+            lift_point = q_i + k * config.dummy_step * up
+            lift = lift_point[None] if k else empty
+            if k and not (self.checker.segment_is_free(q_i, lift_point)
+                          and self.sweep.translation_is_free(q_i, lift_point, s_i)):
+                continue
+            free, swung = self.sweep.rotation(lift_point, a_i, a_j)
+            if not free:
+                continue
+            tails = [np.vstack([dummies, q_j[None]])]
+            tails.append(np.vstack([lift_point[None], q_i[None], dummies, q_j[None]]) if k
+                         else np.vstack([q_i[None], dummies, q_j[None]]))
+            tails += [np.array([q_i + m * config.dummy_step * n_i,
+                                q_j + m * config.dummy_step * tm.normals[j], q_j])
+                      for m in range(max(k, 1), config.max_steps + 1)]
+            for tail in tails:
+                route = np.vstack([swung, tail])
+                if self.checker.path_is_free(route) and self.sweep.path_is_free(route, s_j):
+                    return Leg(lift, True, swung, tail,
+                               self._time(lift, q_i, True, i, j, swung, tail))
+        return None
+
+    def _lifts(self, normal: FloatArray) -> list[tuple[int, FloatArray]]:
+        """(k, direction) of the places to turn: the start point, then k h along the normal
+        and, where it differs, along the ram (up, for a bridge: a turn that swings the tip
+        down needs height, not distance from a wall)."""
+        ram = self.frame.ram
+        ways = [normal] + ([ram] if float(normal @ ram) < 1 - tol.cosine else [])
+        return [(0, normal)] + [(k, way) for k in range(1, self.config.max_steps + 1)
+                                for way in ways]
+
+    def _lifted(self, i: int, j: int, stylus: FloatArray) -> Leg | None:
+        """Lift along n_i, cross, and lower along n_j by the same k h (k up to k0): the hand
+        programmer's clearance move, for a leg whose straight path the probe cannot follow."""
+        tm, config = self.tm, self.config
+        q_i, q_j = tm.points[i], tm.points[j]
+        empty = np.empty((0, 3))
+        for k in range(1, config.max_steps + 1):
+            up_i = q_i + k * config.dummy_step * tm.normals[i]
+            up_j = q_j + k * config.dummy_step * tm.normals[j]
+            route = np.array([q_i, up_i, up_j, q_j])
+            if self.checker.path_is_free(route) and self.sweep.path_is_free(route, stylus):
+                path = route[1:]
+                return Leg(empty, False, q_i, path, self._time(empty, q_i, False, i, j, q_i,
+                                                               path))
+        return None

@@ -1,0 +1,5 @@
+"""The independent verifier: a plan replayed move by move with the whole probe assembly."""
+
+from planner.verify.replay import MIN_STEP, Contact, Verification, verify_plan
+
+__all__ = ["MIN_STEP", "Contact", "Verification", "verify_plan"]

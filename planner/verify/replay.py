@@ -1,0 +1,306 @@
+"""The independent verifier: every move of a plan replayed with every part of the probe
+assembly, against the body's triangles, by exact distances.
+
+It shares no collision code with the planner (not the node test, not the swept capsules,
+not the pose check): it builds its own triangle BVH and asks python-fcl for distances. A
+move is certified by conservative advancement: a part whose surface is d from the body,
+with clearance c, can move by d - c before it could come closer than c, so the next
+distance is taken no farther on than that (translations move every point of the assembly
+by the travel; a head rotation by dA, dB moves a point at distance rho from the pivot by at
+most rho (|dA| + |dB|)). Each part is re-measured only when its own margin is used up, and
+no step is shorter than :data:`MIN_STEP`, so the certificate holds to within that.
+
+What the CMM does is replayed, not what the plan's moves assume: a rotation turns the head
+about its pivot with the machine standing still, so the tip swings and the next move starts
+where the tip then is.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import fcl
+import numpy as np
+
+from planner.arrays import FloatArray
+from planner.config import PlanConfig
+from planner.geometry.body import Body
+from planner.machine.model import (
+    MOVING_IN_ROTATION,
+    PART_NAMES,
+    HeadFrame,
+    Part,
+    head_frame,
+    pivot,
+    place_parts,
+    reach_from_pivot,
+)
+from planner.paths.assembly import Move, Plan
+from planner.points import MPSet, MPType
+
+MIN_STEP = 0.05
+"""mm: the shortest advance; a clearance is certified to within this."""
+
+FEATURE_TYPES = (MPType.HOLE, MPType.THREAD, MPType.CIRCULAR_SLOT, MPType.SQUARE_SLOT)
+"""MP types whose measuring moves take the tip and stem into the feature (the mesh need
+not model the hole), so those two parts are exempt from the mesh on those moves."""
+
+
+@dataclass(frozen=True)
+class Contact:
+    """Where a part came closer to the body than its clearance.
+
+    Attributes
+    ----------
+    move : int
+        Index in the plan's moves.
+    kind : str
+        The move's kind.
+    mp : str or None
+    part : str
+    distance : float
+        The part's distance from the body there (0: touching or inside), mm.
+    clearance : float
+        What it should keep, mm.
+    tip : (x, y, z)
+        Where the tip centre was.
+    """
+
+    move: int
+    kind: str
+    mp: str | None
+    part: str
+    distance: float
+    clearance: float
+    tip: tuple[float, float, float]
+
+
+@dataclass
+class Verification:
+    """The verifier's report on one plan.
+
+    Attributes
+    ----------
+    moves : int
+        Moves replayed.
+    contacts : list of Contact
+        The first contact of each move that has one.
+    min_distance : dict
+        Part name to move kind to the least distance measured (mm).
+    exempt : list of str
+        What was not checked, in words.
+    seconds : float
+    """
+
+    moves: int = 0
+    contacts: list[Contact] = field(default_factory=list)
+    min_distance: dict[str, dict[str, float]] = field(default_factory=dict)
+    exempt: list[str] = field(default_factory=list)
+    seconds: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        """True when no part came closer than its clearance on any move."""
+        return not self.contacts
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data for JSON."""
+        return {"moves": self.moves,
+                "contacts": [{**vars(c), "tip": list(c.tip)} for c in self.contacts],
+                "min_distance": self.min_distance, "exempt": self.exempt,
+                "seconds": self.seconds, "min_step": MIN_STEP}
+
+    def summary(self) -> str:
+        """A few lines: contacts by move kind and part, least distance of each part."""
+        lines = [f"verifier: {self.moves} moves replayed with the whole probe assembly, "
+                 f"{len(self.contacts)} with a contact"]
+        counts: dict[tuple[str, str], int] = {}
+        for c in self.contacts:
+            counts[(c.kind, c.part)] = counts.get((c.kind, c.part), 0) + 1
+        for (kind, part), n in sorted(counts.items()):
+            lines.append(f"  {n} {kind} moves: {part} closer than its clearance")
+        for part, kinds in self.min_distance.items():
+            least = min(kinds.values())
+            lines.append(f"  {part:10s} least distance {least:8.2f} mm")
+        return "\n".join(lines)
+
+
+class _Scene:
+    """The body's triangles and one FCL solid per part, moved pose by pose."""
+
+    def __init__(self, body: Body, config: PlanConfig) -> None:
+        # Our own BVH, not the planner's BodyBVH: the verifier shares no collision code.
+        model = fcl.BVHModel()
+        model.beginModel(len(body.vertices), len(body.faces))
+        model.addSubModel(np.ascontiguousarray(body.vertices, dtype=np.float64),
+                          np.ascontiguousarray(body.faces, dtype=np.int32))
+        model.endModel()
+        self.body = fcl.CollisionObject(model, fcl.Transform())
+        self.solids: dict[str, fcl.CollisionObject] = {}
+        self.config = config
+
+    def distance(self, part: Part) -> float:
+        """The part's distance from the body (0 when they touch or overlap), mm."""
+        obj = self.solids.get(part.name)
+        if obj is None:
+            if part.shape == "sphere":
+                geom = fcl.Sphere(part.radius)
+            elif part.shape == "cylinder":
+                geom = fcl.Cylinder(part.radius, part.length)
+            else:
+                geom = fcl.Box(2 * part.radius, 2 * part.radius, part.length)
+            obj = self.solids[part.name] = fcl.CollisionObject(geom, fcl.Transform())
+        obj.setTransform(fcl.Transform(part.rotation, part.centre))
+        d = fcl.distance(obj, self.body, fcl.DistanceRequest(), fcl.DistanceResult())
+        return max(float(d), 0.0)
+
+
+def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig) -> Verification:
+    """Replay every move of ``plan`` with the whole assembly and report each contact.
+
+    Parameters
+    ----------
+    plan : Plan
+        Starts at ``config.home`` in ``config.home_angles``.
+    mps : MPSet
+        The plan's MPs (their types decide the feature exemptions; their normals the
+        horizontal arm's default ram direction).
+    body : Body
+    config : PlanConfig
+        The machine model and the clearances.
+
+    Returns
+    -------
+    Verification
+    """
+    t0 = time.perf_counter()
+    frame = head_frame(config.machine, mps.normals)
+    scene = _Scene(body, config)
+    types = {mp.id: mp.type for mp in mps}
+    report = Verification(exempt=[
+        "the tip on touch and retract moves (it meets the material by design)",
+        "tip and stem on the measuring moves of holes, threads and slots (they enter the "
+        "feature, which the mesh need not model)"])
+    tip = np.asarray(config.home, dtype=np.float64)
+    angles = np.asarray(config.home_angles, dtype=np.float64)
+    for k, move in enumerate(plan.moves):
+        report.moves += 1
+        if move.kind == "rotate":
+            assert move.angles is not None
+            target = np.asarray(move.angles, dtype=np.float64)
+            tip = _rotate(scene, report, k, move, tip, angles, target, frame)
+            angles = target
+            continue
+        active = _active_parts(move, types.get(move.mp or ""))
+        touch = config.machine.clearances.touch
+        lowered = {"stem"} if move.kind in ("touch", "retract") else set()
+        end = np.asarray(move.end, dtype=np.float64)
+        if move.kind == "touch":  # the machine stops when the ball meets the material
+            end = _contact_point(tip, end, config.probe.tip_diameter / 2)
+        _translate(scene, report, k, move, tip, end, frame.stylus(angles), frame, active,
+                   lowered, touch)
+        tip = end
+    report.seconds = time.perf_counter() - t0
+    return report
+
+
+def _contact_point(start: FloatArray, target: FloatArray, radius: float) -> FloatArray:
+    """Where a touch from ``start`` towards the nominal point ``target`` (the tip centre on
+    the material, as the plan writes it) stops: when the ball's surface reaches it."""
+    travel = target - start
+    length = float(np.linalg.norm(travel))
+    if length <= radius:
+        return start
+    result: FloatArray = target - radius * travel / length
+    return result
+
+
+def _active_parts(move: Move, mp_type: MPType | None) -> tuple[str, ...]:
+    if move.kind in ("position", "touch", "retract") and mp_type in FEATURE_TYPES:
+        return tuple(p for p in PART_NAMES if p not in ("tip", "stem"))
+    if move.kind in ("touch", "retract"):
+        return tuple(p for p in PART_NAMES if p != "tip")
+    return PART_NAMES
+
+
+def _record(report: Verification, part: str, kind: str, d: float) -> None:
+    kinds = report.min_distance.setdefault(part, {})
+    kinds[kind] = min(kinds.get(kind, np.inf), d)
+
+
+def _advance(scene: _Scene, report: Verification, k: int, move: Move,
+             place: Callable[[float], list[Part]], bound: Callable[[str], float],
+             tip_at: Callable[[float], FloatArray]) -> None:
+    """Walk u from 0 to 1, re-measuring each part when its margin runs out.
+
+    ``bound(part)`` is how far (mm) a point of the part moves at most per unit of u;
+    ``place(u)`` the parts to check at u.
+    """
+    due: dict[str, float] = {}
+    u = 0.0
+    while True:
+        parts = place(u)
+        for part in parts:
+            if due.get(part.name, 0.0) > u and u < 1.0:  # the end pose is always measured
+                continue
+            d = scene.distance(part)
+            _record(report, part.name, move.kind, d)
+            margin = d - part.clearance
+            if margin < 0:
+                t = tip_at(u)
+                report.contacts.append(Contact(k, move.kind, move.mp, part.name, d,
+                                               part.clearance, (float(t[0]), float(t[1]),
+                                                                float(t[2]))))
+                return
+            per_u = bound(part.name)
+            due[part.name] = u + max(margin, MIN_STEP) / per_u if per_u > 0 else np.inf
+        if u >= 1.0:
+            return
+        u = min(1.0, min((due[p.name] for p in parts), default=1.0))
+
+
+def _translate(scene: _Scene, report: Verification, k: int, move: Move, a: FloatArray,
+               b: FloatArray, stylus: FloatArray, frame: HeadFrame, active: tuple[str, ...],
+               lowered: set[str], touch: float) -> None:
+    travel = float(np.linalg.norm(b - a))
+
+    def place(u: float) -> list[Part]:
+        parts = place_parts(a + u * (b - a), stylus, frame, scene.config)
+        return [p if p.name not in lowered else Part(p.name, p.shape, p.centre, p.rotation,
+                                                      p.radius, p.length, touch)
+                for p in parts if p.name in active]
+
+    _advance(scene, report, k, move, place, lambda name: travel, lambda u: a + u * (b - a))
+
+
+def _rotate(scene: _Scene, report: Verification, k: int, move: Move, tip: FloatArray,
+            start: FloatArray, end: FloatArray, frame: HeadFrame) -> FloatArray:
+    """Turn the head about its pivot from ``start`` to ``end`` (A and B together, B within
+    its range unless it may wrap); returns where the tip ends up."""
+    config = scene.config
+    p = pivot(tip, frame.stylus(start), config)
+    delta = end - start
+    if config.machine.b_wraps:
+        delta[1] = (delta[1] + 180.0) % 360.0 - 180.0
+    turn = float(np.radians(np.abs(delta).sum()))
+    reach = config.probe.stylus_length + config.probe.body_length
+
+    def angles_at(u: float) -> FloatArray:
+        result: FloatArray = start + u * delta
+        return result
+
+    def tip_at(u: float) -> FloatArray:
+        result: FloatArray = p + reach * frame.stylus(angles_at(u))
+        return result
+
+    def place(u: float) -> list[Part]:
+        return place_parts(tip_at(u), frame.stylus(angles_at(u)), frame, config)
+
+    def bound(name: str) -> float:
+        return reach_from_pivot(name, config) * turn if name in MOVING_IN_ROTATION else 0.0
+
+    _advance(scene, report, k, move, place, bound, tip_at)
+    return tip_at(1.0)

@@ -1,0 +1,73 @@
+"""Legs as the machine runs them: the whole assembly swept along translations and through
+head rotations about the pivot, with a lifted turn where the turn at the approach point
+would sweep the probe through the body."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from planner.config import PlanConfig
+from planner.geometry.collision import CollisionChecker
+from planner.machine import head_frame
+from planner.machine.sweep import AssemblySweep
+from planner.paths.legs import LegPlanner
+from planner.paths.matrix import build_time_matrix
+from planner.points import MPSet
+from planner.verify import verify_plan
+from tests.scenes import mp, plate_with_wall
+
+LOW_WALL = plate_with_wall(120.0)  # plate z = 0, x 0..200, |y| <= 50; wall x = 100 to z = 120
+PLUS_X = np.array([1.0, 0.0, 0.0])
+
+
+def _sweep(body, config: PlanConfig | None = None) -> AssemblySweep:
+    config = config or PlanConfig()
+    return AssemblySweep(CollisionChecker(body, config).bvh, config, head_frame(config.machine))
+
+
+def test_a_translation_with_the_probe_ahead_of_the_tip_through_a_wall_is_blocked() -> None:
+    """The tip stops 60 mm short of the wall; with the stylus pointing back (-X) the probe
+    body and head ahead of it cross the wall, with the stylus along +X they trail behind."""
+    sweep = _sweep(LOW_WALL)
+    a, b = np.array([-100.0, 0, 100]), np.array([40.0, 0, 100])
+    assert not sweep.translation_is_free(a, b, -PLUS_X)
+    assert sweep.translation_is_free(a, b, PLUS_X)
+
+
+def test_a_rotation_that_swings_the_tip_into_the_wall_is_blocked_and_ends_swung() -> None:
+    """Pointing down at (30, 0, 100), a turn to +X swings the tip through the wall; a turn to
+    -X is free and leaves the tip 90 mm from the pivot along -X, at (-60, 0, 190)."""
+    sweep = _sweep(plate_with_wall(150.0))
+    tip = np.array([30.0, 0, 100])
+    free, _ = sweep.rotation(tip, np.array([0.0, 0.0]), np.array([90.0, 90.0]))
+    assert not free
+    free, swung = sweep.rotation(tip, np.array([0.0, 0.0]), np.array([90.0, -90.0]))
+    assert free
+    np.testing.assert_allclose(swung, [-60.0, 0.0, 190.0], atol=1e-9)
+
+
+def test_a_turn_next_to_a_wall_is_made_at_a_lifted_point_and_the_verifier_agrees() -> None:
+    """From a plate MP 60 mm before a 100 mm wall (probe down) to an MP on the wall's face
+    (stylus +X): turning at the plate MP's approach point would swing the tip through the
+    wall, so the leg lifts along the normal, turns above the wall, and comes back down; the
+    planned leg replays without contact."""
+    body = plate_with_wall(100.0)
+    mps = MPSet([mp("P", (40, 0, 0), (0, 0, 1)), mp("W", (100, 0, 60), (-1, 0, 0))])
+    config = PlanConfig(home=(40.0, 0.0, 400.0))
+    checker = CollisionChecker(body, config)
+    tm = build_time_matrix(checker, mps, config, workers=1)
+    assert tm.poses[0].angles == (0.0, 0.0) and tm.poses[1].angles == (90.0, 90.0)
+    legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
+    sweep = legs.sweep
+    free_at_q, _ = sweep.rotation(tm.points[1], tm.angles[1], tm.angles[2])
+    assert not free_at_q
+    leg = legs.leg(1, 2)
+    assert leg is not None and leg.rotates and len(leg.lift) == 1
+    lift = leg.lift[0] - tm.points[1]
+    assert lift[0] == 0 and lift[1] == 0 and lift[2] > 0  # straight up, along the normal
+    assert leg.time > tm.times[1, 2]  # the lift costs time the matrix did not know of
+
+    from planner.paths.assembly import assemble
+    plan = assemble(tm, mps, [0, 1, 2], config, {}, legs=legs.leg)
+    report = verify_plan(plan, mps, body, config)
+    assert report.ok, report.contacts
