@@ -185,10 +185,10 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
     return Sequencing([int(nodes[k]) for k in result.tour], result, found, inaccessible)
 
 
-INSERT_TRIES = 30
+INSERT_TRIES = 60
 """Positions tried, cheapest first, when an MP is moved off an unsafe leg."""
 
-MOVES_PER_MP = 3
+MOVES_PER_MP = 5
 """Times an MP is moved off unsafe legs before it is left out."""
 
 
