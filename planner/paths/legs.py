@@ -4,8 +4,10 @@ clears.
 A leg from node i to node j turns the head from i's orientation to j's, the machine
 standing still (so the tip swings about the pivot), then travels in j's orientation to
 Q_j. The turn is made at Q_i when its sweep is free; else the probe first lifts along n_i
-by steps of h (up to k0), turns there, and travels on: straight through the local path's
-dummy points, or back past the lift point. A leg that no lift makes safe is A_inf.
+or back along the ram (up, for a bridge) by steps of h (up to k0), turns there, and travels
+on: through the local path's dummy points, back past the lift point, or across at a height
+m h off both normals or back along the ram (the hand programmer's clearance move, m up to
+k0). A leg that none of these makes safe is A_inf.
 """
 
 from __future__ import annotations
@@ -115,9 +117,11 @@ class LegPlanner:
             tails = [np.vstack([dummies, q_j[None]])]
             tails.append(np.vstack([lift_point[None], q_i[None], dummies, q_j[None]]) if k
                          else np.vstack([q_i[None], dummies, q_j[None]]))
-            tails += [np.array([q_i + m * config.dummy_step * n_i,
-                                q_j + m * config.dummy_step * tm.normals[j], q_j])
-                      for m in range(max(k, 1), config.max_steps + 1)]
+            tails += [np.array([q_i + m * config.dummy_step * off_i,
+                                q_j + m * config.dummy_step * off_j, q_j])
+                      for m in range(max(k, 1), config.max_steps + 1)
+                      for off_i, off_j in self._offsets(i, j)]
+            tails += [route[1:] for route in self._over_the_top(i, j)]
             for tail in tails:
                 route = np.vstack([swung, tail])
                 if self.checker.path_is_free(route) and self.sweep.path_is_free(route, s_j):
@@ -134,18 +138,47 @@ class LegPlanner:
         return [(0, normal)] + [(k, way) for k in range(1, self.config.max_steps + 1)
                                 for way in ways]
 
+    def _offsets(self, i: int, j: int) -> list[tuple[FloatArray, FloatArray]]:
+        """Directions to cross a leg at a height: off both normals, and back along the ram
+        (away from the body for an arm, up for a bridge)."""
+        ram = self.frame.ram
+        return [(self.tm.normals[i], self.tm.normals[j]), (ram, ram)]
+
     def _lifted(self, i: int, j: int, stylus: FloatArray) -> Leg | None:
         """Lift along n_i, cross, and lower along n_j by the same k h (k up to k0): the hand
         programmer's clearance move, for a leg whose straight path the probe cannot follow."""
         tm, config = self.tm, self.config
         q_i, q_j = tm.points[i], tm.points[j]
         empty = np.empty((0, 3))
-        for k in range(1, config.max_steps + 1):
-            up_i = q_i + k * config.dummy_step * tm.normals[i]
-            up_j = q_j + k * config.dummy_step * tm.normals[j]
+        for k, (off_i, off_j) in ((k, o) for k in range(1, config.max_steps + 1)
+                                  for o in self._offsets(i, j)):
+            up_i = q_i + k * config.dummy_step * off_i
+            up_j = q_j + k * config.dummy_step * off_j
             route = np.array([q_i, up_i, up_j, q_j])
             if self.checker.path_is_free(route) and self.sweep.path_is_free(route, stylus):
                 path = route[1:]
                 return Leg(empty, False, q_i, path, self._time(empty, q_i, False, i, j, q_i,
                                                                path))
+        for route in self._over_the_top(i, j):
+            if self.checker.path_is_free(route) and self.sweep.path_is_free(route, stylus):
+                path = route[1:]
+                return Leg(empty, False, q_i, path, self._time(empty, q_i, False, i, j, q_i,
+                                                               path))
         return None
+
+    def _over_the_top(self, i: int, j: int) -> list[FloatArray]:
+        """Routes that leave the body's envelope: off the normal by m h, back along the ram
+        to a plane beyond the whole body (and the probe), across, and in again (how a hand
+        program goes home: out, up, over)."""
+        tm, config = self.tm, self.config
+        ram = self.frame.ram
+        reach = config.probe.stylus_length + config.probe.body_length + config.probe.head_length
+        level = float((self.checker.body.vertices @ ram).max()) + reach + config.clearance_margin
+        routes = []
+        for m in (1, config.max_steps):
+            out_i = tm.points[i] + (0 if i == 0 else m) * config.dummy_step * tm.normals[i]
+            out_j = tm.points[j] + (0 if j == 0 else m) * config.dummy_step * tm.normals[j]
+            top_i = out_i + max(level - float(out_i @ ram), 0.0) * ram
+            top_j = out_j + max(level - float(out_j @ ram), 0.0) * ram
+            routes.append(np.array([tm.points[i], out_i, top_i, top_j, out_j, tm.points[j]]))
+        return routes
