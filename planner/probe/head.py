@@ -7,6 +7,7 @@ import numpy.typing as npt
 
 from planner.arrays import FloatArray
 from planner.config import PlanConfig, ProbeConfig
+from planner.machine.model import HeadFrame
 from planner.tolerances import tol
 
 
@@ -46,7 +47,8 @@ def _range(lo: float, hi: float, step: float) -> FloatArray:
 
 
 def stylus_direction(angles: npt.ArrayLike) -> FloatArray:
-    """Unit vector from the head towards the tip for head angles (A, B).
+    """Unit vector from the head towards the tip for head angles (A, B), on a bridge (the
+    head frame is the machine's axes; see :class:`planner.machine.HeadFrame` for others).
 
     Parameters
     ----------
@@ -60,13 +62,11 @@ def stylus_direction(angles: npt.ArrayLike) -> FloatArray:
     Examples
     --------
     >>> stylus_direction([0, 0]).round(6).tolist()
-    [0.0, -0.0, -1.0]
+    [0.0, 0.0, -1.0]
     >>> stylus_direction([90, 90]).round(6).tolist()
     [1.0, -0.0, -0.0]
     """
-    ab = np.radians(np.asarray(angles, dtype=np.float64))
-    a, b = ab[..., 0], ab[..., 1]
-    return np.stack([np.sin(a) * np.sin(b), -np.sin(a) * np.cos(b), -np.cos(a)], axis=-1)
+    return HeadFrame(np.eye(3)).stylus(angles)
 
 
 def rotation_angle(from_angles: npt.ArrayLike, to_angles: npt.ArrayLike,
