@@ -30,6 +30,12 @@ class MPType(StrEnum):
         return self in (MPType.HOLE, MPType.THREAD)
 
     @property
+    def is_feature(self) -> bool:
+        """Holes, threads and slots: the tip and stem go into them to measure (below the
+        surface the mesh shows, which need not model the opening)."""
+        return self.needs_diameter or self.is_slot
+
+    @property
     def is_slot(self) -> bool:
         """Slots need a width, a length and an axis direction."""
         return self in (MPType.CIRCULAR_SLOT, MPType.SQUARE_SLOT)

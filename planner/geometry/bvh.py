@@ -17,38 +17,6 @@ from planner.arrays import FloatArray
 from planner.geometry.body import Body
 from planner.tolerances import tol
 
-_FLIP = np.diag([1.0, -1.0, -1.0])
-
-
-def rotation_z_to(u: FloatArray) -> FloatArray:
-    """Rotation matrix that turns +Z onto the unit vector ``u``.
-
-    Parameters
-    ----------
-    u : (3,) float
-        Unit vector.
-
-    Returns
-    -------
-    (3, 3) float
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> (rotation_z_to(np.array([1.0, 0, 0])) @ [0, 0, 1]).round(6).tolist()
-    [1.0, 0.0, 0.0]
-    """
-    c = float(u[2])
-    if c < -1.0 + tol.cosine:
-        return _FLIP.copy()
-    vx, vy = -u[1], u[0]  # z x u = (-uy, ux, 0)
-    k = 1.0 / (1.0 + c)
-    return np.array([
-        [1.0 - k * vy * vy, k * vx * vy, vy],
-        [k * vx * vy, 1.0 - k * vx * vx, -vx],
-        [-vy, vx, c],
-    ])
-
 
 def quaternion_z_to(ux: float, uy: float, uz: float) -> FloatArray:
     """Unit quaternion (w, x, y, z), FCL's order, that turns +Z onto the unit vector u.

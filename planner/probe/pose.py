@@ -13,7 +13,7 @@ from planner.config import MachineConfig, PlanConfig
 from planner.geometry.bvh import BodyBVH
 from planner.machine.model import PART_NAMES, HeadFrame, Part, head_frame, place_parts
 from planner.machine.sweep import AssemblySweep, grown_solid
-from planner.points import MeasuringPoint, MPSet, MPType
+from planner.points import MeasuringPoint, MPSet
 from planner.probe.head import index_grid
 from planner.probe.touches import measuring_path
 from planner.tolerances import tol
@@ -98,11 +98,6 @@ def in_travel(pivots: FloatArray, machine: MachineConfig) -> npt.NDArray[np.bool
     return ok
 
 
-FEATURE_TYPES = (MPType.HOLE, MPType.THREAD, MPType.CIRCULAR_SLOT, MPType.SQUARE_SLOT)
-"""Tip and stem enter these features on their measuring moves (the mesh need not model
-the hole), so only the parts behind them are checked against the mesh there."""
-
-
 def measuring_moves_free(mp: MeasuringPoint, stylus: FloatArray, sweep: AssemblySweep,
                          config: PlanConfig) -> bool:
     """True when the assembly clears the body on every measuring move of ``mp``: touches
@@ -110,7 +105,7 @@ def measuring_moves_free(mp: MeasuringPoint, stylus: FloatArray, sweep: Assembly
     and retracts; tip and stem are not checked inside a feature."""
     points, kinds = measuring_path(mp, config)
     radius = config.probe.tip_diameter / 2
-    feature = mp.type in FEATURE_TYPES
+    feature = mp.type.is_feature
     parts = ("probe_body", "head", "ram") if feature else ("stem", "probe_body", "head", "ram")
     touch = {"stem": config.machine.clearances.touch}
     start = points[0]

@@ -44,11 +44,6 @@ from planner.points import MPSet, MPType
 MIN_STEP = 0.05
 """mm: the shortest advance; a clearance is certified to within this."""
 
-FEATURE_TYPES = (MPType.HOLE, MPType.THREAD, MPType.CIRCULAR_SLOT, MPType.SQUARE_SLOT)
-"""MP types whose measuring moves take the tip and stem into the feature (the mesh need
-not model the hole), so those two parts are exempt from the mesh on those moves."""
-
-
 @dataclass(frozen=True)
 class Contact:
     """Where a part came closer to the body than its clearance.
@@ -219,7 +214,7 @@ def _contact_point(start: FloatArray, target: FloatArray, radius: float) -> Floa
 
 
 def _active_parts(move: Move, mp_type: MPType | None) -> tuple[str, ...]:
-    if move.kind in ("position", "touch", "retract") and mp_type in FEATURE_TYPES:
+    if move.kind in ("position", "touch", "retract") and mp_type is not None and mp_type.is_feature:
         return tuple(p for p in PART_NAMES if p not in ("tip", "stem"))
     if move.kind in ("touch", "retract"):
         return tuple(p for p in PART_NAMES if p != "tip")
