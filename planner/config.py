@@ -183,7 +183,14 @@ class PlanConfig(_Model):
         (0.0, 0.0, 1.0), description="direction treated as the home point's normal")
     home_angles: tuple[float, float] = Field((0.0, 0.0), description="head (A, B) at home")
     collision_mode: CollisionMode = CollisionMode.BOTH
-    touch_depth: float = Field(2.0, ge=0, description="below the surface for hole/slot touches")
+    touch_depth: float = Field(2.0, ge=0, description="tip centre below the surface for "
+                               "hole/slot touches, at most sheet_thickness")
+    sheet_thickness: float = Field(2.0, gt=0, description="material at holes and slots: "
+                                   "touches go no deeper")
+    feature_margin: float = Field(0.5, ge=0, description="pre-hit points stay this far short "
+                                  "of a hole's axis or a slot's centre line")
+    min_approach: float = Field(0.5, gt=0, description="shortest approach distance inside a "
+                                "feature; smaller features are inaccessible")
     hole_touches: int = Field(4, ge=3, le=64, description="touches around a hole or thread")
     clearance_margin: float = Field(100.0, gt=0, description="baseline clearance cube margin")
     probe: ProbeConfig = ProbeConfig()
@@ -201,6 +208,9 @@ class PlanConfig(_Model):
                              "DSV box misses nodes that are within D0 of the segment")
         if sum(c * c for c in self.home_normal) == 0:
             raise ValueError("home_normal is zero")
+        if self.safety_distance <= self.probe.tip_diameter / 2:
+            raise ValueError("safety_distance (d) must exceed the tip radius, or the ball "
+                             "touches the surface at the approach point")
         return self
 
     @classmethod

@@ -23,6 +23,10 @@ class InputError(ValueError):
         self.reason = reason
 
 
+class PlanningError(RuntimeError):
+    """Valid input for which the planner cannot give a program it has verified safe."""
+
+
 def first_error(errors: Sequence[Mapping[str, Any]], skip: Container[object] = ()) -> tuple[str,
                                                                                              str]:
     """The dotted field name and the reason of the first of a validation's errors.

@@ -13,7 +13,7 @@ import numpy as np
 
 from planner.arrays import FloatArray
 from planner.config import PlanConfig
-from planner.errors import InputError
+from planner.errors import InputError, PlanningError
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
 from planner.machine import describe_machine, head_frame
@@ -31,7 +31,7 @@ from planner.sequencing import (
     lower_bound,
     solve,
 )
-from planner.verify import verify_plan
+from planner.verify import Contact, verify_plan
 
 Progress = Callable[[str, float], None]
 
@@ -256,6 +256,50 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner,
                    inaccessible={**seq.inaccessible, **dropped}), times, moved
 
 
+VERIFY_ROUNDS = 8
+"""Times the plan is re-solved after the verifier finds a contact, before planning fails."""
+
+MEASURING_KINDS = ("touch", "retract", "position")
+
+
+def take_back_contacts(contacts: list[Contact], seq: Sequencing, mps: MPSet,
+                       legs: LegPlanner) -> Sequencing:
+    """Feed a verifier's contacts back into the tour before it is re-solved.
+
+    A contact on an MP's measuring moves leaves the MP out (its one pose is unsafe there);
+    a contact on a leg (travel, dummy point, turn) marks that leg unsafe, so
+    :func:`safe_sequence` moves the MP it leads to.
+
+    Parameters
+    ----------
+    contacts : list of Contact
+    seq : Sequencing
+        The tour the verified plan was assembled from.
+    mps : MPSet
+    legs : LegPlanner
+        Its cache gets the unsafe legs.
+
+    Returns
+    -------
+    Sequencing
+        The tour without the MPs left out, with their reasons.
+    """
+    node_of = {mp.id: k + 1 for k, mp in enumerate(mps)}
+    tour = list(seq.tour)
+    dropped: dict[str, str] = {}
+    for c in contacts:
+        node = node_of[c.mp] if c.mp is not None else 0
+        if c.kind in MEASURING_KINDS and c.mp is not None:
+            if node in tour:
+                tour.remove(node)
+                dropped[c.mp] = (f"the verifier found the {c.part} {c.distance:.2f} mm from the "
+                                 f"body (clearance {c.clearance:g} mm) on a {c.kind} move")
+        elif node == 0 or node in tour:
+            previous = tour[-1] if node == 0 else tour[tour.index(node) - 1]
+            legs.forbid(previous, node)
+    return replace(seq, tour=tour, inaccessible={**seq.inaccessible, **dropped})
+
+
 def _name(mps: MPSet, node: int) -> str:
     return "home" if node == 0 else mps[node - 1].id
 
@@ -339,16 +383,40 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
                                "gap": (r.result.cost - r.bound) / r.bound if r.bound else 0.0})
             report("compare", (k + 1) / 4)
         times["compare"] = time.perf_counter() - t
+    times["assemble"] = times["verify"] = 0.0
+    verification: dict[str, Any] = {}
+    repairs = 0
+    while True:
+        t = time.perf_counter()
+        optimised = assemble(tm, mps, seq.tour, config, seq.inaccessible, legs=legs.leg)
+        times["assemble"] += time.perf_counter() - t
+        if not verify:
+            break
+        t = time.perf_counter()
+        report("verify", 0.0)
+        check = verify_plan(optimised, mps, body, config)
+        times["verify"] += time.perf_counter() - t
+        if not check.contacts:
+            verification = {**check.to_dict(), "repairs": repairs}
+            break
+        if repairs == VERIFY_ROUNDS:
+            first = check.contacts[0]
+            raise PlanningError(
+                f"the verifier still finds {len(check.contacts)} contacts after {repairs} "
+                f"re-solves (first: the {first.part} on move {first.move}, a {first.kind} "
+                f"of {first.mp or 'home'})")
+        repairs += 1
+        t = time.perf_counter()
+        seq = take_back_contacts(check.contacts, seq, mps, legs)
+        seq, _, moved = safe_sequence(tm, mps, legs, seq)
+        rounds += moved
+        times["legs"] += time.perf_counter() - t
     t = time.perf_counter()
-    optimised = assemble(tm, mps, seq.tour, config, seq.inaccessible, legs=legs.leg)
     base = baseline_plan(tm, mps, checker, config, body.bounds, seq.inaccessible)
-    times["assemble"] = time.perf_counter() - t
-    t = time.perf_counter()
-    report("verify", 0.0)
-    verification = verify_plan(optimised, mps, body, config).to_dict() if verify else {}
-    times["verify"] = time.perf_counter() - t
+    times["assemble"] += time.perf_counter() - t
     report("done", 1.0)
     stats = {k: v for k, v in vars(tm.stats).items()}
     stats["mps_moved_off_unsafe_legs"] = rounds
+    stats["verifier_repairs"] = repairs
     return PlanResult(optimised, base, solver, seq.result.cost, seq.bound, times, stats,
                       comparison, verification, describe_machine(config, mps.normals))

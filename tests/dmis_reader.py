@@ -41,6 +41,10 @@ class Program:
     statements: list[Statement]
     events: list[tuple[str, object]] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    tip: list[tuple[float, float, float]] = field(default_factory=list)
+    """The tip centre's targets as a CMM runs the program: every GOTO, and for each PTMEAS
+    its pre-hit point (``point + (ball radius + APPRCH) * vector``, when the tip is not there
+    already), the nominal point, and the retract point (``RETRCT`` from the ball)."""
 
 
 def _arg(node: Tree | Token) -> object:
@@ -97,6 +101,14 @@ def read(text: str) -> Program:
     sensors: set[str] = set()
     tolerances: set[str] = set()
     open_block: tuple[str, int, int] | None = None
+    balls: dict[str, float] = {}
+    ball = apprch = retrct = float("nan")
+
+    def go(point: np.ndarray) -> None:
+        p = (float(point[0]), float(point[1]), float(point[2]))
+        if not prog.tip or np.linalg.norm(np.subtract(prog.tip[-1], p)) > 1e-6:
+            prog.tip.append(p)
+
     for s in sts:
         minor = s.args[0] if s.args and isinstance(s.args[0], str) else None
         if s.target is not None:
@@ -108,6 +120,7 @@ def read(text: str) -> Program:
             elif kind == "S":
                 assert s.major == "SNSDEF"
                 sensors.add(name)
+                balls[name] = float(s.args[-1])  # type: ignore[arg-type]
             elif kind == "T":
                 assert s.major == "TOL"
                 tolerances.add(name)
@@ -116,9 +129,17 @@ def read(text: str) -> Program:
             label = s.args[0]
             assert isinstance(label, tuple) and label[1] in sensors, f"undefined sensor {label}"
             prog.events.append(("S", label[1]))
+            ball = balls[label[1]]
+        elif s.major == "SNSET":
+            value = float(s.args[1])  # type: ignore[arg-type]
+            if s.args[0] == "APPRCH":
+                apprch = value
+            elif s.args[0] == "RETRCT":
+                retrct = value
         elif s.major == "GOTO":
             assert s.args[0] == "CART"
             prog.events.append(("GOTO", tuple(float(a) for a in s.args[1:4])))  # type: ignore[arg-type]
+            go(np.array(s.args[1:4], dtype=float))
         elif s.major == "MEAS":
             assert open_block is None, "MEAS inside a MEAS block"
             label = s.args[1]
@@ -131,6 +152,10 @@ def read(text: str) -> Program:
             assert abs(np.linalg.norm(vals[3:]) - 1) < 1e-3, "PTMEAS vector is not unit"
             open_block = (open_block[0], open_block[1], open_block[2] + 1)
             prog.events.append(("PT", tuple(vals[:3])))
+            point, vector = np.array(vals[:3]), np.array(vals[3:])
+            go(point + (ball / 2 + apprch) * vector)
+            go(point)
+            go(point + (ball / 2 + retrct) * vector)
         elif s.major == "ENDMES":
             assert open_block is not None, "ENDMES without MEAS"
             if open_block[1] != open_block[2]:

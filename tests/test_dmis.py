@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -32,41 +34,45 @@ def planned():
     return result.plan, mps
 
 
-def _expected(p, precision: int) -> list[tuple[str, object]]:
-    from planner.io.dmis import sensor_label
-    out: list[tuple[str, object]] = [("S", sensor_label(CFG.home_angles)),
-                                     ("GOTO", tuple(round(c, precision) for c in CFG.home))]
-    moves = p.moves
-    for k, m in enumerate(moves):
-        if m.kind == "rotate":
-            out.append(("S", sensor_label(m.angles)))
-        elif m.kind in ("transition", "dummy"):
-            out.append(("GOTO", tuple(round(c, precision) for c in m.end)))
-        elif m.kind == "touch":
-            out.append(("PT", tuple(round(c, precision) for c in m.end)))
-        if m.kind in ("touch", "retract", "position") and (
-                k + 1 == len(moves) or moves[k + 1].mp != m.mp
-                or moves[k + 1].kind in ("rotate", "transition", "dummy")):
-            out.append(("GOTO", tuple(round(c, precision) for c in m.end)))
+def _plan_tip_path(p) -> list[tuple[float, float, float]]:
+    """The tip centre's targets along the plan, from home (a rotation moves the tip, but the
+    program's next GOTO is where it goes next)."""
+    out = [tuple(CFG.home)]
+    for m in p.moves:
+        if m.kind != "rotate" and np.linalg.norm(np.subtract(out[-1], m.end)) > 1e-6:
+            out.append(tuple(m.end))
     return out
 
 
 @pytest.mark.parametrize("options", [DmisOptions(), DmisOptions(precision=4, touches="goto",
                                                                feedrate="percent",
                                                                angle_convention="b_negated")])
-def test_program_reads_back_to_the_plans_moves_touches_and_sensors(planned, options) -> None:
-    """The reader accepts every statement, finds no semantic error, and recovers the plan's
-    sequence of GOTOs, touches and sensor selections to the written precision."""
+def test_program_runs_the_plans_tip_path_and_sensors(planned, options) -> None:
+    """The reader accepts every statement and finds no semantic error; running the program as
+    a CMM does (GOTOs, and for each PTMEAS its pre-hit, nominal and retract points from APPRCH,
+    RETRCT and the ball) moves the tip centre through exactly the plan's points, and the
+    sensors are selected in the plan's order."""
+    from planner.io.dmis import sensor_label
     p, mps = planned
-    text = write_dmis(p, mps, CFG, options)
-    prog = read(text)
+    prog = read(write_dmis(p, mps, CFG, options))
     assert prog.warnings == []
-    got = [(k, tuple(round(c, options.precision) for c in v) if k != "S" else v)
-           for k, v in prog.events]
-    if options.touches == "goto":  # the extra GOTO before each touch
-        got = [e for k, e in enumerate(got)
-               if not (e[0] == "GOTO" and k + 1 < len(got) and got[k + 1][0] == "PT")]
-    assert got == _expected(p, options.precision)
+    expected = _plan_tip_path(p)
+    assert len(prog.tip) == len(expected)
+    np.testing.assert_allclose(prog.tip, expected, atol=2 * 10.0 ** -options.precision)
+    sensors = [e for k, e in prog.events if k == "S"]
+    assert sensors == [sensor_label(CFG.home_angles)] + [
+        sensor_label(m.angles) for m in p.moves if m.kind == "rotate"]
+
+
+def test_approach_distance_changes_with_the_feature_and_fits_inside_it(planned) -> None:
+    """SNSET/APPRCH is d - tip radius for surface points and shrinks to what fits in a small
+    hole (the 6.8 mm thread: 3.4 - 2 - 0.5 = 0.9 mm), written only where it changes."""
+    p, mps = planned
+    lines = write_dmis(p, mps, CFG).splitlines()
+    apprch = [float(x.split(",")[1]) for x in lines if x.startswith("SNSET/APPRCH")]
+    assert apprch[0] == pytest.approx(CFG.safety_distance - CFG.probe.tip_diameter / 2)
+    assert pytest.approx(0.9) in apprch
+    assert all(a != b for a, b in itertools.pairwise(apprch))
 
 
 def test_features_tolerances_and_thread_note(planned) -> None:

@@ -77,15 +77,14 @@ def test_touches_follow_the_mp_types() -> None:
     """Surface: one touch; hole: hole_touches on the wall at the diameter; slot: six."""
     _, mps = _scene()
     by_id = {p.id: p for p in mps}
-    pts, kinds = measuring_path(by_id["A"], CFG)
-    assert kinds.count("touch") == 1 and np.allclose(pts[1], by_id["A"].position)
-    pts, kinds = measuring_path(by_id["H"], CFG)
-    touches = pts[1:][np.array(kinds) == "touch"]
+    path = measuring_path(by_id["A"], CFG)
+    assert path.kinds.count("touch") == 1 and np.allclose(path.points[1], by_id["A"].position)
+    path = measuring_path(by_id["H"], CFG)
+    touches = path.points[1:][np.array(path.kinds) == "touch"]
     centre = by_id["H"].position - CFG.touch_depth * by_id["H"].normal
     assert len(touches) == CFG.hole_touches
     assert np.allclose(np.linalg.norm(touches - centre, axis=1), 5.0)
-    _, kinds = measuring_path(by_id["Q"], CFG)
-    assert kinds.count("touch") == 6
+    assert measuring_path(by_id["Q"], CFG).kinds.count("touch") == 6
 
 
 def test_summary_counts_rotations_dummies_and_directions(result) -> None:

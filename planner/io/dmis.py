@@ -36,7 +36,8 @@ class DmisOptions:
         FEDRAT as mm/s from the configuration, or as a percentage.
     feedrate_percent : float
     touches : {"ptmeas", "goto"}
-        ``goto`` writes a GOTO to the point before each touch (hole centre, approach point).
+        ``goto`` also writes a GOTO to each touch's pre-hit point (which the CMM otherwise
+        derives from the PTMEAS vector and APPRCH).
     program_name : str
     """
 
@@ -82,6 +83,14 @@ class _Writer:
     def __init__(self, options: DmisOptions) -> None:
         self.lines: list[str] = []
         self.p = options.precision
+        self.approach = float("nan")  # the SNSET/APPRCH and RETRCT in force
+
+    def approach_distance(self, distance: float) -> None:
+        """Set APPRCH and RETRCT where they change."""
+        if not abs(distance - self.approach) <= 10.0 ** -self.p / 2:
+            self.add(f"SNSET/APPRCH,{self.num(distance)}")
+            self.add(f"SNSET/RETRCT,{self.num(distance)}")
+            self.approach = distance
 
     def num(self, v: float, extra: int = 0) -> str:
         text = f"{v:.{self.p + extra}f}"
@@ -142,8 +151,8 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
     for part in parts:
         w.lines.append(f"$$ part {part.name}: {part.shape}, radius {part.radius:.6g}, "
                        f"length {part.length:.6g}, clearance {part.clearance:.6g}")
-    w.add(f"SNSET/APPRCH,{w.num(config.safety_distance)}")
-    w.add(f"SNSET/RETRCT,{w.num(config.safety_distance)}")
+    w.lines.append("$$ APPRCH, RETRCT: from the ball at contact to the pre-hit point")
+    w.approach_distance(config.safety_distance - probe.tip_diameter / 2)
     orientations = [config.home_angles]
     for m in plan.moves:
         if m.angles is not None and m.angles not in orientations:
@@ -174,8 +183,8 @@ def _feature(w: _Writer, mp: MeasuringPoint, label: str, config: PlanConfig,
              opt: DmisOptions) -> None:
     """Definition, measurement block and output of one MP (the probe is at its approach
     point); the retract back to it closes the block."""
-    points, kinds = measuring_path(mp, config)
-    touches = [(points[k + 1], points[k]) for k, kind in enumerate(kinds) if kind == "touch"]
+    path = measuring_path(mp, config)
+    w.approach_distance(path.approach)
     n = mp.normal
     pos = mp.position
     if mp.type in (MPType.SURFACE, MPType.TRIM):
@@ -195,16 +204,18 @@ def _feature(w: _Writer, mp: MeasuringPoint, label: str, config: PlanConfig,
         w.add(f"F({label})=FEAT/CPARLN,INNER,{ends},CART,{w.vec(pos)},{w.vec(axis, 2)},"
               f"{w.vec(n, 2)},{w.num(mp.length)},{w.num(mp.width)}")
         kind = "CPARLN"
-    w.add(f"MEAS/{kind},F({label}),{len(touches)}")
-    for touch, before in touches:
+    if mp.type.is_feature:  # down the axis first: the CMM goes on from there to each pre-hit
+        w.add(f"GOTO/CART,{w.vec(path.points[1])}")
+    w.add(f"MEAS/{kind},F({label}),{len(path.touches)}")
+    for t in path.touches:
         if opt.touches == "goto":
-            w.add(f"GOTO/CART,{w.vec(before)}")
-        out = before - touch  # the surface normal at the touch, out of the material
-        out = out / np.linalg.norm(out)
-        w.add(f"PTMEAS/CART,{w.vec(touch)},{w.vec(out, 2)}")
+            w.add(f"GOTO/CART,{w.vec(t.prehit)}")
+        w.add(f"PTMEAS/CART,{w.vec(t.point)},{w.vec(t.vector, 2)}")
     w.add("ENDMES")
     if mp.tolerance is not None:
         tol = "DIAM" if kind == "CIRCLE" else ("WIDTH" if kind == "CPARLN" else "PROFP")
         w.add(f"T({label})=TOL/{tol},{w.num(-mp.tolerance)},{w.num(mp.tolerance)}")
         w.add(f"OUTPUT/FA({label}),TA({label})")
-    w.add(f"GOTO/CART,{w.vec(points[-1])}")
+    if mp.type.is_feature:  # back to the axis, then up
+        w.add(f"GOTO/CART,{w.vec(path.points[-2])}")
+    w.add(f"GOTO/CART,{w.vec(path.points[-1])}")

@@ -156,9 +156,9 @@ class PathBuilder:
     def measure(self, mps: MPSet, index: int) -> None:
         """The measuring moves of MP ``index`` (the probe is at its approach point)."""
         mp = mps[index]
-        points, kinds = measuring_path(mp, self.config)
+        path = measuring_path(mp, self.config)
         self.directions.add(self.angles)
-        for p, kind in zip(points[1:], kinds, strict=True):
+        for p, kind in zip(path.points[1:], path.kinds, strict=True):
             self.go(kind, p, mp.id)
 
     def summary(self, measured: int, inaccessible: dict[str, str]) -> Summary:

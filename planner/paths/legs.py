@@ -78,6 +78,10 @@ class LegPlanner:
             self._cache[(i, j)] = self._realise(i, j)
         return self._cache[(i, j)]
 
+    def forbid(self, i: int, j: int) -> None:
+        """Mark the leg from node i to node j unsafe (a check outside found a contact on it)."""
+        self._cache[(i, j)] = None
+
     def _time(self, lift: FloatArray, start: FloatArray, rotates: bool, i: int, j: int,
               after: FloatArray, path: FloatArray) -> float:
         lifted = np.vstack([start, lift]) if len(lift) else start[None]

@@ -15,7 +15,7 @@ from planner.machine.model import PART_NAMES, HeadFrame, Part, head_frame, place
 from planner.machine.sweep import AssemblySweep, grown_solid
 from planner.points import MeasuringPoint, MPSet
 from planner.probe.head import index_grid
-from planner.probe.touches import measuring_path
+from planner.probe.touches import feature_fit, measuring_path
 from planner.tolerances import tol
 
 
@@ -103,7 +103,8 @@ def measuring_moves_free(mp: MeasuringPoint, stylus: FloatArray, sweep: Assembly
     """True when the assembly clears the body on every measuring move of ``mp``: touches
     stop where the ball meets the material; the stem keeps the touch clearance on touches
     and retracts; tip and stem are not checked inside a feature."""
-    points, kinds = measuring_path(mp, config)
+    path = measuring_path(mp, config)
+    points, kinds = path.points, path.kinds
     radius = config.probe.tip_diameter / 2
     feature = mp.type.is_feature
     parts = ("probe_body", "head", "ram") if feature else ("stem", "probe_body", "head", "ram")
@@ -142,8 +143,9 @@ def choose_poses(approach: FloatArray, normals: FloatArray, config: PlanConfig,
     frame : HeadFrame, optional
         The head frame (default: the machine's, from ``normals``).
     mps : MPSet, optional
-        The MPs: when given, an orientation must also keep the assembly clear on the MP's
-        measuring moves (:func:`measuring_moves_free`).
+        The MPs: when given, a hole or slot must fit the tip (:func:`feature_fit`) and an
+        orientation must also keep the assembly clear on the MP's measuring moves
+        (:func:`measuring_moves_free`).
 
     Returns
     -------
@@ -160,6 +162,10 @@ def choose_poses(approach: FloatArray, normals: FloatArray, config: PlanConfig,
     cosines = -normals @ dirs.T
     poses = []
     for i in range(len(approach)):
+        misfit = feature_fit(mps[i], config) if mps is not None else ""
+        if misfit:
+            poses.append(Pose(None, float("nan"), misfit))
+            continue
         order = np.argsort(-cosines[i], kind="stable")
         within = order[cosines[i, order] >= limit - tol.cosine]
         if len(within) == 0:
