@@ -17,6 +17,7 @@ from planner.errors import InputError, PlanningError
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
 from planner.machine import describe_machine, head_frame
+from planner.parallel import worker_count
 from planner.paths.assembly import Plan, assemble, save_json
 from planner.paths.baseline import baseline_plan
 from planner.paths.legs import LegPlanner
@@ -192,14 +193,15 @@ MOVES_PER_MP = 5
 """Times an MP is moved off unsafe legs before it is left out."""
 
 
-def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner,
-                  seq: Sequencing) -> tuple[Sequencing, FloatArray, int]:
+def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
+                  workers: int = 1) -> tuple[Sequencing, FloatArray, int]:
     """Realise every leg of the tour with the whole assembly and move MPs off unsafe ones.
 
     An MP at the end of a leg that no safe route realises is taken out and put back where
     both its new legs are safe, trying the :data:`INSERT_TRIES` cheapest places (by the
     matrix); an MP that fits nowhere is left out with that reason. The tour's cost is then
-    the realised legs' time.
+    the realised legs' time. With ``workers`` > 1 the tour's legs, and the places tried
+    for a moved MP, are realised side by side.
 
     Returns
     -------
@@ -213,9 +215,11 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner,
     """
     times = tm.times.copy()
     tour = list(seq.tour)
+    legs.prefetch(itertools.pairwise([*tour, 0]), workers)
     dropped: dict[str, str] = {}
     moved = 0
     tries: dict[int, int] = {}
+    unsafe: dict[int, int] = {}  # unsafe legs met, per node
 
     def safe(i: int, j: int) -> bool:
         leg = legs.leg(i, j)
@@ -227,7 +231,11 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner,
         bad = next(((i, j) for i, j in itertools.pairwise(cycle) if not safe(i, j)), None)
         if bad is None:
             break
-        node = bad[1] or bad[0]
+        # move the end that keeps meeting unsafe legs (an MP no leg leaves safely would
+        # otherwise push every successor out in turn), else the leg's destination
+        for end in bad:
+            unsafe[end] = unsafe.get(end, 0) + 1
+        node = bad[0] if bad[0] and (not bad[1] or unsafe[bad[0]] > unsafe[bad[1]]) else bad[1]
         tour.remove(node)
         moved += 1
         tries[node] = tries.get(node, 0) + 1
@@ -240,11 +248,18 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner,
         with np.errstate(invalid="ignore"):  # inf - inf where both legs are A_inf
             extra = tm.times[before, node] + tm.times[node, after] - tm.times[before, after]
         gaps = np.argsort(np.where(np.isfinite(extra), extra, np.inf), kind="stable").tolist()
-        for p in gaps[:INSERT_TRIES]:
-            if safe(cycle[p], node) and safe(node, cycle[p + 1]):
-                tour.insert(p + 1, node)
+        place = None
+        batch = 2 * workers if workers > 1 else 1  # places realised side by side
+        for first in range(0, min(len(gaps), INSERT_TRIES), batch):
+            tried = gaps[first:min(first + batch, INSERT_TRIES)]
+            legs.prefetch([(cycle[p], node) for p in tried] + [(node, cycle[p + 1])
+                                                                for p in tried], workers)
+            place = next((p for p in tried
+                          if safe(cycle[p], node) and safe(node, cycle[p + 1])), None)
+            if place is not None:
+                tour.insert(place + 1, node)
                 break
-        else:
+        if place is None:
             dropped[mps[node - 1].id] = ("no safe place in the tour: every leg tried to or "
                                          "from it brings a part of the probe assembly "
                                          "closer to the body than its clearance")
@@ -347,6 +362,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     PlanResult
     """
     config = config or PlanConfig()
+    workers = worker_count(workers)
     report = progress or (lambda stage, f: None)
     times: dict[str, float] = {}
     t = time.perf_counter()
@@ -364,7 +380,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     times["sequence"] = time.perf_counter() - t
     t = time.perf_counter()
     report("legs", 0.0)
-    seq, _, rounds = safe_sequence(tm, mps, legs, seq)
+    seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers)
     # the bound is the tip-only matrix's over the MPs the safe tour visits: realised legs
     # cost at least as much but for the few a swung start shortens, so it is a close bound,
     # not a certified one
@@ -394,7 +410,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
             break
         t = time.perf_counter()
         report("verify", 0.0)
-        check = verify_plan(optimised, mps, body, config)
+        check = verify_plan(optimised, mps, body, config, workers)
         times["verify"] += time.perf_counter() - t
         if not check.contacts:
             verification = {**check.to_dict(), "repairs": repairs}
@@ -408,7 +424,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         repairs += 1
         t = time.perf_counter()
         seq = take_back_contacts(check.contacts, seq, mps, legs)
-        seq, _, moved = safe_sequence(tm, mps, legs, seq)
+        seq, _, moved = safe_sequence(tm, mps, legs, seq, workers)
         rounds += moved
         times["legs"] += time.perf_counter() - t
     t = time.perf_counter()

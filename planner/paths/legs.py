@@ -7,12 +7,16 @@ Q_j. The turn is made at Q_i when its sweep is free; else the probe first lifts 
 or back along the ram (up, for a bridge) by steps of h (up to k0), turns there, and travels
 on: through the local path's dummy points, back past the lift point, or across at a height
 m h off both normals or back along the ram (the hand programmer's clearance move, m up to
-k0). A leg that none of these makes safe is A_inf.
+k0). When no turn near Q_i is free, the probe travels in i's orientation and turns near Q_j
+instead (at Q_j, or lifted off it; a leg home turns at home). A leg that none of these makes
+safe is A_inf.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -21,6 +25,7 @@ from planner.config import PlanConfig
 from planner.geometry.collision import CollisionChecker
 from planner.machine.model import HeadFrame
 from planner.machine.sweep import AssemblySweep
+from planner.parallel import map_in_workers
 from planner.paths.matrix import TimeMatrix
 from planner.probe.head import rotation_angle, rotation_time
 from planner.tolerances import tol
@@ -78,6 +83,17 @@ class LegPlanner:
             self._cache[(i, j)] = self._realise(i, j)
         return self._cache[(i, j)]
 
+    def prefetch(self, pairs: Iterable[tuple[int, int]], workers: int) -> None:
+        """Realise the legs of ``pairs`` not cached yet, in ``workers`` processes."""
+        todo = [p for p in dict.fromkeys(pairs) if p not in self._cache]
+        if not todo:
+            return
+        pieces = min(len(todo), 8 * workers) if workers > 1 else 1
+        chunks = [todo[k::pieces] for k in range(pieces)]  # interleaved: mixes hard and easy
+        for chunk, legs in zip(chunks, map_in_workers(_realise_chunk, chunks, {"planner": self},
+                                                      workers), strict=True):
+            self._cache.update(zip(chunk, legs, strict=True))
+
     def forbid(self, i: int, j: int) -> None:
         """Mark the leg from node i to node j unsafe (a check outside found a contact on it)."""
         self._cache[(i, j)] = None
@@ -109,6 +125,7 @@ class LegPlanner:
                 return Leg(empty, False, q_i, path, self._time(empty, q_i, False, i, j, q_i,
                                                                 path))
             return self._lifted(i, j, s_j)
+        turned = False  # whether any turn near Q_i was free
         for k, up in self._lifts(n_i):
             lift_point = q_i + k * config.dummy_step * up
             lift = lift_point[None] if k else empty
@@ -118,6 +135,7 @@ class LegPlanner:
             free, swung = self.sweep.rotation(lift_point, a_i, a_j)
             if not free:
                 continue
+            turned = True
             tails = [np.vstack([dummies, q_j[None]])]
             tails.append(np.vstack([lift_point[None], q_i[None], dummies, q_j[None]]) if k
                          else np.vstack([q_i[None], dummies, q_j[None]]))
@@ -131,7 +149,63 @@ class LegPlanner:
                 if self.checker.path_is_free(route) and self.sweep.path_is_free(route, s_j):
                     return Leg(lift, True, swung, tail,
                                self._time(lift, q_i, True, i, j, swung, tail))
+        # turning near Q_j instead: for the way home (turning at home costs one check), and
+        # where no turn near Q_i is free (finding out that a leg is unsafe is costly, so not
+        # where a turn was free but every route on from it was blocked)
+        return self._move_then_turn(i, j) if j == 0 or not turned else None
+
+    def _move_then_turn(self, i: int, j: int) -> Leg | None:
+        """Travel in the start orientation, turn where the end's orientation is free, go in:
+        the turn at q_j, or k h off it along n_j or the ram (at home: at home). The tip
+        swings in the turn, so the travel ends where the turn brings it to that point."""
+        tm, config = self.tm, self.config
+        q_i, q_j = tm.points[i], tm.points[j]
+        a_i, a_j = tm.angles[i], tm.angles[j]
+        s_i, s_j = self.frame.stylus(a_i), self.frame.stylus(a_j)
+        reach = config.probe.stylus_length + config.probe.body_length
+        lifts = [(0, tm.normals[j])] if j == 0 else self._lifts(tm.normals[j])
+        for k, up in lifts:
+            after = q_j + k * config.dummy_step * up
+            if k and not (self.checker.segment_is_free(after, q_j)
+                          and self.sweep.translation_is_free(after, q_j, s_j)):
+                continue
+            before = after + reach * (s_i - s_j)  # the same pivot in both orientations
+            free, swung = self.sweep.rotation(before, a_i, a_j)
+            if not free:
+                continue
+            path = np.vstack([after[None], q_j[None]]) if k else q_j[None]
+            for route in self._routes(q_i, tm.normals[i], before, up):
+                if self.checker.path_is_free(route) and self.sweep.path_is_free(route, s_i):
+                    lift = route[1:]
+                    return Leg(lift, True, swung, path,
+                               self._time(lift, q_i, True, i, j, swung, path))
         return None
+
+    def _routes(self, a: FloatArray, n_a: FloatArray, b: FloatArray,
+                n_b: FloatArray) -> list[FloatArray]:
+        """Polylines from a to b: straight; off both normals (or back along the ram) by m h;
+        out of the body's envelope along the ram, across and in."""
+        config, ram = self.config, self.frame.ram
+        routes = [np.array([a, b])]
+        routes += [np.array([a, a + m * config.dummy_step * off_a,
+                             b + m * config.dummy_step * off_b, b])
+                   for m in range(1, config.max_steps + 1)
+                   for off_a, off_b in ((n_a, n_b), (ram, ram))]
+        level = self._level()
+        for m in (1, config.max_steps):
+            out_a, out_b = a + m * config.dummy_step * n_a, b + m * config.dummy_step * n_b
+            top_a = out_a + max(level - float(out_a @ ram), 0.0) * ram
+            top_b = out_b + max(level - float(out_b @ ram), 0.0) * ram
+            routes.append(np.array([a, out_a, top_a, top_b, out_b, b]))
+        return routes
+
+    def _level(self) -> float:
+        """How far along the ram the whole body and the probe lie behind: beyond it nothing
+        is in the way."""
+        probe = self.config.probe
+        reach = probe.stylus_length + probe.body_length + probe.head_length
+        return (float((self.checker.body.vertices @ self.frame.ram).max()) + reach
+                + self.config.clearance_margin)
 
     def _lifts(self, normal: FloatArray) -> list[tuple[int, FloatArray]]:
         """(k, direction) of the places to turn: the start point, then k h along the normal
@@ -176,8 +250,7 @@ class LegPlanner:
         program goes home: out, up, over)."""
         tm, config = self.tm, self.config
         ram = self.frame.ram
-        reach = config.probe.stylus_length + config.probe.body_length + config.probe.head_length
-        level = float((self.checker.body.vertices @ ram).max()) + reach + config.clearance_margin
+        level = self._level()
         routes = []
         for m in (1, config.max_steps):
             out_i = tm.points[i] + (0 if i == 0 else m) * config.dummy_step * tm.normals[i]
@@ -186,3 +259,8 @@ class LegPlanner:
             top_j = out_j + max(level - float(out_j @ ram), 0.0) * ram
             routes.append(np.array([tm.points[i], out_i, top_i, top_j, out_j, tm.points[j]]))
         return routes
+
+
+def _realise_chunk(state: Mapping[str, Any], pairs: list[tuple[int, int]]) -> list[Leg | None]:
+    planner: LegPlanner = state["planner"]
+    return [planner._realise(i, j) for i, j in pairs]

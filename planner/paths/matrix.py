@@ -8,11 +8,8 @@ end is inaccessible.
 
 from __future__ import annotations
 
-import contextlib
-import multiprocessing as mp
-import os
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -24,6 +21,7 @@ from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
+from planner.parallel import map_in_workers, worker_count
 from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
 from planner.points import MPSet
 from planner.probe.head import rotation_time
@@ -184,7 +182,7 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
     InputError
         When the home position is closer than D0 to the body.
     """
-    workers = max(1, workers or os.cpu_count() or 1)
+    workers = worker_count(workers)
     stats = MatrixStats(workers=workers)
     home = np.asarray(config.home, dtype=np.float64)
     if not checker.segment_is_free(home, home):
@@ -282,7 +280,6 @@ class ChunkResult:
 
 
 ChunkRunner = Callable[[list[IntArray], FloatArray, FloatArray], Iterator[ChunkResult]]
-_STATE: dict[str, Any] = {}
 
 
 def compute_chunk(search: LocalPathSearch, points: FloatArray, normals: FloatArray,
@@ -325,24 +322,18 @@ def _run_pairs(checker: CollisionChecker, config: PlanConfig, points: FloatArray
     order = rng.permutation(len(pairs))  # spread the expensive pairs over the chunks
     size = max(16, min(1000, len(pairs) // (workers * 64) + 1))
     chunks = [pairs[order[s:s + size]] for s in range(0, len(pairs), size)]
-    _STATE.update(search=LocalPathSearch(checker, config), points=points, normals=normals)
     done = 0
     _report(progress, done, len(pairs))
-    try:
-        with contextlib.ExitStack() as stack:
-            if chunk_runner is not None:
-                results: Iterator[ChunkResult] = chunk_runner(chunks, points, normals)
-            elif workers == 1 or len(chunks) <= 1:
-                results = map(_pair_chunk, chunks)
-            else:
-                pool = stack.enter_context(mp.get_context("fork").Pool(workers))
-                results = pool.imap_unordered(_pair_chunk, chunks)
-            for batch in results:
-                done += len(batch.pairs)
-                _report(progress, done, len(pairs))
-                yield batch
-    finally:
-        _STATE.clear()
+    if chunk_runner is not None:
+        results: Iterator[ChunkResult] = chunk_runner(chunks, points, normals)
+    else:
+        state = {"search": LocalPathSearch(checker, config), "points": points,
+                 "normals": normals}
+        results = map_in_workers(_pair_chunk, chunks, state, workers, ordered=False)
+    for batch in results:
+        done += len(batch.pairs)
+        _report(progress, done, len(pairs))
+        yield batch
 
 
 def _report(progress: Progress | None, done: int, total: int) -> None:
@@ -350,5 +341,5 @@ def _report(progress: Progress | None, done: int, total: int) -> None:
         progress(done / total if total else 1.0)
 
 
-def _pair_chunk(chunk: IntArray) -> ChunkResult:
-    return compute_chunk(_STATE["search"], _STATE["points"], _STATE["normals"], chunk)
+def _pair_chunk(state: Mapping[str, Any], chunk: IntArray) -> ChunkResult:
+    return compute_chunk(state["search"], state["points"], state["normals"], chunk)

@@ -17,9 +17,10 @@ where the tip then is.
 
 from __future__ import annotations
 
+import itertools
 import time
-from collections.abc import Callable
-from dataclasses import dataclass, field
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import fcl
@@ -38,6 +39,7 @@ from planner.machine.model import (
     place_parts,
     reach_from_pivot,
 )
+from planner.parallel import map_in_workers
 from planner.paths.assembly import Move, Plan
 from planner.points import MPSet, MPType
 
@@ -153,7 +155,8 @@ class _Scene:
         return max(float(d), 0.0)
 
 
-def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig) -> Verification:
+def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
+                workers: int = 1) -> Verification:
     """Replay every move of ``plan`` with the whole assembly and report each contact.
 
     Parameters
@@ -166,6 +169,9 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig) -> Verif
     body : Body
     config : PlanConfig
         The machine model and the clearances.
+    workers : int
+        Processes replaying stretches of moves side by side (each starts where the CMM is
+        after the moves before it).
 
     Returns
     -------
@@ -173,32 +179,69 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig) -> Verif
     """
     t0 = time.perf_counter()
     frame = head_frame(config.machine, mps.normals)
-    scene = _Scene(body, config)
-    types = {mp.id: mp.type for mp in mps}
+    state = {"scene": _Scene(body, config), "frame": frame, "moves": plan.moves,
+             "types": {mp.id: mp.type for mp in mps}, "starts": _starts(plan, config, frame)}
     report = Verification(exempt=[
         "the tip on touch and retract moves (it meets the material by design)",
         "tip and stem on the measuring moves of holes, threads and slots (they enter the "
         "feature, which the mesh need not model)"])
+    n = len(plan.moves)
+    pieces = max(1, min(n, 4 * workers)) if workers > 1 else 1
+    bounds = np.linspace(0, n, pieces + 1).round().astype(int)
+    stretches = [(int(a), int(b)) for a, b in itertools.pairwise(bounds) if b > a]
+    for part in map_in_workers(_replay, stretches, state, workers):
+        report.moves += part.moves
+        report.contacts += part.contacts
+        for name, kinds in part.min_distance.items():
+            for kind, d in kinds.items():
+                _record(report, name, kind, d)
+    report.seconds = time.perf_counter() - t0
+    return report
+
+
+def _starts(plan: Plan, config: PlanConfig, frame: HeadFrame) -> list[tuple[FloatArray,
+                                                                           FloatArray]]:
+    """Where the tip is and how the head stands before each move, as the CMM runs the plan
+    (a touch stops at contact; a turn swings the tip about the pivot)."""
     tip = np.asarray(config.home, dtype=np.float64)
     angles = np.asarray(config.home_angles, dtype=np.float64)
-    for k, move in enumerate(plan.moves):
-        report.moves += 1
+    reach = config.probe.stylus_length + config.probe.body_length
+    out = []
+    for move in plan.moves:
+        out.append((tip, angles))
         if move.kind == "rotate":
             assert move.angles is not None
             target = np.asarray(move.angles, dtype=np.float64)
-            tip = _rotate(scene, report, k, move, tip, angles, target, frame)
+            tip = pivot(tip, frame.stylus(angles), config) + reach * frame.stylus(target)
             angles = target
+        elif move.kind == "touch":
+            tip = _contact_point(tip, np.asarray(move.end, dtype=np.float64),
+                                 config.probe.tip_diameter / 2)
+        else:
+            tip = np.asarray(move.end, dtype=np.float64)
+    return out
+
+
+def _replay(state: Mapping[str, Any], stretch: tuple[int, int]) -> Verification:
+    """The moves ``stretch[0]`` up to ``stretch[1]`` of the plan in ``state``."""
+    scene, frame, types = state["scene"], state["frame"], state["types"]
+    config = scene.config
+    report = Verification()
+    for k in range(*stretch):
+        move = state["moves"][k]
+        tip, angles = state["starts"][k]
+        report.moves += 1
+        if move.kind == "rotate":
+            assert move.angles is not None
+            _rotate(scene, report, k, move, tip, angles,
+                    np.asarray(move.angles, dtype=np.float64), frame)
             continue
         active = _active_parts(move, types.get(move.mp or ""))
-        touch = config.machine.clearances.touch
         lowered = {"stem"} if move.kind in ("touch", "retract") else set()
-        end = np.asarray(move.end, dtype=np.float64)
-        if move.kind == "touch":  # the machine stops when the ball meets the material
-            end = _contact_point(tip, end, config.probe.tip_diameter / 2)
+        end = (state["starts"][k + 1][0] if k + 1 < len(state["moves"])
+               else np.asarray(move.end, dtype=np.float64))
         _translate(scene, report, k, move, tip, end, frame.stylus(angles), frame, active,
-                   lowered, touch)
-        tip = end
-    report.seconds = time.perf_counter() - t0
+                   lowered, config.machine.clearances.touch)
     return report
 
 
@@ -261,12 +304,13 @@ def _translate(scene: _Scene, report: Verification, k: int, move: Move, a: Float
                b: FloatArray, stylus: FloatArray, frame: HeadFrame, active: tuple[str, ...],
                lowered: set[str], touch: float) -> None:
     travel = float(np.linalg.norm(b - a))
+    # a translation moves every part rigidly: place them once, then shift their centres
+    start = [p if p.name not in lowered else replace(p, clearance=touch)
+             for p in place_parts(a, stylus, frame, scene.config) if p.name in active]
 
     def place(u: float) -> list[Part]:
-        parts = place_parts(a + u * (b - a), stylus, frame, scene.config)
-        return [p if p.name not in lowered else Part(p.name, p.shape, p.centre, p.rotation,
-                                                      p.radius, p.length, touch)
-                for p in parts if p.name in active]
+        shift = u * (b - a)
+        return [replace(p, centre=p.centre + shift) for p in start]
 
     _advance(scene, report, k, move, place, lambda name: travel, lambda u: a + u * (b - a))
 
