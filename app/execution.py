@@ -18,7 +18,7 @@ from app.service import load_stored_body
 from app.settings import Settings
 from app.storage import MeshStore
 from planner.config import PlanConfig
-from planner.errors import InputError
+from planner.errors import InputError, PlanningError
 from planner.geometry.collision import CollisionChecker
 from planner.paths.localpath import LocalPathSearch
 from planner.paths.matrix import ChunkRunner
@@ -148,7 +148,7 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
         status = "cancelled" if str(stop) == "cancelled" else "taken over"
         if status == "cancelled":
             finish(db, job_id, worker, "cancelled", error="cancelled on request")
-    except InputError as exc:
+    except (InputError, PlanningError) as exc:  # the reason is for the user, not a bug
         status = "failed"
         finish(db, job_id, worker, status, error=str(exc))
     except Exception as exc:  # a bug must still end the job, with its trace for the log

@@ -19,7 +19,7 @@ import numpy as np
 from tqdm import tqdm
 
 from planner.config import CollisionMode, PlanConfig
-from planner.errors import InputError
+from planner.errors import InputError, PlanningError
 from planner.example import write_example
 from planner.geometry.body import UNIT_SCALE, UP_AXES, Body, load_body
 from planner.io.dmis import write_dmis
@@ -110,7 +110,8 @@ def run(parser: argparse.ArgumentParser, argv: Sequence[str] | None = None) -> i
     """Parse ``argv`` and run its command; returns the exit status.
 
     Usage errors exit with status 2 (argparse's rule); bad input is reported on
-    standard error naming the field, also with status 2. A command that sets
+    standard error naming the field, also with status 2; a plan the verifier cannot pass
+    exits 1 with the reason. A command that sets
     ``passes_on=True`` gets the arguments it does not know as ``args.passed_on``.
     """
     args, unknown = parser.parse_known_args(argv)
@@ -123,6 +124,9 @@ def run(parser: argparse.ArgumentParser, argv: Sequence[str] | None = None) -> i
     except InputError as exc:
         print(f"probepath: error: {exc}", file=sys.stderr)
         return 2
+    except PlanningError as exc:  # valid input, but no program the verifier passes
+        print(f"probepath: error: {exc}", file=sys.stderr)
+        return 1
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -25,6 +25,7 @@ from planner.arrays import BoolArray, FloatArray
 from planner.geometry.body import Body, body_from_arrays
 from planner.io.mps import write_mps_csv
 from planner.points import MPSet, MPType
+from planner.probe.touches import surface_basis
 
 Surface = Callable[[FloatArray, FloatArray], FloatArray]
 
@@ -447,3 +448,54 @@ def write_example(outdir: str | Path, seed: int = 0, step: float = 13.0) -> tupl
     trimesh.Trimesh(body.vertices, body.faces, process=False).export(mesh_path)
     write_mps_csv(mps, csv_path)
     return mesh_path, csv_path
+
+
+SIDE_MIX = {MPType.SURFACE: 199, MPType.TRIM: 19, MPType.HOLE: 49, MPType.THREAD: 8,
+            MPType.CIRCULAR_SLOT: 16, MPType.SQUARE_SLOT: 9}
+"""The paper's type mix scaled to 300 MPs."""
+
+
+def side_mps(body: Body, count: int, seed: int = 0) -> MPSet:
+    """``count`` MPs on a body's -Y side, in the paper's mix (:data:`SIDE_MIX`): a set for
+    a real body that comes without one (benches, demos).
+
+    Rays cast from the body's -Y side (+Y direction) at random points of its length and
+    height; each first hit that does not graze becomes an MP with the face normal turned
+    towards the ray (the free side). Hole, thread and slot sizes as in the example.
+    """
+    mesh = body.to_trimesh()
+    lo, hi = body.bounds
+    rng = np.random.default_rng(seed)
+    n = 6 * count
+    origins = np.column_stack([rng.uniform(lo[0] + 50, hi[0] - 50, n),
+                               np.full(n, lo[1] - 500.0),
+                               rng.uniform(lo[2] + 30, hi[2] - 30, n)])
+    ray = np.array([0.0, 1.0, 0.0])
+    locs, index, tri = mesh.ray.intersects_location(origins, np.tile(ray, (n, 1)),
+                                                    multiple_hits=False)
+    order = np.argsort(index)
+    locs, tri = locs[order], tri[order]
+    normals = mesh.face_normals[tri]
+    normals[normals @ ray > 0] *= -1
+    keep = np.abs(normals @ ray) > 0.05  # not grazing
+    locs, normals = locs[keep][:count], normals[keep][:count]
+    if len(locs) < count:
+        raise RuntimeError(f"only {len(locs)} hits for {count} MPs")
+    types = [t for t, k in SIDE_MIX.items() for _ in range(round(k * count / 300))][:count]
+    types += [MPType.SURFACE] * (count - len(types))
+    rng.shuffle(types)
+    rows = []
+    for k, (p, nrm, t) in enumerate(zip(locs, normals, types, strict=True)):
+        row: dict[str, object] = {"id": f"{t.value[:2].upper()}{k:03d}", "type": t.value,
+                                  "x": p[0], "y": p[1], "z": p[2],
+                                  "i": nrm[0], "j": nrm[1], "k": nrm[2]}
+        if t.needs_diameter:
+            sizes = [6.0, 8.0, 10.0, 12.0, 16.0, 20.0] if t == MPType.HOLE else [5.0, 6.8, 8.5]
+            row["diameter"] = float(rng.choice(sizes))
+        elif t.is_slot:
+            axis = surface_basis(nrm)[0]
+            width = float(rng.choice([8.0, 10.0, 12.0, 16.0]))
+            row.update(width=width, length=width + float(rng.choice([6.0, 10.0, 16.0])),
+                       ax=axis[0], ay=axis[1], az=axis[2])
+        rows.append(row)
+    return MPSet(rows)

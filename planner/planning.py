@@ -21,7 +21,13 @@ from planner.parallel import worker_count
 from planner.paths.assembly import Plan, assemble, save_json
 from planner.paths.baseline import baseline_plan
 from planner.paths.legs import LegPlanner
-from planner.paths.matrix import ChunkRunner, TimeMatrix, build_time_matrix, prepare
+from planner.paths.matrix import (
+    ChunkRunner,
+    TimeMatrix,
+    build_time_matrix,
+    prepare,
+    with_via_points,
+)
 from planner.points import MPSet
 from planner.sequencing import (
     MaxRuntime,
@@ -144,6 +150,10 @@ class Sequencing:
     inaccessible: dict[str, str]
 
 
+class NoFiniteTourError(InputError):
+    """The solver found no tour whose legs all have a local path."""
+
+
 def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
              stop: StoppingCriterion | None = None, seed: int = 0,
              params: SolverParams | Mapping[str, object] | None = None,
@@ -179,7 +189,7 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
         legs = [(int(nodes[a]), int(nodes[b])) for a, b in zip(t, np.roll(t, -1), strict=True)
                 if not np.isfinite(problem.costs[a, b])]
         names = ", ".join(f"{_name(mps, a)} -> {_name(mps, b)}" for a, b in legs[:5])
-        raise InputError("mps", f"no tour without an A_inf leg was found; legs without a "
+        raise NoFiniteTourError("mps", f"no tour without an A_inf leg was found; legs without a "
                                 f"collision-free local path: {names}. Raise max_steps or "
                                 "dummy_step, or leave these MPs out")
     found = lower_bound(problem, upper=result.cost) if bound else 0.0
@@ -375,8 +385,12 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     times["matrix"] = time.perf_counter() - t
     t = time.perf_counter()
     report("sequence", 0.0)
+    try:
+        seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
+    except NoFiniteTourError:  # pass other approach points on the way, and try again
+        tm = with_via_points(tm, config)
+        seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
     legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
-    seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
     times["sequence"] = time.perf_counter() - t
     t = time.perf_counter()
     report("legs", 0.0)
@@ -434,5 +448,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     stats = {k: v for k, v in vars(tm.stats).items()}
     stats["mps_moved_off_unsafe_legs"] = rounds
     stats["verifier_repairs"] = repairs
+    # what the tip-only matrix says the final tour costs, beside what its realised legs cost
+    stats["tour_cost_on_matrix"] = float(sum(tm.times[i, j]
+                                             for i, j in itertools.pairwise([*seq.tour, 0])))
     return PlanResult(optimised, base, solver, seq.result.cost, seq.bound, times, stats,
                       comparison, verification, describe_machine(config, mps.normals))

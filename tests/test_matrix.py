@@ -14,7 +14,7 @@ from planner.geometry.body import body_from_arrays
 from planner.paths.matrix import HOME, build_time_matrix, prepare
 from planner.points import MPSet
 from planner.probe.head import rotation_time
-from tests.scenes import mp, plate_with_wall, wall_and_pocket
+from tests.scenes import mp, plate_with_wall, sheet, wall_and_pocket
 
 CFG = PlanConfig(home=(100.0, 0.0, 300.0))
 
@@ -152,3 +152,26 @@ def test_chunks_computed_elsewhere_in_any_order_give_the_same_matrix() -> None:
     assert np.array_equal(got.times, ref.times)
     assert {k: p.dummies.tolist() for k, p in got.paths.items()} == {
         k: p.dummies.tolist() for k, p in ref.paths.items()}
+
+
+def test_an_a_inf_pair_is_joined_through_another_approach_point() -> None:
+    """Three MPs on a sheet, the local path A -> C removed (as if blocked): the via matrix
+    joins A and C through B's approach point, |QA QB| + |QB QC| long, with the head turning
+    once (A and C share their orientation, so no rotation time)."""
+    from planner.paths.localpath import PathRule
+    from planner.paths.matrix import _assemble, with_via_points
+
+    mps = MPSet([mp("A", (20, 0, 0), (0, 0, 1)), mp("B", (50, 30, 0), (0, 0, 1)),
+                 mp("C", (80, 0, 0), (0, 0, 1))])
+    cfg = PlanConfig(home=(50.0, 0.0, 300.0))
+    tm = build_time_matrix(prepare(sheet(), cfg), mps, cfg, workers=1)
+    paths = {k: v for k, v in tm.paths.items() if k != (1, 3)}
+    blocked = _assemble(tm.points, tm.normals, tm.angles, tm.poses, paths, cfg, tm.stats)
+    assert blocked.local_path(1, 3) is None
+    joined = with_via_points(blocked, cfg)
+    path = joined.local_path(1, 3)
+    assert path is not None and path.rule == PathRule.VIA
+    np.testing.assert_allclose(path.dummies, [[50.0, 30.0, 5.0]])
+    assert path.length == pytest.approx(2 * np.hypot(30.0, 30.0))
+    assert joined.times[3, 1] == pytest.approx(path.length / cfg.speed)
+    assert joined.stats.via == 1

@@ -122,13 +122,29 @@ def test_same_seed_same_plan_with_a_seeded_solver() -> None:
     assert a.plan == b.plan and a.baseline == b.baseline
 
 
-def test_mps_with_no_finite_tour_are_refused_naming_the_legs() -> None:
-    """Two MPs either side of a wall too tall for k0 steps, each joined only to home
-    above the wall, leave no finite tour: the error names the leg between them."""
-    from planner.errors import InputError
+def test_mps_joined_only_through_home_are_measured_by_a_leg_via_home() -> None:
+    """Two MPs either side of a wall too tall for k0 steps, each joined only to home above
+    the wall, leave no finite tour of direct legs: the pair is joined through home's point
+    (a via chain), the tour is solved again, both are measured and the plan replays clean."""
     from tests.scenes import plate_with_wall
     body = plate_with_wall(150.0)
     mps = MPSet([mp("A", (50, 0, 0), (0, 0, 1)), mp("B", (150, 0, 0), (0, 0, 1))])
     cfg = PlanConfig(home=(100.0, 0.0, 400.0))
+    result = plan(body, mps, cfg, stop=MaxIterations(10), workers=1)
+    assert result.plan.summary.measured == 2
+    assert result.matrix_stats["via"] == 1
+    assert result.verification["contacts"] == []
+    between = [m for m in result.plan.moves if m.mp == "B" and m.kind == "dummy"]
+    assert max(m.end[2] for m in between) > 150.0  # over the wall, not through it
+
+
+def test_mps_with_no_finite_tour_are_refused_naming_the_legs() -> None:
+    """The same two MPs with max_local_time between the leg to home (4.7 s) and the chain
+    through home (9.4 s): no finite tour, and the error names the leg between them."""
+    from planner.errors import InputError
+    from tests.scenes import plate_with_wall
+    body = plate_with_wall(150.0)
+    mps = MPSet([mp("A", (50, 0, 0), (0, 0, 1)), mp("B", (150, 0, 0), (0, 0, 1))])
+    cfg = PlanConfig(home=(100.0, 0.0, 400.0), max_local_time=6.0)
     with pytest.raises(InputError, match="A_inf.*(A -> B|B -> A)"):
         plan(body, mps, cfg, stop=MaxIterations(10), workers=1)

@@ -104,3 +104,26 @@ def test_sedan_plans_through_the_command_line(tmp_path) -> None:
     assert verified["moves"] == len(plan["moves"]) and verified["contacts"] == []
     report = (tmp_path / "out/report.html").read_text()
     assert "Frame: machine coordinates, mm, Z up (as given: units m, up y, no transform)" in report
+
+
+@pytest.mark.skipif(not DRIVAER.is_file(), reason="shared DrivAer data not present")
+def test_drivaer_side_on_a_horizontal_arm_is_measured_and_replays_clean() -> None:
+    """60 MPs sampled on the DrivAer body's -Y side (the paper's type mix), a horizontal arm
+    on that side: at least 95% are measured and the verifier finds no contact. Their finite
+    legs admit no tour (three MPs reach only each other and one more), so the planner joins
+    A_inf pairs through other approach points. (bench/bench_drivaer_side.py does the same
+    with 300 MPs and compares the bridge.)"""
+    from planner.example import side_mps
+    from planner.planning import plan
+    from planner.sequencing import MaxRuntime
+
+    body = load_body(DRIVAER, units="m")
+    mps = side_mps(body, 60)
+    lo, hi = body.bounds
+    config = PlanConfig(machine={"kind": "horizontal_arm"},
+                        home=(float((lo[0] + hi[0]) / 2), float(lo[1] - 800),
+                              float(hi[2] + 300)))
+    result = plan(body, mps, config, stop=MaxRuntime(3), workers=2)
+    assert result.plan.summary.measured >= 0.95 * len(mps), result.plan.summary.inaccessible
+    assert result.verification["contacts"] == []
+    assert result.machine["kind"] == "horizontal_arm"

@@ -40,6 +40,9 @@ class PathRule(StrEnum):
     DIRECT = "direct"
     RULE1 = "rule1"
     RULE2 = "rule2"
+    VIA = "via"
+    """Through other nodes' approach points (a chain of local paths; see
+    :func:`planner.paths.matrix.with_via_points`)."""
 
 
 @dataclass(frozen=True)
@@ -49,7 +52,8 @@ class LocalPath:
     Attributes
     ----------
     dummies : (k, 3) float
-        Dummy points between the end points, in order (k = 0, 1 or 2).
+        Dummy points between the end points, in order (k = 0, 1 or 2; more for a chain
+        through other approach points).
     length : float
         Length of the whole polyline in mm.
     rule : PathRule

@@ -8,9 +8,10 @@ end is inaccessible.
 
 from __future__ import annotations
 
+import itertools
 import time
 from collections.abc import Callable, Iterator, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -53,6 +54,8 @@ class MatrixStats:
     pose_seconds, paths_seconds : float
         Wall-clock time of the pose stage and of the local-path stage.
     workers : int
+    via : int
+        A_inf pairs joined through other approach points (:func:`with_via_points`).
     """
 
     pairs: int = 0
@@ -64,6 +67,7 @@ class MatrixStats:
     pose_seconds: float = 0.0
     paths_seconds: float = 0.0
     workers: int = 1
+    via: int = 0
 
 
 @dataclass
@@ -219,6 +223,54 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
                 stats.direct += 1
     stats.paths_seconds = time.perf_counter() - t1
     return _assemble(points, normals, angles, poses, paths, config, stats)
+
+
+def with_via_points(tm: TimeMatrix, config: PlanConfig) -> TimeMatrix:
+    """The matrix with A_inf pairs joined through other nodes' approach points.
+
+    Where no local path joins two nodes, the shortest chain of local paths through other
+    approach points (home included) does, when it is within ``max_local_time``: the probe
+    passes those points without measuring, every piece of the chain keeps D0, and the head
+    turns once, as on any leg. A set whose finite legs admit no tour (an MP whose few legs
+    all lead into one small group) gets one this way. Shortest chains by Dijkstra
+    (scipy.sparse.csgraph) on the translation lengths.
+
+    Parameters
+    ----------
+    tm : TimeMatrix
+    config : PlanConfig
+
+    Returns
+    -------
+    TimeMatrix
+        A new matrix; ``stats.via`` counts the pairs joined.
+    """
+    from scipy.sparse.csgraph import shortest_path  # only needed here
+
+    usable = np.flatnonzero(tm.accessible)
+    lengths = tm.translation[np.ix_(usable, usable)] * config.speed
+    dist, pred = shortest_path(lengths, method="D", directed=False, return_predecessors=True)
+    paths = dict(tm.paths)
+    joined = 0
+    for a, b in zip(*np.triu_indices(len(usable), k=1), strict=True):
+        i, j = int(usable[a]), int(usable[b])
+        if (i, j) in paths or not dist[a, b] <= config.max_local_length:
+            continue
+        chain = [int(b)]
+        while chain[-1] != a:
+            chain.append(int(pred[a, chain[-1]]))
+        chain.reverse()  # a, ..., b
+        dummies = []
+        for x, y in itertools.pairwise(chain):
+            piece = tm.local_path(int(usable[x]), int(usable[y]))
+            assert piece is not None
+            dummies.append(piece.dummies)
+            if y != b:
+                dummies.append(tm.points[usable[y]][None])
+        paths[(i, j)] = LocalPath(np.vstack(dummies), float(dist[a, b]), PathRule.VIA)
+        joined += 1
+    stats = replace(tm.stats, via=joined, infeasible=tm.stats.infeasible - joined)
+    return _assemble(tm.points, tm.normals, tm.angles, tm.poses, paths, config, stats)
 
 
 def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet,
