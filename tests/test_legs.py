@@ -71,3 +71,29 @@ def test_a_turn_next_to_a_wall_is_made_at_a_lifted_point_and_the_verifier_agrees
     plan = assemble(tm, mps, [0, 1, 2], config, {}, legs=legs.leg)
     report = verify_plan(plan, mps, body, config)
     assert report.ok, report.contacts
+
+
+def test_a_leg_the_tip_clears_under_a_bar_but_the_probe_would_cut_is_lifted_over_it() -> None:
+    """Two plate MPs with the probe pointing down and a bar 70 mm up between them: the tip
+    passes 65 mm under the bar (the tip-only path is straight), but the probe body and head
+    above the tip would cut through it, so the leg is lifted off both normals over the bar;
+    the planned leg replays without contact."""
+    from tests.scenes import combine, rectangle
+
+    body = combine(rectangle((0, -50, 0), (200, 0, 0), (0, 100, 0)),
+                   rectangle((90, -50, 70), (20, 0, 0), (0, 100, 0)))
+    mps = MPSet([mp("A", (40, 0, 0), (0, 0, 1)), mp("B", (160, 0, 0), (0, 0, 1))])
+    config = PlanConfig(home=(40.0, 0.0, 400.0))
+    checker = CollisionChecker(body, config)
+    tm = build_time_matrix(checker, mps, config, workers=1)
+    assert tm.angles[1].tolist() == tm.angles[2].tolist() == [0.0, 0.0]
+    path = tm.local_path(1, 2)
+    assert path is not None and len(path.dummies) == 0  # straight for the tip
+    legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
+    leg = legs.leg(1, 2)
+    assert leg is not None and not leg.rotates and len(leg.path) > 1  # not straight
+    assert min(p[2] for p in leg.path[:-1]) > 70.0 + config.clearance  # over the bar
+    from planner.paths.assembly import assemble
+    plan = assemble(tm, mps, [0, 1, 2], config, {}, legs=legs.leg)
+    report = verify_plan(plan, mps, body, config)
+    assert report.ok, report.contacts
