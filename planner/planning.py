@@ -236,6 +236,25 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
         times[i, j] = np.inf if leg is None else leg.time
         return leg is not None
 
+    def insert(node: int) -> bool:
+        """Put ``node`` where both its legs are safe, the cheapest places first."""
+        cycle = [*tour, 0]
+        before, after = np.array(cycle[:-1]), np.array(cycle[1:])
+        with np.errstate(invalid="ignore"):  # inf - inf where both legs are A_inf
+            extra = tm.times[before, node] + tm.times[node, after] - tm.times[before, after]
+        gaps = np.argsort(np.where(np.isfinite(extra), extra, np.inf), kind="stable").tolist()
+        batch = 2 * workers if workers > 1 else 1  # places realised side by side
+        for first in range(0, min(len(gaps), INSERT_TRIES), batch):
+            tried = gaps[first:min(first + batch, INSERT_TRIES)]
+            legs.prefetch([(cycle[p], node) for p in tried] + [(node, cycle[p + 1])
+                                                                for p in tried], workers)
+            place = next((p for p in tried
+                          if safe(cycle[p], node) and safe(node, cycle[p + 1])), None)
+            if place is not None:
+                tour.insert(place + 1, node)
+                return True
+        return False
+
     for _ in range(5 * len(tour) + 10):
         cycle = [*tour, 0]
         bad = next(((i, j) for i, j in itertools.pairwise(cycle) if not safe(i, j)), None)
@@ -249,32 +268,21 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
         tour.remove(node)
         moved += 1
         tries[node] = tries.get(node, 0) + 1
-        cycle = [*tour, 0]
         if tries[node] > MOVES_PER_MP:  # it keeps landing next to unsafe legs
             dropped[mps[node - 1].id] = ("no safe place in the tour: the legs to and from "
                                          "it keep meeting unsafe neighbours")
             continue
-        before, after = np.array(cycle[:-1]), np.array(cycle[1:])
-        with np.errstate(invalid="ignore"):  # inf - inf where both legs are A_inf
-            extra = tm.times[before, node] + tm.times[node, after] - tm.times[before, after]
-        gaps = np.argsort(np.where(np.isfinite(extra), extra, np.inf), kind="stable").tolist()
-        place = None
-        batch = 2 * workers if workers > 1 else 1  # places realised side by side
-        for first in range(0, min(len(gaps), INSERT_TRIES), batch):
-            tried = gaps[first:min(first + batch, INSERT_TRIES)]
-            legs.prefetch([(cycle[p], node) for p in tried] + [(node, cycle[p + 1])
-                                                                for p in tried], workers)
-            place = next((p for p in tried
-                          if safe(cycle[p], node) and safe(node, cycle[p + 1])), None)
-            if place is not None:
-                tour.insert(place + 1, node)
-                break
-        if place is None:
+        if not insert(node):
             dropped[mps[node - 1].id] = ("no safe place in the tour: every leg tried to or "
                                          "from it brings a part of the probe assembly "
                                          "closer to the body than its clearance")
     else:
         raise RuntimeError("the tour repair did not settle")  # pragma: no cover
+    # a second chance for the MPs left out for their neighbours: those have changed since
+    index = {mp.id: k + 1 for k, mp in enumerate(mps)}
+    for mp_id, why in list(dropped.items()):
+        if why.endswith("keep meeting unsafe neighbours") and insert(index[mp_id]):
+            del dropped[mp_id]
     cost = float(sum(times[i, j] for i, j in itertools.pairwise([*tour, 0])))
     result = replace(seq.result, cost=cost)
     return replace(seq, tour=tour, result=result,

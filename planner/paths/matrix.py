@@ -22,6 +22,7 @@ from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
+from planner.machine import head_frame
 from planner.parallel import map_in_workers, worker_count
 from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
 from planner.points import MPSet
@@ -194,7 +195,7 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
                                         "of the body")
     t0 = time.perf_counter()
     q = approach_points(mps, config)
-    poses = _poses(checker, q, mps, config)
+    poses = _poses(checker, q, mps, config, workers)
     stats.pose_seconds = time.perf_counter() - t0
     points = np.vstack([home, q])
     home_n = np.asarray(config.home_normal, dtype=np.float64)
@@ -274,8 +275,13 @@ def with_via_points(tm: TimeMatrix, config: PlanConfig) -> TimeMatrix:
 
 
 def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet,
-           config: PlanConfig) -> list[Pose]:
-    poses = choose_poses(q, mps.normals, config, checker.bvh, mps=mps)
+           config: PlanConfig, workers: int = 1) -> list[Pose]:
+    # one frame for all: a horizontal arm's default ram direction comes from every normal
+    state = {"bvh": checker.bvh, "q": q, "mps": mps, "config": config,
+             "frame": head_frame(config.machine, mps.normals)}
+    pieces = min(len(mps), 4 * workers) if workers > 1 else 1
+    chunks = [c for c in np.array_split(np.arange(len(mps)), pieces) if len(c)]
+    poses = [p for chunk in map_in_workers(_pose_chunk, chunks, state, workers) for p in chunk]
     out = []
     for i, pose in enumerate(poses):
         if pose.accessible and not checker.segment_is_free(q[i], q[i]):
@@ -283,6 +289,12 @@ def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet,
                                             f"{config.clearance:g} mm of the body")
         out.append(pose)
     return out
+
+
+def _pose_chunk(state: Mapping[str, Any], chunk: IntArray) -> list[Pose]:
+    mps: MPSet = state["mps"]
+    return choose_poses(state["q"][chunk], mps.normals[chunk], state["config"], state["bvh"],
+                        state["frame"], MPSet([mps[int(i)] for i in chunk]))
 
 
 def _assemble(points: FloatArray, normals: FloatArray, angles: FloatArray, poses: list[Pose],
