@@ -15,9 +15,10 @@ measured and left out (by reason), the verifier's report and the stage times, fo
 from __future__ import annotations
 
 import argparse
-import collections
 import time
 from pathlib import Path
+
+from plan_report import print_result
 
 from planner.config import PlanConfig
 from planner.example import side_mps
@@ -44,20 +45,7 @@ def main() -> None:
         t = time.perf_counter()
         result = plan(body, mps, config, stop=MaxRuntime(args.time_limit))
         wall = time.perf_counter() - t
-        s = result.plan.summary
-        reasons = collections.Counter(why.split(":")[0].split(" in all")[0].split(" (")[0]
-                                      for why in s.inaccessible.values())
-        v = result.verification
-        least = {p: min(k.values()) for p, k in v["min_distance"].items()}
-        print(f"{kind}: {s.measured} of {len(mps)} MPs measured "
-              f"({100 * s.measured / len(mps):.1f}%), {len(s.inaccessible)} left out; plan "
-              f"{s.total_time:.1f} s; wall {wall:.1f} s")
-        for why, n in reasons.most_common():
-            print(f"  {n:4d} {why}")
-        print(f"  verifier: {v['moves']} moves, {len(v['contacts'])} with a contact, "
-              f"{v['repairs']} re-solves; least distance "
-              + ", ".join(f"{p} {d:.1f} mm" for p, d in least.items()))
-        print("  stages: " + ", ".join(f"{k} {x:.1f} s" for k, x in result.stage_seconds.items()))
+        print_result(kind, result, len(mps), wall)
 
 
 if __name__ == "__main__":

@@ -16,8 +16,9 @@ The example is built in memory; everything else is ``PlanConfig``'s defaults.
 from __future__ import annotations
 
 import argparse
-import collections
 import time
+
+from plan_report import print_result
 
 from planner.config import PlanConfig
 from planner.example import example
@@ -52,18 +53,7 @@ def main() -> None:
         wall = time.perf_counter() - t
         print(f"{kind}: tip-only build {tip_only:.1f} s, safe build {wall:.1f} s "
               f"({wall / tip_only:.2f}x)")
-        s = result.plan.summary
-        reasons = collections.Counter(why.split(":")[0].split(" in all")[0].split(" (")[0]
-                                      for why in s.inaccessible.values())
-        v = result.verification
-        least = {p: min(k.values()) for p, k in v["min_distance"].items()}
-        print(f"{kind}: {s.measured} of {len(mps)} MPs measured, {len(s.inaccessible)} left "
-              f"out; plan {s.total_time:.1f} s; wall {wall:.1f} s")
-        for why, n in reasons.most_common():
-            print(f"  {n:4d} {why}")
-        print(f"  verifier: {v['moves']} moves, {len(v['contacts'])} with a contact; least "
-              "distance " + ", ".join(f"{p} {d:.1f} mm" for p, d in least.items()))
-        print("  stages: " + ", ".join(f"{k} {x:.1f} s" for k, x in result.stage_seconds.items()))
+        print_result(kind, result, len(mps), wall)
 
 
 if __name__ == "__main__":

@@ -208,9 +208,10 @@ class PlanConfig(_Model):
                              "DSV box misses nodes that are within D0 of the segment")
         if sum(c * c for c in self.home_normal) == 0:
             raise ValueError("home_normal is zero")
-        if self.safety_distance <= self.probe.tip_diameter / 2:
-            raise ValueError("safety_distance (d) must exceed the tip radius, or the ball "
-                             "touches the surface at the approach point")
+        if self.safety_distance - self.probe.tip_diameter / 2 < self.min_approach:
+            raise ValueError("safety_distance (d) minus the tip radius must be at least "
+                             "min_approach: the ball needs that much room to touch from the "
+                             "approach point")
         return self
 
     @classmethod

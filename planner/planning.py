@@ -290,7 +290,7 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
 
 
 VERIFY_ROUNDS = 8
-"""Times the plan is re-solved after the verifier finds a contact, before planning fails."""
+"""Times the tour is repaired after the verifier finds a contact, before planning fails."""
 
 MEASURING_KINDS = ("touch", "retract", "position")
 
@@ -300,8 +300,8 @@ def take_back_contacts(contacts: list[Contact], seq: Sequencing, mps: MPSet,
     """Feed a verifier's contacts back into the tour before it is re-solved.
 
     A contact on an MP's measuring moves leaves the MP out (its one pose is unsafe there);
-    a contact on a leg (travel, dummy point, turn) marks that leg unsafe, so
-    :func:`safe_sequence` moves the MP it leads to.
+    a contact on a leg (travel, dummy point, turn) marks that leg of the verified tour
+    unsafe, so :func:`safe_sequence` moves one of its ends.
 
     Parameters
     ----------
@@ -318,6 +318,8 @@ def take_back_contacts(contacts: list[Contact], seq: Sequencing, mps: MPSet,
         The tour without the MPs left out, with their reasons.
     """
     node_of = {mp.id: k + 1 for k, mp in enumerate(mps)}
+    cycle = [*seq.tour, 0]
+    previous = {j: i for i, j in itertools.pairwise(cycle)}  # in the verified tour
     tour = list(seq.tour)
     dropped: dict[str, str] = {}
     for c in contacts:
@@ -327,10 +329,20 @@ def take_back_contacts(contacts: list[Contact], seq: Sequencing, mps: MPSet,
                 tour.remove(node)
                 dropped[c.mp] = (f"the verifier found the {c.part} {c.distance:.2f} mm from the "
                                  f"body (clearance {c.clearance:g} mm) on a {c.kind} move")
-        elif node == 0 or node in tour:
-            previous = tour[-1] if node == 0 else tour[tour.index(node) - 1]
-            legs.forbid(previous, node)
+        elif node in previous:
+            legs.forbid(previous[node], node)
     return replace(seq, tour=tour, inaccessible={**seq.inaccessible, **dropped})
+
+
+def _bounded(tm: TimeMatrix, seq: Sequencing) -> Sequencing:
+    """``seq`` with the lower bound of the tip-only matrix over the MPs its tour visits.
+
+    Realised legs cost at least as much as their tip-only entries but for the few a swung
+    start shortens, so this is a close bound, not a certified one.
+    """
+    nodes = np.array(sorted(seq.tour))
+    return replace(seq, bound=lower_bound(TourProblem(tm.times[np.ix_(nodes, nodes)]),
+                                          upper=seq.result.cost))
 
 
 def _name(mps: MPSet, node: int) -> str:
@@ -358,7 +370,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         For the sequencing stage (default 10 s).
     seed : int
     workers : int, optional
-        Processes for the matrix (default: all cores).
+        Processes for the matrix, the poses, the legs and the verifier (default: all
+        cores).
     progress : callable, optional
         Called with (stage name, fraction of that stage done).
     checker : CollisionChecker, optional
@@ -403,12 +416,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     t = time.perf_counter()
     report("legs", 0.0)
     seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers)
-    # the bound is the tip-only matrix's over the MPs the safe tour visits: realised legs
-    # cost at least as much but for the few a swung start shortens, so it is a close bound,
-    # not a certified one
-    nodes = np.array(sorted(seq.tour))
-    seq = replace(seq, bound=lower_bound(TourProblem(tm.times[np.ix_(nodes, nodes)]),
-                                         upper=seq.result.cost))
+    seq = _bounded(tm, seq)
     times["legs"] = time.perf_counter() - t
     comparison = []
     if compare_seconds:
@@ -441,13 +449,17 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
             first = check.contacts[0]
             raise PlanningError(
                 f"the verifier still finds {len(check.contacts)} contacts after {repairs} "
-                f"re-solves (first: the {first.part} on move {first.move}, a {first.kind} "
+                f"repairs (first: the {first.part} on move {first.move}, a {first.kind} "
                 f"of {first.mp or 'home'})")
         repairs += 1
         t = time.perf_counter()
         seq = take_back_contacts(check.contacts, seq, mps, legs)
         seq, _, moved = safe_sequence(tm, mps, legs, seq, workers)
         rounds += moved
+        times["legs"] += time.perf_counter() - t
+    if repairs:  # the tour lost MPs: bound what it visits now
+        t = time.perf_counter()
+        seq = _bounded(tm, seq)
         times["legs"] += time.perf_counter() - t
     t = time.perf_counter()
     base = baseline_plan(tm, mps, checker, config, body.bounds, seq.inaccessible)

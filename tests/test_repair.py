@@ -63,7 +63,8 @@ class _Legs:
 
 def test_contacts_leave_out_mps_with_unsafe_touches_and_forbid_unsafe_legs() -> None:
     """A contact on a touch of B leaves B out with the verifier's reason; one on the travel
-    into A forbids the leg from home to A; one on the way home forbids the last leg."""
+    into A forbids the leg from home to A; one on the way home forbids the verified tour's
+    last leg, B to home (not A to home, although B has just been taken out)."""
     seq = Sequencing([0, 1, 2], None, 0.0, {})  # type: ignore[arg-type]
     legs = _Legs()
     contacts = [Contact(7, "touch", "B", "probe_body", 1.25, 3.0, (0.0, 0.0, 0.0)),
@@ -72,4 +73,4 @@ def test_contacts_leave_out_mps_with_unsafe_touches_and_forbid_unsafe_legs() -> 
     out = take_back_contacts(contacts, seq, MPS, legs)  # type: ignore[arg-type]
     assert out.tour == [0, 1]
     assert "probe_body 1.25 mm from the body (clearance 3 mm) on a touch" in out.inaccessible["B"]
-    assert legs.forbidden == [(0, 1), (1, 0)]
+    assert legs.forbidden == [(0, 1), (2, 0)]

@@ -79,10 +79,13 @@ def test_touches_go_no_deeper_than_the_sheet() -> None:
     assert max(depths) == pytest.approx(1.0)
 
 
-def test_the_approach_point_must_clear_the_ball() -> None:
-    """A safety distance inside the tip radius is refused, naming the field's reason."""
-    with pytest.raises(ValueError, match="safety_distance"):
-        PlanConfig(safety_distance=1.5)
+def test_the_approach_point_must_leave_the_ball_room_to_touch() -> None:
+    """d minus the tip radius must be at least min_approach (0.5 mm): 1.5 and 2.3 mm are
+    refused naming safety_distance, 2.5 mm is accepted."""
+    for d in (1.5, 2.3):
+        with pytest.raises(ValueError, match="safety_distance"):
+            PlanConfig(safety_distance=d)
+    assert PlanConfig(safety_distance=2.5).safety_distance == 2.5
 
 
 def test_planning_leaves_a_3mm_hole_out_with_the_reason() -> None:

@@ -173,7 +173,7 @@ class LegPlanner:
             free, swung = self.sweep.rotation(before, a_i, a_j)
             if not free:
                 continue
-            path = np.vstack([after[None], q_j[None]]) if k else q_j[None]
+            path = q_j[None]  # the turn leaves the tip at ``after``
             for route in self._routes(q_i, tm.normals[i], before, up):
                 if self.checker.path_is_free(route) and self.sweep.path_is_free(route, s_i):
                     lift = route[1:]

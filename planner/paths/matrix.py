@@ -246,11 +246,13 @@ def with_via_points(tm: TimeMatrix, config: PlanConfig) -> TimeMatrix:
     TimeMatrix
         A new matrix; ``stats.via`` counts the pairs joined.
     """
-    from scipy.sparse.csgraph import shortest_path  # only needed here
+    from scipy.sparse.csgraph import csgraph_from_dense, shortest_path  # only needed here
 
     usable = np.flatnonzero(tm.accessible)
     lengths = tm.translation[np.ix_(usable, usable)] * config.speed
-    dist, pred = shortest_path(lengths, method="D", directed=False, return_predecessors=True)
+    # inf marks the missing legs; a leg of length 0 (coinciding approach points) is an edge
+    graph = csgraph_from_dense(lengths, null_value=np.inf)
+    dist, pred = shortest_path(graph, method="D", directed=False, return_predecessors=True)
     paths = dict(tm.paths)
     joined = 0
     for a, b in zip(*np.triu_indices(len(usable), k=1), strict=True):
