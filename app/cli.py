@@ -70,15 +70,33 @@ def _missing_extra(exc: ImportError) -> int:
     return 2
 
 
+def _settings_error(exc: Exception) -> int:
+    """Bad PROBEPATH_* settings: say which and why, and do not start."""
+    from pydantic import ValidationError
+
+    if not isinstance(exc, ValidationError):
+        raise exc
+    err = exc.errors()[0]
+    name = "PROBEPATH_" + "_".join(str(x) for x in err["loc"]).upper()
+    print(f"probepath: error: {name}: {str(err['msg']).removeprefix('Value error, ')}",
+          file=sys.stderr)
+    return 2
+
+
 def _serve(args: argparse.Namespace) -> int:
     try:
         import uvicorn
 
-        import app.main  # noqa: F401  (fails here, not in uvicorn, without the extra)
         from app.settings import get_settings
     except ImportError as exc:
         return _missing_extra(exc)
-    settings = get_settings()
+    try:
+        settings = get_settings()
+        import app.main  # noqa: F401  (fails here, not in uvicorn, without the extra)
+    except ImportError as exc:
+        return _missing_extra(exc)
+    except ValueError as exc:  # pydantic's ValidationError: settings refused
+        return _settings_error(exc)
     overrides = {k: v for k, v in (("host", args.host), ("port", args.port)) if v is not None}
     if overrides:
         settings = settings.model_copy(update=overrides)
@@ -91,6 +109,8 @@ def _worker(args: argparse.Namespace) -> int:
         from app.celery_app import celery
     except ImportError as exc:
         return _missing_extra(exc)
+    except ValueError as exc:  # pydantic's ValidationError: settings refused
+        return _settings_error(exc)
     celery.worker_main(["worker", "--loglevel=INFO", "--concurrency=1", *args.passed_on])
     return 0
 

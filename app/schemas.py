@@ -32,7 +32,8 @@ class MPSetCreate(BaseModel):
     """MPs as JSON."""
 
     name: str = Field("mps", min_length=1, max_length=200)
-    points: list[dict[str, Any]] = Field(description="MPs, each as planner.MeasuringPoint")
+    points: list[dict[str, Any]] = Field(min_length=1,
+                                         description="MPs, each as planner.MeasuringPoint")
 
 
 class MPSetSummary(BaseModel):

@@ -6,8 +6,34 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
+
+
+def parse_api_keys(value: str) -> dict[str, str]:
+    """``tenant:sha256hex`` entries, comma-separated, to digest -> tenant.
+
+    Raises
+    ------
+    ValueError
+        Naming the first malformed entry.
+
+    Examples
+    --------
+    >>> parse_api_keys("acme:" + "ab" * 32)["ab" * 32]
+    'acme'
+    """
+    out = {}
+    for entry in filter(None, (e.strip() for e in value.split(","))):
+        tenant, _, digest = entry.partition(":")
+        digest = digest.strip().lower()
+        if not tenant.strip() or len(digest) != 64 or any(c not in "0123456789abcdef"
+                                                          for c in digest):
+            shown = entry if len(entry) <= 24 else entry[:21] + "..."
+            raise ValueError(f"PROBEPATH_API_KEYS entry {shown!r} is not tenant:sha256hex "
+                             "(64 hex digits; `probepath hash-key KEY` prints one)")
+        out[digest] = tenant.strip()
+    return out
 
 
 class Settings(BaseSettings):
@@ -46,16 +72,16 @@ class Settings(BaseSettings):
     host: str = "127.0.0.1"
     port: int = 8000
 
+    @field_validator("api_keys")
+    @classmethod
+    def _check_api_keys(cls, value: str) -> str:
+        parse_api_keys(value)  # refused when the settings are read: at start-up
+        return value
+
     @property
     def key_tenants(self) -> dict[str, str]:
         """SHA-256 hex digest of each accepted API key -> its tenant."""
-        out = {}
-        for entry in filter(None, (e.strip() for e in self.api_keys.split(","))):
-            tenant, _, digest = entry.partition(":")
-            if not tenant or len(digest) != 64:
-                raise ValueError(f"PROBEPATH_API_KEYS entry {entry!r} is not tenant:sha256hex")
-            out[digest.lower()] = tenant
-        return out
+        return parse_api_keys(self.api_keys)
 
     @property
     def sqlalchemy_url(self) -> str:

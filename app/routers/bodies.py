@@ -6,6 +6,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile
 from fastapi.responses import PlainTextResponse
+from pydantic import ValidationError
 
 from app.deps import SessionDep, SettingsDep, StoreDep, TenantDep
 from app.models import BodyRow, MPSetRow
@@ -21,6 +22,7 @@ from app.service import (
     page,
     read_mp_upload,
 )
+from planner.errors import first_error
 
 router = APIRouter(tags=["bodies"])
 Limit = Annotated[int, Query(ge=1, le=200)]
@@ -34,6 +36,22 @@ async def _read_capped(upload: UploadFile, limit: int) -> bytes:
         size += len(chunk)
         if size > limit:
             raise TooLarge(f"the upload exceeds the limit of {limit} bytes", "file")
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+async def _read_body_capped(request: Request, limit: int) -> bytes:
+    """A request's body, counted on the stream: refused once past ``limit`` (or at once
+    when Content-Length says so), never read whole first."""
+    declared = request.headers.get("content-length", "")
+    if declared.isdigit() and int(declared) > limit:
+        raise TooLarge(f"the body of {declared} bytes exceeds the limit of {limit} bytes",
+                       "body")
+    chunks, size = [], 0
+    async for chunk in request.stream():
+        size += len(chunk)
+        if size > limit:
+            raise TooLarge(f"the body exceeds the limit of {limit} bytes", "body")
         chunks.append(chunk)
     return b"".join(chunks)
 
@@ -105,11 +123,13 @@ async def post_mp_set(request: Request, session: SessionDep, settings: SettingsD
         points = read_mp_upload(getattr(upload, "filename", "") or "mps.csv", data,
                                 type_from_label, keep_valid)
     else:
+        raw = await _read_body_capped(request, settings.max_upload_bytes)
         try:
-            payload = MPSetCreate.model_validate_json(await request.body())
-        except ValueError as exc:
-            raise Invalid(f"expected JSON {{name, points}}: {exc}".splitlines()[0],
-                          "body") from exc
+            payload = MPSetCreate.model_validate_json(raw)
+        except ValidationError as exc:
+            field, reason = first_error(exc.errors())
+            raise Invalid(f"expected JSON {{name, points}}: {reason}" if not field else reason,
+                          field or "body") from exc
         name, points = payload.name, payload.points
     row = create_mp_set(session, settings, body_id, name, points, tenant)
     response.headers["Location"] = f"/api/v1/mp-sets/{row.id}"

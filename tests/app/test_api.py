@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import json
+
 from fastapi.testclient import TestClient
 
 from app.execution import work_loop
+from app.main import create_app
 from app.settings import Settings
 from tests.app.conftest import MPS, add_mps, plate_stl, upload_body
 
@@ -95,6 +98,38 @@ def test_mp_set_errors_name_the_row_and_field_and_store_nothing(client: TestClie
     r = client.post(f"/api/v1/bodies/{body}/mp-sets", json={"name": "m", "points": bad})
     assert r.status_code == 422 and "mps[1]" in r.json()["field"] and "'B'" in r.json()["detail"]
     assert client.get(f"/api/v1/bodies/{body}/mp-sets").json()["total"] == 0
+
+
+def test_an_empty_mp_list_is_refused_as_the_schema_says(client: TestClient) -> None:
+    """The OpenAPI schema says points has at least one item, and an empty list is a 422
+    naming points; nothing is stored."""
+    post = client.get("/openapi.json").json()["paths"]["/api/v1/bodies/{body_id}/mp-sets"]
+    schema = post["post"]["requestBody"]["content"]["application/json"]["schema"]
+    assert schema["properties"]["points"]["minItems"] == 1
+    body = upload_body(client)
+    r = client.post(f"/api/v1/bodies/{body}/mp-sets", json={"name": "m", "points": []})
+    assert r.status_code == 422 and "points" in r.json()["field"]
+    assert client.get(f"/api/v1/bodies/{body}/mp-sets").json()["total"] == 0
+
+
+def test_a_json_mp_set_over_the_byte_limit_is_413_without_being_read_whole(
+        settings: Settings) -> None:
+    """With a 2 kB limit, a JSON MP set of 10 kB is refused with 413 naming the body, whether
+    Content-Length says so or the body is streamed without one."""
+    s = settings.model_copy(update={"max_upload_bytes": 2048})
+    with TestClient(create_app(s)) as c:
+        big = json.dumps({"name": "m", "points": [MPS[0]] * 60}).encode()
+        assert len(big) > 2048
+        r = c.post("/api/v1/bodies/any/mp-sets", content=big,
+                   headers={"content-type": "application/json"})
+        assert r.status_code == 413 and r.json()["field"] == "body"
+
+        def chunks():
+            for k in range(0, len(big), 512):
+                yield big[k:k + 512]
+        r = c.post("/api/v1/bodies/any/mp-sets", content=chunks(),
+                   headers={"content-type": "application/json"})
+        assert r.status_code == 413 and "limit of 2048 bytes" in r.json()["detail"]
 
 
 def test_mp_set_from_json_and_csv_is_returned_as_stored(client: TestClient) -> None:

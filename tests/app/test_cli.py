@@ -114,3 +114,32 @@ def test_serve_listens_on_the_port_given(tmp_path: Path) -> None:
     finally:
         server.terminate()
         server.wait(timeout=30)
+
+
+@pytest.mark.parametrize("command", ["serve", "worker"])
+def test_a_malformed_api_key_setting_refuses_to_start_naming_it(tmp_path: Path,
+                                                                 command: str) -> None:
+    """PROBEPATH_API_KEYS with an entry that is not tenant:sha256hex stops serve and worker
+    at once (status 2), naming the variable and the entry, instead of answering 500 to every
+    request."""
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_WORKERS": "0",
+           "PROBEPATH_API_KEYS": "acme:not-a-digest"}
+    done = subprocess.run([str(SCRIPT), command], capture_output=True, text=True, timeout=60,
+                          env=env)
+    assert done.returncode == 2, done.stderr
+    assert "PROBEPATH_API_KEYS" in done.stderr and "acme:not-a-digest" in done.stderr
+    assert "Traceback" not in done.stderr
+
+
+def test_api_keys_are_checked_when_the_settings_are_read() -> None:
+    """A good entry gives its tenant; a digest that is not 64 hex digits is refused."""
+    from pydantic import ValidationError
+
+    from app.settings import Settings
+    digest = "0f" * 32
+    assert Settings(api_keys=f"acme:{digest}, beta:{digest.upper()}").key_tenants == {
+        digest: "beta"}
+    with pytest.raises(ValidationError, match="PROBEPATH_API_KEYS entry 'acme:xyz'"):
+        Settings(api_keys="acme:xyz")
+    with pytest.raises(ValidationError, match="tenant:sha256hex"):
+        Settings(api_keys=":" + digest)
