@@ -100,6 +100,21 @@ def test_mp_set_errors_name_the_row_and_field_and_store_nothing(client: TestClie
     assert client.get(f"/api/v1/bodies/{body}/mp-sets").json()["total"] == 0
 
 
+def test_timestamps_are_rfc3339_in_utc_on_every_database(client: TestClient) -> None:
+    """created_at carries its offset (UTC) in the POST answer and in a later GET alike, and
+    both name the same instant (SQLite keeps no offset; the model puts it back)."""
+    from datetime import UTC, datetime
+
+    r = client.post("/api/v1/bodies", files={"file": ("p.stl", plate_stl())})
+    posted = r.json()["created_at"]
+    got = client.get(f"/api/v1/bodies/{r.json()['id']}").json()["created_at"]
+    for text in (posted, got):
+        stamp = datetime.fromisoformat(text)
+        assert stamp.utcoffset() is not None and stamp.utcoffset().total_seconds() == 0, text
+    assert datetime.fromisoformat(posted) == datetime.fromisoformat(got)
+    assert abs((datetime.now(UTC) - datetime.fromisoformat(got)).total_seconds()) < 60
+
+
 def test_an_empty_mp_list_is_refused_as_the_schema_says(client: TestClient) -> None:
     """The OpenAPI schema says points has at least one item, and an empty list is a 422
     naming points; nothing is stored."""
