@@ -18,7 +18,7 @@ from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
 from planner.machine import describe_machine, head_frame
 from planner.parallel import worker_count
-from planner.paths.assembly import Plan, assemble, save_json
+from planner.paths.assembly import Plan, Summary, assemble, save_json
 from planner.paths.baseline import baseline_plan
 from planner.paths.legs import LegPlanner
 from planner.paths.matrix import (
@@ -95,7 +95,8 @@ class PlanResult:
         """A readable Table 4 with the improvement rates, gap and stage times."""
         lines = [f"{'':34s}{'baseline':>12s}{'optimised':>12s}{'change':>9s}"]
         for label, base, opt, rate in self.comparison():
-            lines.append(f"{label:34s}{base:12.1f}{opt:12.1f}{rate:8.1f}%")
+            shown = [Summary.format_value(label, v) for v in (base, opt)]
+            lines.append(f"{label:34s}{shown[0]:>12s}{shown[1]:>12s}{rate:8.1f}%")
         s = self.plan.summary
         lines.append(f"MPs measured: {s.measured}, inaccessible: {len(s.inaccessible)}")
         lines.extend(f"  {k}: {why}" for k, why in s.inaccessible.items())

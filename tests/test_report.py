@@ -71,3 +71,18 @@ def test_scene_lists_every_mp_and_one_leg_per_transition(planned) -> None:
     moves = [m for m in result.plan.moves if m.kind != "rotate"]
     assert len(data["legs"]) == len(moves)
     assert {leg["kind"] for leg in data["legs"]} == {"transition", "dummy", "approach"}
+
+
+def test_table4_counts_are_integers_and_times_tenths_in_summary_and_report(planned) -> None:
+    """"number of rotations" reads like "3", never "3.0", in the text summary and the report;
+    times keep one decimal."""
+    import re
+    body, mps, result = planned
+    s = result.plan.summary
+    text = result.summary()
+    row = next(line for line in text.splitlines() if line.startswith("number of rotations"))
+    assert row.split()[3:5] == [str(result.baseline.summary.rotations), str(s.rotations)]
+    assert re.search(r"total inspection time \(s\)\s+[\d.]+\.\d\s", text)
+    page = report_html(result, body, mps, views=())
+    assert (f"<tr><td>number of dummy points</td><td>{result.baseline.summary.dummy_points}"
+            f"</td><td>{s.dummy_points}</td>") in page

@@ -72,6 +72,21 @@ class Summary:
     measured: int
     inaccessible: dict[str, str] = field(default_factory=dict)
 
+    @staticmethod
+    def format_value(label: str, value: float, thousands: bool = False) -> str:
+        """A Table 4 value as it is shown: counts as integers, times to 0.1 s.
+
+        Examples
+        --------
+        >>> Summary.format_value("number of rotations", 51.0)
+        '51'
+        >>> Summary.format_value("rotation time (s)", 1488.94, thousands=True)
+        '1,488.9'
+        """
+        if label.startswith("number of"):
+            return f"{round(value):,d}" if thousands else f"{round(value):d}"
+        return f"{value:,.1f}" if thousands else f"{value:.1f}"
+
     def rows(self) -> list[tuple[str, float]]:
         """(label, value) rows in Table 4's order."""
         return [("probe transition time (s)", self.transition_time),

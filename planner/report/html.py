@@ -7,6 +7,7 @@ import base64
 import html
 
 from planner.geometry.body import Body
+from planner.paths.assembly import Summary
 from planner.planning import PlanResult
 from planner.points import MPSet
 from planner.report.pictures import VIEWS, View, render
@@ -31,7 +32,8 @@ def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probep
     """
     esc = html.escape
     rows = "".join(
-        f"<tr><td>{esc(label)}</td><td>{base:,.1f}</td><td>{opt:,.1f}</td>"
+        f"<tr><td>{esc(label)}</td><td>{Summary.format_value(label, base, True)}</td>"
+        f"<td>{Summary.format_value(label, opt, True)}</td>"
         f"<td>{rate:+.1f}%</td></tr>" for label, base, opt, rate in result.comparison())
     left = result.plan.summary.inaccessible
     left_rows = "".join(f"<tr><td>{esc(k)}</td><td>{esc(v)}</td></tr>" for k, v in left.items())

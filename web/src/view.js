@@ -68,8 +68,11 @@ async function main() {
   controls.update();
 
   const panel = document.getElementById("panel");
+  // counts as integers ("51"), times to 0.1 s, as in the summary and the report
+  const shown = (metric, v) => metric.startsWith("number of") ? String(Math.round(v)) : v.toFixed(1);
   const rows = summary.comparison.map(r =>
-    `<tr><td>${r.metric}</td><td>${r.baseline.toFixed(1)}</td><td>${r.optimised.toFixed(1)}</td>` +
+    `<tr><td>${r.metric}</td><td>${shown(r.metric, r.baseline)}</td>` +
+    `<td>${shown(r.metric, r.optimised)}</td>` +
     `<td>${r.change_percent.toFixed(1)}%</td></tr>`).join("");
   const left = Object.entries(summary.plan.inaccessible).map(([k, v]) =>
     `<li><b>${k}</b>: ${v}</li>`).join("");
