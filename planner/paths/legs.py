@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -139,10 +140,8 @@ class LegPlanner:
             tails = [np.vstack([dummies, q_j[None]])]
             tails.append(np.vstack([lift_point[None], q_i[None], dummies, q_j[None]]) if k
                          else np.vstack([q_i[None], dummies, q_j[None]]))
-            tails += [np.array([q_i + m * config.dummy_step * off_i,
-                                q_j + m * config.dummy_step * off_j, q_j])
-                      for m in range(max(k, 1), config.max_steps + 1)
-                      for off_i, off_j in self._offsets(i, j)]
+            tails += [route[1:] for route in
+                      self._crossings(q_i, n_i, q_j, tm.normals[j], first=max(k, 1))]
             tails += [route[1:] for route in self._over_the_top(i, j)]
             for tail in tails:
                 route = np.vstack([swung, tail])
@@ -183,25 +182,38 @@ class LegPlanner:
 
     def _routes(self, a: FloatArray, n_a: FloatArray, b: FloatArray,
                 n_b: FloatArray) -> list[FloatArray]:
-        """Polylines from a to b: straight; off both normals (or back along the ram) by m h;
-        out of the body's envelope along the ram, across and in."""
-        config, ram = self.config, self.frame.ram
-        routes = [np.array([a, b])]
-        routes += [np.array([a, a + m * config.dummy_step * off_a,
-                             b + m * config.dummy_step * off_b, b])
-                   for m in range(1, config.max_steps + 1)
-                   for off_a, off_b in ((n_a, n_b), (ram, ram))]
-        level = self._level()
-        for m in (1, config.max_steps):
-            out_a, out_b = a + m * config.dummy_step * n_a, b + m * config.dummy_step * n_b
-            top_a = out_a + max(level - float(out_a @ ram), 0.0) * ram
-            top_b = out_b + max(level - float(out_b @ ram), 0.0) * ram
+        """Polylines from a to b: straight, then :meth:`_crossings`, then
+        :meth:`_envelope_routes`."""
+        return [np.array([a, b]), *self._crossings(a, n_a, b, n_b),
+                *self._envelope_routes(a, n_a, b, n_b)]
+
+    def _crossings(self, a: FloatArray, n_a: FloatArray, b: FloatArray, n_b: FloatArray,
+                   first: int = 1) -> list[FloatArray]:
+        """a, out by m h, across, in by m h, b (m from ``first`` to k0): off both normals,
+        and back along the ram (away from the body for an arm, up for a bridge)."""
+        h, ram = self.config.dummy_step, self.frame.ram
+        return [np.array([a, a + m * h * off_a, b + m * h * off_b, b])
+                for m in range(first, self.config.max_steps + 1)
+                for off_a, off_b in ((n_a, n_b), (ram, ram))]
+
+    def _envelope_routes(self, a: FloatArray, n_a: FloatArray, b: FloatArray,
+                         n_b: FloatArray) -> list[FloatArray]:
+        """Routes that leave the body's envelope: off the normal by m h (m = 1 and k0), back
+        along the ram to a plane beyond the whole body (and the probe), across, and in
+        again (how a hand program goes home: out, up, over)."""
+        h, ram = self.config.dummy_step, self.frame.ram
+        routes = []
+        for m in (1, self.config.max_steps):
+            out_a, out_b = a + m * h * n_a, b + m * h * n_b
+            top_a = out_a + max(self._level - float(out_a @ ram), 0.0) * ram
+            top_b = out_b + max(self._level - float(out_b @ ram), 0.0) * ram
             routes.append(np.array([a, out_a, top_a, top_b, out_b, b]))
         return routes
 
+    @cached_property
     def _level(self) -> float:
         """How far along the ram the whole body and the probe lie behind: beyond it nothing
-        is in the way."""
+        is in the way (computed once: it reads every body vertex)."""
         probe = self.config.probe
         reach = probe.stylus_length + probe.body_length + probe.head_length
         return (float((self.checker.body.vertices @ self.frame.ram).max()) + reach
@@ -216,28 +228,14 @@ class LegPlanner:
         return [(0, normal)] + [(k, way) for k in range(1, self.config.max_steps + 1)
                                 for way in ways]
 
-    def _offsets(self, i: int, j: int) -> list[tuple[FloatArray, FloatArray]]:
-        """Directions to cross a leg at a height: off both normals, and back along the ram
-        (away from the body for an arm, up for a bridge)."""
-        ram = self.frame.ram
-        return [(self.tm.normals[i], self.tm.normals[j]), (ram, ram)]
-
     def _lifted(self, i: int, j: int, stylus: FloatArray) -> Leg | None:
         """Lift along n_i, cross, and lower along n_j by the same k h (k up to k0): the hand
         programmer's clearance move, for a leg whose straight path the probe cannot follow."""
-        tm, config = self.tm, self.config
+        tm = self.tm
         q_i, q_j = tm.points[i], tm.points[j]
         empty = np.empty((0, 3))
-        for k, (off_i, off_j) in ((k, o) for k in range(1, config.max_steps + 1)
-                                  for o in self._offsets(i, j)):
-            up_i = q_i + k * config.dummy_step * off_i
-            up_j = q_j + k * config.dummy_step * off_j
-            route = np.array([q_i, up_i, up_j, q_j])
-            if self.checker.path_is_free(route) and self.sweep.path_is_free(route, stylus):
-                path = route[1:]
-                return Leg(empty, False, q_i, path, self._time(empty, q_i, False, i, j, q_i,
-                                                               path))
-        for route in self._over_the_top(i, j):
+        for route in (self._crossings(q_i, tm.normals[i], q_j, tm.normals[j])
+                      + self._over_the_top(i, j)):
             if self.checker.path_is_free(route) and self.sweep.path_is_free(route, stylus):
                 path = route[1:]
                 return Leg(empty, False, q_i, path, self._time(empty, q_i, False, i, j, q_i,
@@ -245,20 +243,11 @@ class LegPlanner:
         return None
 
     def _over_the_top(self, i: int, j: int) -> list[FloatArray]:
-        """Routes that leave the body's envelope: off the normal by m h, back along the ram
-        to a plane beyond the whole body (and the probe), across, and in again (how a hand
-        program goes home: out, up, over)."""
-        tm, config = self.tm, self.config
-        ram = self.frame.ram
-        level = self._level()
-        routes = []
-        for m in (1, config.max_steps):
-            out_i = tm.points[i] + (0 if i == 0 else m) * config.dummy_step * tm.normals[i]
-            out_j = tm.points[j] + (0 if j == 0 else m) * config.dummy_step * tm.normals[j]
-            top_i = out_i + max(level - float(out_i @ ram), 0.0) * ram
-            top_j = out_j + max(level - float(out_j @ ram), 0.0) * ram
-            routes.append(np.array([tm.points[i], out_i, top_i, top_j, out_j, tm.points[j]]))
-        return routes
+        """:meth:`_envelope_routes` from Q_i to Q_j (straight up from home: no offset)."""
+        tm = self.tm
+        n_i = np.zeros(3) if i == 0 else tm.normals[i]
+        n_j = np.zeros(3) if j == 0 else tm.normals[j]
+        return self._envelope_routes(tm.points[i], n_i, tm.points[j], n_j)
 
 
 def _realise_chunk(state: Mapping[str, Any], pairs: list[tuple[int, int]]) -> list[Leg | None]:
