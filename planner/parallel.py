@@ -1,27 +1,60 @@
 """Worker processes for the planner's independent pieces of work: matrix chunks, tour legs,
 stretches of the verifier's replay.
 
-One place starts them, so how they start is decided here: forked, so the prepared geometry
-(node tree, FCL BVH), which cannot be pickled, is inherited rather than rebuilt. The pool is
-closed and joined after normal completion and terminated only on an error.
+One place starts them, so how they start is decided here. They start clean: from a fork
+server (a fresh interpreter that has only imported the planner), never forked from the
+calling process, which may run threads (a job's progress reporting, a web server) whose
+locks a fork would copy held, and may have installed signal handlers the children must not
+inherit. What every call needs (the prepared geometry among it) is pickled once into a file
+that each worker loads in its initializer; objects that hold FCL geometry, which cannot be
+pickled, pickle as what they are built from and are rebuilt there (``__reduce__`` on
+:class:`~planner.geometry.bvh.BodyBVH` and the verifier's scene). The pool is closed and
+joined after normal completion and terminated only on an error.
 """
 
 from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import pickle
+import tempfile
 from collections.abc import Callable, Iterator, Mapping, Sequence
+from pathlib import Path
 from typing import Any, TypeVar
 
 Item = TypeVar("Item")
 Result = TypeVar("Result")
 
+PRELOAD = ["planner.paths.matrix", "planner.paths.legs", "planner.verify.replay"]
+"""Imported once by the fork server, so each worker starts with them loaded."""
+
 _STATE: dict[str, Any] = {}
+_FAILED = "__probepath_state_failed__"
 
 
 def worker_count(workers: int | None) -> int:
     """Processes to use: ``workers``, or every core when None."""
     return max(1, workers or os.cpu_count() or 1)
+
+
+def _context() -> mp.context.BaseContext:
+    ctx = mp.get_context("forkserver")
+    ctx.set_forkserver_preload(PRELOAD)  # takes effect when the server starts (once)
+    return ctx
+
+
+def _load_state(path: str) -> None:
+    """Pool initializer: this worker's copy of the call's state.
+
+    A failure is kept and raised by the worker's first item, so it reaches the caller: an
+    initializer that raises would make the pool start replacement workers for ever.
+    """
+    _STATE.clear()
+    try:
+        with open(path, "rb") as f:
+            _STATE.update(pickle.load(f))
+    except BaseException as exc:  # handed to the caller by _call
+        _STATE[_FAILED] = exc
 
 
 def map_in_workers(func: Callable[[Mapping[str, Any], Item], Result], items: Sequence[Item],
@@ -36,7 +69,7 @@ def map_in_workers(func: Callable[[Mapping[str, Any], Item], Result], items: Seq
     items : sequence
         Picklable pieces of work; their results must be picklable too.
     state : mapping
-        What every call needs; inherited by the workers, never pickled.
+        What every call needs: pickled once, loaded by every worker before its first item.
     workers : int
     ordered : bool
         Yield results in the order of ``items`` (else as they finish).
@@ -49,19 +82,26 @@ def map_in_workers(func: Callable[[Mapping[str, Any], Item], Result], items: Seq
         for item in items:
             yield func(state, item)
         return
-    _STATE.clear()
-    _STATE.update(state)
-    pool = mp.get_context("fork").Pool(min(workers, len(items)))
+    fd, name = tempfile.mkstemp(prefix="probepath-state-", suffix=".pickle",
+                                dir="/dev/shm" if os.path.isdir("/dev/shm") else None)
     try:
-        run = pool.imap if ordered else pool.imap_unordered
-        yield from run(_call, [(func, item) for item in items])
-        pool.close()
-        pool.join()
+        with os.fdopen(fd, "wb") as f:
+            pickle.dump(dict(state), f, protocol=pickle.HIGHEST_PROTOCOL)
+        pool = _context().Pool(min(workers, len(items)), initializer=_load_state,
+                               initargs=(name,))
+        try:
+            run = pool.imap if ordered else pool.imap_unordered
+            yield from run(_call, [(func, item) for item in items])
+            pool.close()
+            pool.join()
+        finally:
+            pool.terminate()  # a no-op after join; on an error or early exit it stops the workers
     finally:
-        pool.terminate()  # a no-op after join; on an error or early exit it stops the workers
-        _STATE.clear()
+        Path(name).unlink(missing_ok=True)
 
 
 def _call(work: tuple[Callable[[Mapping[str, Any], Any], Any], Any]) -> Any:
     func, item = work
+    if _FAILED in _STATE:
+        raise RuntimeError("a worker could not load the shared state") from _STATE[_FAILED]
     return func(_STATE, item)

@@ -49,6 +49,7 @@ class BodyBVH:
         model.addSubModel(np.ascontiguousarray(body.vertices, dtype=np.float64),
                           np.ascontiguousarray(body.faces, dtype=np.int32))
         model.endModel()
+        self._source = body
         self._model = model
         self._body = fcl.CollisionObject(model, fcl.Transform())
         self.clearance = float(clearance)
@@ -57,6 +58,10 @@ class BodyBVH:
         self._capsule_obj = fcl.CollisionObject(self._capsule, fcl.Transform())
         self._sphere_obj = fcl.CollisionObject(self._sphere, fcl.Transform())
         self._request = fcl.CollisionRequest()
+
+    def __reduce__(self) -> tuple[type[BodyBVH], tuple[Body, float]]:
+        """Pickled as the body and D0 (FCL objects cannot be): rebuilt on loading."""
+        return BodyBVH, (self._source, self.clearance)
 
     def segment_is_free(self, a: FloatArray, b: FloatArray) -> bool:
         """True when no triangle comes within D0 of the segment ab.

@@ -56,6 +56,10 @@ class ProbeShape:
         self.frame = frame
         self._objects: dict[str, fcl.CollisionObject] = {}
 
+    def __getstate__(self) -> dict[str, object]:
+        """Pickled without its FCL solids (they cannot be): made again when first used."""
+        return {**self.__dict__, "_objects": {}}
+
     def _solid(self, part: Part) -> fcl.CollisionObject:
         obj = self._objects.get(part.name)
         if obj is None:

@@ -138,6 +138,12 @@ class _Scene:
         self.body = fcl.CollisionObject(model, fcl.Transform())
         self.solids: dict[str, fcl.CollisionObject] = {}
         self.config = config
+        self._source = body
+
+    def __reduce__(self) -> tuple[type[_Scene], tuple[Body, PlanConfig]]:
+        """Pickled as the body and configuration (FCL objects cannot be): rebuilt on
+        loading."""
+        return _Scene, (self._source, self.config)
 
     def distance(self, part: Part) -> float:
         """The part's distance from the body (0 when they touch or overlap), mm."""

@@ -1,0 +1,95 @@
+"""The planner's worker processes start clean and report a broken start instead of hanging."""
+
+from __future__ import annotations
+
+import os
+import pickle
+import signal
+import threading
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import numpy as np
+import pytest
+
+from planner.config import PlanConfig
+from planner.geometry.body import body_from_arrays
+from planner.geometry.bvh import BodyBVH
+from planner.parallel import map_in_workers
+
+LOCK = threading.Lock()
+
+
+def _what_the_worker_sees(state: Mapping[str, Any], item: int) -> dict[str, object]:
+    got = LOCK.acquire(timeout=2)
+    if got:
+        LOCK.release()
+    return {"item": item, "lock_free": got, "sigterm": signal.getsignal(signal.SIGTERM),
+            "parent": os.getppid(), "pid": os.getpid(), "value": state["value"]}
+
+
+def _within(seconds: float, run: Callable[[], list[Any]]) -> list[Any]:
+    """``run()``, failing the test (not hanging it) when it does not end in time."""
+    out: list[list[Any]] = []
+    raised: list[BaseException] = []
+
+    def target() -> None:
+        try:
+            out.append(run())
+        except BaseException as exc:  # handed to the test's thread
+            raised.append(exc)
+
+    thread = threading.Thread(target=target, daemon=True)
+    thread.start()
+    thread.join(seconds)
+    assert not thread.is_alive(), f"the workers hung for {seconds:g} s"
+    if raised:
+        raise raised[0]
+    return out[0]
+
+
+def test_workers_do_not_inherit_held_locks_or_signal_handlers() -> None:
+    previous = signal.signal(signal.SIGTERM, lambda *_: None)
+    LOCK.acquire()  # as a heartbeat thread holding a lock at the moment a pool starts
+    try:
+        seen = _within(60, lambda: list(map_in_workers(_what_the_worker_sees, [1, 2, 3],
+                                                       {"value": 7}, workers=2)))
+    finally:
+        LOCK.release()
+        signal.signal(signal.SIGTERM, previous)
+    assert [s["item"] for s in seen] == [1, 2, 3]
+    assert all(s["value"] == 7 for s in seen)
+    assert all(s["lock_free"] for s in seen), "a worker found the caller's lock held: forked"
+    assert all(s["sigterm"] == signal.SIG_DFL for s in seen)
+    assert all(s["parent"] != os.getpid() for s in seen)
+
+
+def _refuse() -> None:
+    raise ValueError("cannot be loaded here")
+
+
+class _Unloadable:
+    def __reduce__(self) -> tuple[object, tuple[()]]:
+        return _refuse, ()
+
+
+def _identity(state: Mapping[str, Any], item: int) -> int:
+    return item
+
+
+def test_a_state_the_workers_cannot_load_raises_instead_of_hanging() -> None:
+    with pytest.raises(RuntimeError, match="could not load the shared state"):
+        _within(60, lambda: list(map_in_workers(_identity, [1, 2, 3], {"bad": _Unloadable()},
+                                                workers=2)))
+
+
+def test_a_pickled_body_bvh_is_rebuilt_and_answers_the_same() -> None:
+    v = np.array([[0, 0, 0], [100, 0, 0], [0, 100, 0]], dtype=float)
+    body = body_from_arrays(v, np.array([[0, 1, 2]]))
+    bvh = BodyBVH(body, PlanConfig().clearance)
+    copy = pickle.loads(pickle.dumps(bvh))
+    for a, b in [((10, 10, 2), (20, 20, 2)), ((10, 10, 10), (20, 20, 10))]:
+        pa, pb = np.array(a, float), np.array(b, float)
+        assert copy.segment_is_free(pa, pb) == bvh.segment_is_free(pa, pb)
+    assert not copy.segment_is_free(np.array([10.0, 10, 2]), np.array([20.0, 20, 2]))
+    assert copy.segment_is_free(np.array([10.0, 10, 10]), np.array([20.0, 20, 10]))
