@@ -28,7 +28,8 @@ def make_celery(settings: Settings) -> Celery:
     def run_job_task(job_id: str) -> str:
         db = Database(settings.sqlalchemy_url)
         worker = f"celery-{socket.gethostname()}-{os.getpid()}"
-        if claim(db, worker, settings.job_lease_seconds, job_id=job_id) is None:
+        if claim(db, worker, settings.job_lease_seconds, job_id=job_id,
+                 max_attempts=settings.max_attempts) is None:
             return "not claimable"  # done, running elsewhere, or cancelled
         return run_job(db, settings, job_id, worker, share_chunks=shared_chunks(celery, settings))
 

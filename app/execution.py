@@ -13,7 +13,7 @@ from collections.abc import Callable
 from app.db import Database
 from app.geometry import GeometryCache, geometry_key
 from app.models import BodyRow, JobRow, MPSetRow
-from app.queue import claim, finish, heartbeat
+from app.queue import claim, finish, give_back, heartbeat
 from app.service import load_stored_body
 from app.settings import Settings
 from app.storage import MeshStore
@@ -75,15 +75,21 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
         body_row = s.get(BodyRow, job.body_id)
         mp_row = s.get(MPSetRow, job.mp_set_id)
         config_data, solver = dict(job.config), dict(job.solver)
+        attempt = job.attempts
     state: dict[str, str] = {"stop": ""}
     last = [0.0]
     last_stage = [""]
+    progressed_at, progressed_in = [time.monotonic()], ["starting"]  # the work's last report
     lock = threading.Lock()
 
     def report(stage: str, fraction: float) -> None:
         if state["stop"]:
             raise JobStopped(state["stop"])
         t = time.monotonic()
+        progressed_at[0], progressed_in[0] = t, stage
+        if stage == settings.hang_stage and attempt <= 1:
+            while True:  # the test hook: this stage makes no progress on the first attempt
+                time.sleep(3600)
         if t - last[0] < 0.25 and fraction < 1.0 and stage == last_stage[0]:
             return  # a new stage is always recorded
         last[0], last_stage[0] = t, stage
@@ -99,10 +105,15 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
     done = threading.Event()
 
     def beat() -> None:
-        """Keeps the lease while a long stage reports nothing, and makes a cancel take
-        effect within seconds: a stage that does not stop by itself (a solver call) is
-        ended by exiting this worker process, after the job is marked cancelled (the
-        runner starts a new worker)."""
+        """Keeps the lease while the work progresses, and makes a cancel take effect
+        within seconds.
+
+        The lease is renewed only while the work has reported progress within
+        ``settings.stall_seconds``: a stage stuck that long (a hung pool, a deadlock)
+        gives the job back for another attempt (or fails it after
+        ``settings.max_attempts``) and ends this worker process, which the runner
+        replaces. A stage that does not stop by itself on a cancel (a solver call) is
+        ended the same way, after the job is marked cancelled."""
         seen_cancel = None
         started = time.monotonic()
         while not done.wait(min(settings.job_lease_seconds / 4, 1.0)):
@@ -110,6 +121,14 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
                 finish(db, job_id, worker, "failed", error=f"stopped: the job exceeded its "
                        f"wall-clock limit of {settings.job_time_limit:g} s")
                 os._exit(0)
+            stalled = time.monotonic() - progressed_at[0]
+            if stalled > settings.stall_seconds:
+                give_back(db, job_id, worker, f"stage {progressed_in[0]} made no progress for "
+                          f"{stalled:.0f} s (limit {settings.stall_seconds:g} s)",
+                          settings.max_attempts)
+                log.error("job %s stalled in stage %s: ending worker %s", job_id,
+                          progressed_in[0], worker)
+                os._exit(3)
             with lock:
                 ours, cancel = heartbeat(db, job_id, worker)
             if not ours:
@@ -167,7 +186,8 @@ def work_loop(settings: Settings, worker: str, stop: threading.Event | None = No
     ``once``) no job is waiting."""
     db = Database(settings.sqlalchemy_url)
     while (stop is None or not stop.is_set()) and (parent is None or os.getppid() == parent):
-        job_id = claim(db, worker, settings.job_lease_seconds)
+        job_id = claim(db, worker, settings.job_lease_seconds,
+                       max_attempts=settings.max_attempts)
         if job_id is not None:
             run_job(db, settings, job_id, worker)
             continue

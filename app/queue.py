@@ -23,8 +23,22 @@ def _claimable(lease_seconds: float, job_id: str | None = None):  # type: ignore
     return and_(cond, JobRow.id == job_id) if job_id else cond
 
 
-def claim(db: Database, worker: str, lease_seconds: float, job_id: str | None = None) -> str | None:
-    """Take the oldest claimable job (or the given one); its id, or None."""
+def claim(db: Database, worker: str, lease_seconds: float, job_id: str | None = None,
+          max_attempts: int | None = None) -> str | None:
+    """Take the oldest claimable job (or the given one); its id, or None.
+
+    With ``max_attempts``, a running job whose lease ran out after that many attempts is
+    failed (its workers keep dying) rather than claimed again.
+    """
+    if max_attempts is not None:
+        cutoff = datetime.now(UTC) - timedelta(seconds=lease_seconds)
+        with db.session() as s:
+            s.execute(update(JobRow).where(JobRow.status == "running",
+                                           JobRow.heartbeat_at < cutoff,
+                                           JobRow.attempts >= max_attempts)
+                      .values(status="failed", stage="failed", finished_at=now(),
+                              error=f"its worker stopped reporting on each of "
+                                    f"{max_attempts} attempts"))
     with db.session() as s:
         query = select(JobRow.id).where(_claimable(lease_seconds, job_id))
         query = query.order_by(JobRow.created_at).limit(1)
@@ -77,6 +91,33 @@ def finish(db: Database, job_id: str, worker: str, status: str, result: str | No
                                 stage=status))
         done: bool = res.rowcount == 1  # type: ignore[attr-defined]
         return done
+
+
+def give_back(db: Database, job_id: str, worker: str, reason: str, max_attempts: int) -> str:
+    """The job's worker cannot go on (it stalled, or its process died): queue the job for
+    another attempt, or fail it with ``reason`` after ``max_attempts``. Returns the new
+    status ("queued", "failed"), or "" when ``worker`` no longer held the job."""
+    with db.session() as s:
+        attempts = s.scalar(select(JobRow.attempts).where(
+            JobRow.id == job_id, JobRow.worker == worker, JobRow.status == "running"))
+        if attempts is None:
+            return ""
+        if attempts < max_attempts:
+            values: dict[str, object] = {"status": "queued", "stage": "queued", "worker": None,
+                                         "error": f"attempt {attempts}: {reason}; tried again"}
+        else:
+            values = {"status": "failed", "stage": "failed", "finished_at": now(),
+                      "error": f"{reason} (attempt {attempts} of {max_attempts})"}
+        res = s.execute(update(JobRow).where(JobRow.id == job_id, JobRow.worker == worker,
+                                             JobRow.status == "running").values(**values))
+        return str(values["status"]) if res.rowcount == 1 else ""  # type: ignore[attr-defined]
+
+
+def held_by(db: Database, worker: str) -> list[str]:
+    """The running jobs ``worker`` holds."""
+    with db.session() as s:
+        return list(s.scalars(select(JobRow.id).where(JobRow.worker == worker,
+                                                      JobRow.status == "running")))
 
 
 def request_cancel(db: Database, job_id: str) -> str:

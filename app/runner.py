@@ -33,38 +33,51 @@ def _embedded_worker(settings_data: dict[str, Any], name: str, parent: int) -> N
 class EmbeddedRunner:
     """``settings.workers`` processes that poll the jobs table (nothing else to install).
 
-    A supervisor thread restarts a worker that died; the job it held is taken over by a
-    worker once its lease runs out.
+    A supervisor thread restarts a worker that died and gives the job it held back to the
+    queue at once (or fails it after ``max_attempts``), rather than after its lease.
     """
 
     def __init__(self, settings: Settings) -> None:
         self.settings = settings
         self.processes: list[BaseProcess] = []
+        self.names: list[str] = []
         self._stop = threading.Event()
         self._supervisor: threading.Thread | None = None
         self._started = 0
 
-    def _spawn(self) -> BaseProcess:
+    def _spawn(self) -> tuple[BaseProcess, str]:
         ctx = mp.get_context("spawn")
         self._started += 1
+        name = f"embedded-{os.getpid()}-{self._started}"
         # not daemonic: a worker runs the matrix in a process pool of its own; it exits
         # by itself when the service's process goes away
         p = ctx.Process(target=_embedded_worker,
-                        args=(self.settings.model_dump(mode="json"),
-                              f"embedded-{os.getpid()}-{self._started}", os.getpid()),
+                        args=(self.settings.model_dump(mode="json"), name, os.getpid()),
                         daemon=False, name=f"probepath-worker-{self._started}")
         p.start()
-        return p
+        return p, name
 
     def _supervise(self) -> None:
-        while not self._stop.wait(1.0):
+        from app.db import Database
+        from app.queue import give_back, held_by
+        db = Database(self.settings.sqlalchemy_url)
+        while not self._stop.wait(0.5):
             for k, p in enumerate(self.processes):
                 if not p.is_alive() and not self._stop.is_set():
-                    self.processes[k] = self._spawn()
+                    dead = self.names[k]
+                    try:
+                        for job_id in held_by(db, dead):
+                            give_back(db, job_id, dead, f"its worker process ended (exit code "
+                                      f"{p.exitcode})", self.settings.max_attempts)
+                    except Exception:  # the database is away: the lease hands it on later
+                        pass
+                    self.processes[k], self.names[k] = self._spawn()
 
     def start(self) -> None:
         """Start the worker processes and their supervisor."""
-        self.processes = [self._spawn() for _ in range(self.settings.workers)]
+        started = [self._spawn() for _ in range(self.settings.workers)]
+        self.processes = [p for p, _ in started]
+        self.names = [n for _, n in started]
         if self.processes:
             self._supervisor = threading.Thread(target=self._supervise, daemon=True)
             self._supervisor.start()
@@ -81,6 +94,7 @@ class EmbeddedRunner:
             if p.is_alive():
                 p.kill()
         self.processes.clear()
+        self.names.clear()
 
     def submit(self, job_id: str) -> None:
         """Nothing to do: the workers poll."""

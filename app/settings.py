@@ -69,6 +69,16 @@ class Settings(BaseSettings):
     mp_margin: float = Field(1000.0, gt=0, description="MPs farther outside the body's box "
                                                        "are refused (mm)")
     job_time_limit: float = Field(3600.0, gt=0, description="wall-clock limit of a job (s)")
+    stall_seconds: float = Field(600.0, gt=0, description="a job whose stage reports no "
+                                                          "progress for this long ends its "
+                                                          "worker and is tried again (s)")
+    max_attempts: int = Field(3, ge=1, le=100, description="a job is tried at most this often "
+                                                           "(its worker died or stalled) "
+                                                           "before it fails")
+    hang_stage: str | None = Field(None, description="for tests of the liveness check only: "
+                                                     "a worker stops making progress (it "
+                                                     "sleeps) when a job reaches this stage "
+                                                     "on its first attempt")
     host: str = "127.0.0.1"
     port: int = 8000
 

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
 import itertools
+import threading
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -346,6 +348,40 @@ def _bounded(tm: TimeMatrix, seq: Sequencing) -> Sequencing:
                                           upper=seq.result.cost))
 
 
+@contextlib.contextmanager
+def _time_progress(report: Callable[[float], None], stop: StoppingCriterion | None,
+                   every: float = 0.5) -> Iterator[None]:
+    """Reports the elapsed share of a time-limited solver's budget while it runs.
+
+    The solvers' inner loops (fast-tsp's C loop among them) take no progress callback, but
+    every one of them ends at its time budget: so the share of the budget gone is its
+    progress. Reporting stops when the budget is spent, so a call that overruns it shows
+    no further progress (and a job's liveness check sees it stall). A report that raises
+    (a cancelled job) ends the reporting; the caller's own checks act on the cancel.
+    """
+    seconds = stop.seconds if isinstance(stop, MaxRuntime) else None
+    done = threading.Event()
+
+    def tick() -> None:
+        start = time.monotonic()
+        while seconds and not done.wait(every):
+            share = (time.monotonic() - start) / seconds
+            if share >= 1.0:
+                return
+            try:
+                report(share)
+            except Exception:
+                return
+
+    thread = threading.Thread(target=tick, daemon=True, name="probepath-sequence-progress")
+    thread.start()
+    try:
+        yield
+    finally:
+        done.set()
+        thread.join()
+
+
 def _name(mps: MPSet, node: int) -> str:
     return "home" if node == 0 else mps[node - 1].id
 
@@ -407,11 +443,15 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     times["matrix"] = time.perf_counter() - t
     t = time.perf_counter()
     report("sequence", 0.0)
+    stop = stop or MaxRuntime(10.0)
     try:
-        seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
+        with _time_progress(lambda f: report("sequence", f), stop):
+            seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
     except NoFiniteTourError:  # pass other approach points on the way, and try again
         tm = with_via_points(tm, config)
-        seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
+        stop = MaxRuntime(stop.seconds) if isinstance(stop, MaxRuntime) else stop
+        with _time_progress(lambda f: report("sequence", f), stop):
+            seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
     legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
     times["sequence"] = time.perf_counter() - t
     t = time.perf_counter()

@@ -148,3 +148,14 @@ def test_mps_with_no_finite_tour_are_refused_naming_the_legs() -> None:
     cfg = PlanConfig(home=(100.0, 0.0, 400.0), max_local_time=6.0)
     with pytest.raises(InputError, match="A_inf.*(A -> B|B -> A)"):
         plan(body, mps, cfg, stop=MaxIterations(10), workers=1)
+
+
+def test_the_sequence_stage_reports_progress_while_the_solver_runs() -> None:
+    """A 2 s solver budget is reported as it goes (the stage used to show 0 throughout)."""
+    from planner.sequencing import MaxRuntime
+    body, mps = _scene()
+    seen: list[tuple[str, float]] = []
+    plan(body, mps, CFG, solver="sa", stop=MaxRuntime(2.0), workers=1, verify=False,
+         progress=lambda stage, f: seen.append((stage, f)))
+    during = [f for stage, f in seen if stage == "sequence" and 0.0 < f < 1.0]
+    assert len(during) >= 2 and during == sorted(during)

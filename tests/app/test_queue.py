@@ -10,7 +10,7 @@ from sqlalchemy import update
 from app.db import Database
 from app.execution import work_loop
 from app.models import JobRow, now
-from app.queue import claim, finish, heartbeat
+from app.queue import claim, finish, give_back, heartbeat
 from app.settings import Settings
 from tests.app.conftest import add_mps, upload_body
 
@@ -69,3 +69,34 @@ def test_restart_keeps_queued_jobs(settings: Settings) -> None:
         assert c.get(f"/api/v1/jobs/{job}").json()["status"] == "queued"
         work_loop(settings, "w", once=True)
         assert c.get(f"/api/v1/jobs/{job}").json()["status"] == "succeeded"
+
+
+def test_a_job_whose_workers_died_on_every_attempt_fails_instead_of_being_claimed(
+        client: TestClient, settings: Settings) -> None:
+    """After max_attempts claims whose leases ran out, the job fails saying so."""
+    job = _queued(client)
+    db = Database(settings.sqlalchemy_url)
+    for k in range(3):
+        assert claim(db, f"w{k}", 60, max_attempts=3) == job
+        with db.session() as s:
+            s.execute(update(JobRow).where(JobRow.id == job)
+                      .values(heartbeat_at=now() - timedelta(seconds=120)))
+    assert claim(db, "w3", 60, max_attempts=3) is None
+    got = client.get(f"/api/v1/jobs/{job}").json()
+    assert got["status"] == "failed" and "on each of 3 attempts" in got["error"]
+
+
+def test_a_job_given_back_is_queued_until_its_last_attempt(client: TestClient,
+                                                          settings: Settings) -> None:
+    """give_back queues the job again (with the reason) and fails it on the last attempt;
+    a worker that no longer holds it changes nothing."""
+    job = _queued(client)
+    db = Database(settings.sqlalchemy_url)
+    assert claim(db, "w1", 60) == job
+    assert give_back(db, job, "other", "stalled", max_attempts=2) == ""
+    assert give_back(db, job, "w1", "stalled", max_attempts=2) == "queued"
+    assert "attempt 1: stalled" in client.get(f"/api/v1/jobs/{job}").json()["error"]
+    assert claim(db, "w2", 60) == job
+    assert give_back(db, job, "w2", "stalled", max_attempts=2) == "failed"
+    got = client.get(f"/api/v1/jobs/{job}").json()
+    assert got["status"] == "failed" and got["error"] == "stalled (attempt 2 of 2)"

@@ -38,8 +38,9 @@ def _submit(client: TestClient, config: dict | None = None) -> str:
 
 def test_embedded_workers_run_a_job_and_survive_a_sigkill(tmp_path) -> None:
     """The service's own worker runs a job; a worker killed with SIGKILL mid-job is
-    restarted, and the job is taken over after its lease and ends exactly once."""
-    s = Settings(data_dir=tmp_path, workers=1, seed_example=False, job_lease_seconds=3,
+    restarted and the job goes back to the queue at once (not after its 60 s lease), and
+    ends exactly once."""
+    s = Settings(data_dir=tmp_path, workers=1, seed_example=False, job_lease_seconds=60,
                  poll_seconds=0.1)
     with TestClient(create_app(s)) as client:
         runner = client.app.state.runner  # type: ignore[attr-defined]
@@ -51,9 +52,46 @@ def test_embedded_workers_run_a_job_and_survive_a_sigkill(tmp_path) -> None:
         victim = runner.processes[0].pid
         time.sleep(1.0)
         os.kill(victim, signal.SIGKILL)
+        killed = time.monotonic()
+        end = killed + 30
+        while time.monotonic() < end:
+            again = client.get(f"/api/v1/jobs/{slow}").json()
+            if again["attempts"] == 2:
+                break
+            time.sleep(0.2)
+        assert again["attempts"] == 2, "the killed worker's job was not tried again"
+        assert time.monotonic() - killed < 20, "the job waited for its lease"
         got = _wait(client, slow, {"succeeded", "failed"}, seconds=120)
         assert got["status"] == "succeeded" and got["attempts"] == 2
         assert runner.processes[0].pid != victim
+
+
+def test_a_stage_that_stops_progressing_ends_its_worker_and_the_job_is_tried_again(
+        tmp_path) -> None:
+    """The matrix stage hangs on the first attempt (the test hook): its worker renews no
+    lease without progress, gives the job back after stall_seconds and exits; the job
+    succeeds on its second attempt."""
+    s = Settings(data_dir=tmp_path, workers=1, seed_example=False, poll_seconds=0.1,
+                 stall_seconds=3, hang_stage="matrix")
+    with TestClient(create_app(s)) as client:
+        runner = client.app.state.runner  # type: ignore[attr-defined]
+        job = _submit(client)
+        _wait(client, job, {"running"})
+        first = runner.processes[0].pid
+        got = _wait(client, job, {"succeeded", "failed"}, seconds=90)
+        assert got["status"] == "succeeded" and got["attempts"] == 2
+        assert runner.processes[0].pid != first
+
+
+def test_a_job_that_stalls_on_its_last_attempt_fails_naming_the_stage(tmp_path) -> None:
+    """With one attempt allowed, the stalled job fails with the stage and the limit."""
+    s = Settings(data_dir=tmp_path, workers=1, seed_example=False, poll_seconds=0.1,
+                 stall_seconds=2, hang_stage="matrix", max_attempts=1)
+    with TestClient(create_app(s)) as client:
+        job = _submit(client)
+        got = _wait(client, job, {"succeeded", "failed"}, seconds=60)
+        assert got["status"] == "failed"
+        assert "stage matrix made no progress" in got["error"] and "limit 2 s" in got["error"]
 
 
 def _redis_up() -> bool:
