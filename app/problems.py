@@ -9,7 +9,7 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from pydantic import BaseModel
-from sqlalchemy.exc import OperationalError
+from sqlalchemy.exc import IntegrityError, OperationalError, SQLAlchemyError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
@@ -116,6 +116,17 @@ def install(app: FastAPI) -> None:
     async def _database(request: Request, exc: OperationalError) -> JSONResponse:
         return await _problem(request, Unavailable("the database cannot be reached; try again "
                                                    "later"))
+
+    @app.exception_handler(IntegrityError)
+    async def _integrity(request: Request, exc: IntegrityError) -> JSONResponse:
+        return await _problem(request, Conflict("the change conflicts with what is stored (a "
+                                                "unique key or a missing reference); nothing "
+                                                "was stored"))
+
+    @app.exception_handler(SQLAlchemyError)
+    async def _refused(_: Request, exc: SQLAlchemyError) -> JSONResponse:
+        return _reply(500, "Internal error", f"the database refused the change "
+                      f"({type(exc).__name__}); nothing was stored")
 
     @app.exception_handler(OSError)
     async def _disk(request: Request, exc: OSError) -> JSONResponse:

@@ -3,14 +3,18 @@
 from __future__ import annotations
 
 import json
+import logging
 from typing import Any, TypeVar
 
 import numpy as np
 from sqlalchemy import delete, func, select
+from sqlalchemy.dialects.postgresql import insert as pg_insert
+from sqlalchemy.dialects.sqlite import insert as sqlite_insert
 from sqlalchemy.orm import Session
 
-from app.models import DEFAULT_TENANT, BodyRow, JobRow, MPSetRow
+from app.models import DEFAULT_TENANT, BodyRow, JobRow, MPSetRow, new_id, now
 from app.problems import Conflict, Invalid, NotFound, TooLarge
+from app.runner import Runner
 from app.schemas import JobCreate
 from app.settings import Settings
 from app.storage import MeshStore
@@ -21,6 +25,7 @@ from planner.io.mps import CSV_COLUMNS, OPTIONAL_COLUMNS, read_mp_file
 from planner.points import MPSet
 
 ACTIVE = ("queued", "running")
+log = logging.getLogger("probepath.service")
 
 
 def file_type_of(filename: str) -> str:
@@ -147,7 +152,13 @@ def get_mp_set(session: Session, mp_set_id: str, tenant: str = DEFAULT_TENANT) -
 
 def submit_job(session: Session, request: JobCreate, key: str | None,
                tenant: str = DEFAULT_TENANT) -> tuple[JobRow, bool]:
-    """Add a queued job (or find the one with this idempotency key). True when new."""
+    """Add a queued job, or find the one with this idempotency key. True when new.
+
+    With a key the row is inserted with ``ON CONFLICT DO NOTHING`` on the unique key and
+    then read back, so concurrent requests with one key all get the one job: the database
+    decides which insert wins (the losers wait for the winner's commit), never a check made
+    before it.
+    """
     key = f"{tenant}:{key}" if key else None
     if key:
         existing = session.scalar(select(JobRow).where(JobRow.idempotency_key == key))
@@ -161,13 +172,34 @@ def submit_job(session: Session, request: JobCreate, key: str | None,
         PlanConfig.from_dict(request.config)
     except InputError as exc:
         raise Invalid(str(exc), exc.field) from exc
-    row = JobRow(tenant=tenant, body_id=request.body_id, mp_set_id=request.mp_set_id,
-                 config=request.config,
-                 solver=request.solver.model_dump(), idempotency_key=key, status="queued",
-                 stage="queued", progress=0.0, cancel_requested=0, attempts=0)
-    session.add(row)
-    session.flush()
-    return row, True
+    values = {"id": new_id(), "tenant": tenant, "body_id": request.body_id,
+              "mp_set_id": request.mp_set_id, "config": request.config,
+              "solver": request.solver.model_dump(), "idempotency_key": key,
+              "status": "queued", "stage": "queued", "progress": 0.0, "cancel_requested": 0,
+              "attempts": 0, "created_at": now()}
+    if key is None:
+        row = JobRow(**values)
+        session.add(row)
+        session.flush()
+        return row, True
+    insert = pg_insert if session.get_bind().dialect.name == "postgresql" else sqlite_insert
+    done = session.execute(insert(JobRow).values(**values)
+                           .on_conflict_do_nothing(index_elements=["idempotency_key"]))
+    found = session.scalar(select(JobRow).where(JobRow.idempotency_key == key)
+                           .execution_options(populate_existing=True))
+    assert found is not None  # inserted here, or by the request that won
+    return found, bool(done.rowcount == 1)  # type: ignore[attr-defined]
+
+
+def hand_to_runner(runner: Runner, job_id: str) -> None:
+    """Tell the runner about a committed job. A broker that is away loses nothing: the job
+    is queued in the database, and the Celery runner's reaper sends it once the lease has
+    passed (the embedded workers poll the table)."""
+    try:
+        runner.submit(job_id)
+    except Exception:
+        log.warning("job %s is queued but the runner could not be told now; it is sent "
+                    "again later", job_id, exc_info=True)
 
 
 def get_job(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> JobRow:

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile
+from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import PlainTextResponse
 from pydantic import ValidationError
+from sqlalchemy.orm import Session
 
 from app.deps import SessionDep, SettingsDep, StoreDep, TenantDep
 from app.models import BodyRow, MPSetRow
@@ -56,6 +58,12 @@ async def _read_body_capped(request: Request, limit: int) -> bytes:
     return b"".join(chunks)
 
 
+def _create_body_committed(session: Session, *args: Any) -> BodyRow:
+    row = create_body(session, *args)
+    session.commit()  # visible to every reader before the 201 is sent
+    return row
+
+
 @router.post("/bodies", status_code=201, response_model=BodyRead, operation_id="create_body",
              responses=responses(Invalid, TooLarge, FullDisk))
 async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
@@ -67,8 +75,9 @@ async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
     """Upload a mesh (STL, OBJ, PLY, glTF/GLB, or gzipped), with its units and an optional
     rigid transform (a JSON 4x4 matrix). Answers with its triangle count, bounds and area."""
     data = await _read_capped(file, settings.max_upload_bytes)
-    row = create_body(session, store, settings, name, file.filename or "", data, units,
-                      transform, tenant)
+    # parsing a mesh takes up to seconds: off the event loop, which keeps serving meanwhile
+    row = await run_in_threadpool(_create_body_committed, session, store, settings, name,
+                                  file.filename or "", data, units, transform, tenant)
     response.headers["Location"] = f"/api/v1/bodies/{row.id}"
     return row
 
@@ -94,7 +103,14 @@ def read_body(session: SessionDep, tenant: TenantDep, body_id: str) -> BodyRow:
 def remove_body(session: SessionDep, tenant: TenantDep, body_id: str) -> Response:
     """Delete a body with its MP sets and finished jobs; refused while a job uses it."""
     delete_body(session, body_id, tenant)
+    session.commit()
     return Response(status_code=204)
+
+
+def _create_mp_set_committed(session: Session, *args: Any) -> MPSetRow:
+    row = create_mp_set(session, *args)
+    session.commit()
+    return row
 
 
 @router.post("/bodies/{body_id}/mp-sets", status_code=201, response_model=MPSetSummary,
@@ -120,8 +136,9 @@ async def post_mp_set(request: Request, session: SessionDep, settings: SettingsD
             raise Invalid("upload the CSV as the form field 'file'", "file")
         data = await _read_capped(upload, settings.max_upload_bytes)  # type: ignore[arg-type]
         name = str(form.get("name") or "mps")
-        points = read_mp_upload(getattr(upload, "filename", "") or "mps.csv", data,
-                                type_from_label, keep_valid)
+        points = await run_in_threadpool(read_mp_upload,
+                                         getattr(upload, "filename", "") or "mps.csv", data,
+                                         type_from_label, keep_valid)
     else:
         raw = await _read_body_capped(request, settings.max_upload_bytes)
         try:
@@ -131,7 +148,8 @@ async def post_mp_set(request: Request, session: SessionDep, settings: SettingsD
             raise Invalid(f"expected JSON {{name, points}}: {reason}" if not field else reason,
                           field or "body") from exc
         name, points = payload.name, payload.points
-    row = create_mp_set(session, settings, body_id, name, points, tenant)
+    row = await run_in_threadpool(_create_mp_set_committed, session, settings, body_id, name,
+                                  points, tenant)
     response.headers["Location"] = f"/api/v1/mp-sets/{row.id}"
     return row
 

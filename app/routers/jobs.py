@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from fastapi import APIRouter, BackgroundTasks, Header, Query, Response
+from fastapi import APIRouter, Header, Query, Response
 from fastapi.responses import HTMLResponse, PlainTextResponse
 
 from app.deps import DatabaseDep, RunnerDep, SessionDep, StoreDep, TenantDep
@@ -16,6 +16,7 @@ from app.service import (
     get_body,
     get_job,
     get_mp_set,
+    hand_to_runner,
     job_result,
     load_stored_body,
     page,
@@ -27,14 +28,15 @@ router = APIRouter(tags=["jobs"])
 
 @router.post("/jobs", status_code=202, response_model=JobRead, operation_id="create_job",
              responses=responses(NotFound, Invalid))
-def post_job(session: SessionDep, runner: RunnerDep, tenant: TenantDep, tasks: BackgroundTasks,
-             response: Response, request: JobCreate,
+def post_job(session: SessionDep, runner: RunnerDep, tenant: TenantDep, response: Response,
+             request: JobCreate,
              idempotency_key: Annotated[str | None, Header(max_length=200)] = None) -> JobRow:
     """Queue a planning job. Resubmitting with the same ``Idempotency-Key`` returns the
     same job. The job is handed to the runner only after its row has committed."""
     row, new = submit_job(session, request, idempotency_key, tenant)
+    session.commit()  # the request's own transaction: a failed commit enqueues nothing
     if new:
-        tasks.add_task(runner.submit, row.id)  # runs after the response, so after the commit
+        hand_to_runner(runner, row.id)
     response.headers["Location"] = f"/api/v1/jobs/{row.id}"
     return row
 

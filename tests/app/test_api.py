@@ -328,3 +328,28 @@ def test_hostile_meshes_and_limits_are_4xx_and_change_nothing(tmp_path) -> None:
         r = c.post(f"/api/v1/bodies/{body}/mp-sets", json={"points": MPS})
         assert r.status_code == 413 and "limit is 2" in r.json()["detail"]
         assert c.get(f"/api/v1/bodies/{body}").json()["triangles"] == 4
+
+
+def test_a_job_whose_commit_fails_gets_a_5xx_problem_and_is_never_enqueued(
+        client: TestClient, monkeypatch) -> None:
+    """The route commits before it tells the runner: a refused commit answers 500
+    problem+json, no job row remains and the runner heard nothing."""
+    from sqlalchemy.exc import InternalError
+    from sqlalchemy.orm import Session
+
+    body = upload_body(client)
+    mps = add_mps(client, body)
+    told: list[str] = []
+    monkeypatch.setattr(client.app.state.runner, "submit", told.append)  # type: ignore[attr-defined]
+
+    def refuse(self: Session) -> None:
+        raise InternalError("COMMIT", {}, Exception("could not serialize access"))
+
+    monkeypatch.setattr(Session, "commit", refuse)
+    r = client.post("/api/v1/jobs", json={"body_id": body, "mp_set_id": mps,
+                                          "config": {"home": [100.0, 0.0, 300.0]}})
+    monkeypatch.undo()
+    assert r.status_code == 500 and r.headers["content-type"] == "application/problem+json"
+    assert "nothing was stored" in r.json()["detail"]
+    assert told == []
+    assert client.get("/api/v1/jobs").json()["total"] == 0

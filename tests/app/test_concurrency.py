@@ -1,0 +1,130 @@
+"""Real concurrency against a served process: parallel clients, parallel claimers."""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import socket
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import httpx
+import pytest
+
+from app.db import Database
+from app.queue import claim
+from tests.app.conftest import MPS, PG_URL, _postgres_up, _reset_postgres, plate_stl
+
+JOB = {"config": {"home": [100.0, 0.0, 300.0]}, "solver": {"time_limit": 1}}
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@pytest.fixture(params=["sqlite", "postgresql"])
+def served(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[tuple[str, str]]:
+    """(API base URL, database URL) of a `probepath serve` process with no workers."""
+    url = f"sqlite:///{tmp_path / 'probepath.db'}"
+    if request.param == "postgresql":
+        if not _postgres_up():
+            pytest.skip("PostgreSQL is not reachable on 127.0.0.1:5432")
+        _reset_postgres()
+        url = PG_URL
+    port = _free_port()
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_WORKERS": "0",
+           "PROBEPATH_SEED_EXAMPLE": "0", "PROBEPATH_PORT": str(port),
+           "PROBEPATH_DATABASE_URL": url}
+    server = subprocess.Popen([sys.executable, "-m", "app.cli", "serve"], env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    base = f"http://127.0.0.1:{port}"
+    try:
+        for _ in range(200):
+            try:
+                if httpx.get(f"{base}/readyz", timeout=1).status_code == 200:
+                    break
+            except httpx.HTTPError:
+                pass
+            time.sleep(0.1)
+        yield f"{base}/api/v1", url
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+
+
+def _body_and_mps(api: str) -> dict[str, str]:
+    body = httpx.post(f"{api}/bodies", files={"file": ("plate.stl", plate_stl())},
+                      data={"units": "mm"}, timeout=30).json()["id"]
+    mps = httpx.post(f"{api}/bodies/{body}/mp-sets", json={"name": "m", "points": MPS},
+                     timeout=30).json()["id"]
+    return {"body_id": body, "mp_set_id": mps}
+
+
+def _together(n: int, call) -> list:  # type: ignore[no-untyped-def]
+    """``call()`` from n threads released at the same moment, each on its own connection."""
+    gate = threading.Barrier(n)
+
+    def one(_: int):  # type: ignore[no-untyped-def]
+        with httpx.Client(timeout=60) as client:
+            gate.wait()
+            return call(client)
+
+    with ThreadPoolExecutor(n) as pool:
+        return list(pool.map(one, range(n)))
+
+
+def test_concurrent_posts_with_one_idempotency_key_get_one_job_and_no_5xx(served) -> None:
+    api, _ = served
+    ids = _body_and_mps(api)
+    replies = _together(20, lambda c: c.post(f"{api}/jobs", json={**ids, **JOB},
+                                             headers={"Idempotency-Key": "same-key"}))
+    assert [r.status_code for r in replies if r.status_code >= 500] == []
+    assert {r.status_code for r in replies} <= {200, 202}
+    assert len({r.json()["id"] for r in replies}) == 1
+    listed = httpx.get(f"{api}/jobs", timeout=30).json()
+    assert listed["total"] == 1
+
+
+def test_a_job_is_visible_on_another_connection_when_its_202_arrives(served) -> None:
+    api, _ = served
+    ids = _body_and_mps(api)
+
+    def post_then_look(client: httpx.Client) -> tuple[int, int]:
+        r = client.post(f"{api}/jobs", json={**ids, **JOB})
+        with httpx.Client(timeout=60) as other:  # a new connection, not the poster's
+            seen = other.get(f"{api}/jobs/{r.json()['id']}")
+        return r.status_code, seen.status_code
+
+    assert _together(10, post_then_look) == [(202, 200)] * 10
+
+
+def _claim_all(db_url: str, worker: str, start: float) -> list[str]:
+    """A claimer process: claims until nothing is left (starting at the same moment as the
+    others)."""
+    db = Database(db_url)
+    time.sleep(max(0.0, start - time.time()))
+    got = []
+    while (job := claim(db, worker, 600)) is not None:
+        got.append(job)
+        time.sleep(0.05)  # as if starting the job: the others claim meanwhile
+    return got
+
+
+def test_parallel_claimer_processes_never_claim_one_job_twice(served) -> None:
+    api, db_url = served
+    ids = _body_and_mps(api)
+    jobs = {httpx.post(f"{api}/jobs", json={**ids, **JOB}, timeout=30).json()["id"]
+            for _ in range(24)}
+    start = time.time() + 2.0
+    with mp.get_context("spawn").Pool(4) as pool:
+        per_worker = pool.starmap(_claim_all, [(db_url, f"w{k}", start) for k in range(4)])
+    claimed = [j for got in per_worker for j in got]
+    assert sorted(claimed) == sorted(jobs), "a job was claimed twice or not at all"
+    assert sum(1 for got in per_worker if got) >= 2, "the claimers did not overlap"
