@@ -30,7 +30,7 @@ services:
 
   migrate:
     build: .
-    command: ["alembic", "-c", "migrations/alembic.ini", "upgrade", "head"]
+    command: ["probepath", "migrate"]
     environment: *probepath-env
     depends_on:
       postgres: {condition: service_healthy}

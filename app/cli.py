@@ -36,7 +36,7 @@ def serve_host(settings: Settings) -> str:
 
 
 def add_service_commands(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    """Add ``serve``, ``worker`` and ``hash-key`` to a command tree."""
+    """Add ``serve``, ``worker``, ``migrate`` and ``hash-key`` to a command tree."""
     sv = sub.add_parser("serve", help="run the REST service (needs probepath[service])",
                         description="Run the REST service. Settings come from PROBEPATH_* "
                         "variables; --host and --port override PROBEPATH_HOST/PORT.")
@@ -49,6 +49,12 @@ def add_service_commands(sub: argparse._SubParsersAction[argparse.ArgumentParser
                         "core); further arguments go to `celery worker`, e.g. --pool=solo "
                         "--hostname=w1@%h.")
     wk.set_defaults(handler=_worker, passes_on=True)
+    mg = sub.add_parser("migrate", help="bring the database up to the current schema "
+                        "(needs probepath[service])",
+                        description="Run the database migrations (the ones inside the "
+                        "installed package) against PROBEPATH_DATABASE_URL; `serve` does the "
+                        "same when it starts.")
+    mg.set_defaults(handler=_migrate)
     hk = sub.add_parser("hash-key", help="print the SHA-256 of an API key for "
                         "PROBEPATH_API_KEYS",
                         description="Print the SHA-256 digest of KEY, as PROBEPATH_API_KEYS "
@@ -112,6 +118,21 @@ def _worker(args: argparse.Namespace) -> int:
     except ValueError as exc:  # pydantic's ValidationError: settings refused
         return _settings_error(exc)
     celery.worker_main(["worker", "--loglevel=INFO", "--concurrency=1", *args.passed_on])
+    return 0
+
+
+def _migrate(args: argparse.Namespace) -> int:
+    try:
+        from app.db import upgrade
+        from app.settings import get_settings
+    except ImportError as exc:
+        return _missing_extra(exc)
+    try:
+        settings = get_settings()
+    except ValueError as exc:  # pydantic's ValidationError: settings refused
+        return _settings_error(exc)
+    upgrade(settings.sqlalchemy_url)
+    print("probepath: the database is at the current schema", file=sys.stderr)
     return 0
 
 

@@ -57,18 +57,37 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
     assert serve.returncode == 2
     assert "pip install 'probepath[service]'" in serve.stderr
 
-    # the same wheel with the service extra runs the service: its migrations are inside it
+    # the same wheel with the service extra runs the service from an empty folder: its
+    # migrations and the view's bundle are inside it, and it plans the example
     extra = _run(bin_dir / "python", "-m", "pip", "install", "-q", f"{wheel}[service]",
                  cwd=tmp_path)
     assert extra.returncode == 0, extra.stderr
     port = _free_port()
-    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path / "data"), "PROBEPATH_WORKERS": "0",
-           "PROBEPATH_SEED_EXAMPLE": "0"}
+    empty = tmp_path / "empty"  # nothing of the source tree beside it
+    empty.mkdir()
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(empty / "data"), "PROBEPATH_WORKERS": "1",
+           "PROBEPATH_SEED_EXAMPLE": "1", "PYTHONPATH": ""}
     server = subprocess.Popen([bin_dir / "probepath", "serve", "--port", str(port)], env=env,
-                              cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                              cwd=empty, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                               text=True)
+    base = f"http://127.0.0.1:{port}"
     try:
-        status = _poll(f"http://127.0.0.1:{port}/readyz")
+        status = _poll(f"{base}/readyz")
+        assert status == 200
+        bundle = httpx.get(f"{base}/static/view.js", timeout=10)
+        assert bundle.status_code == 200 and len(bundle.content) > 100_000
+        body = httpx.get(f"{base}/api/v1/bodies", timeout=10).json()["items"][0]["id"]
+        mps = httpx.get(f"{base}/api/v1/bodies/{body}/mp-sets", timeout=10).json()
+        job = httpx.post(f"{base}/api/v1/jobs", timeout=30, json={
+            "body_id": body, "mp_set_id": mps["items"][0]["id"],
+            "solver": {"time_limit": 1}}).json()["id"]
+        end = time.monotonic() + 600
+        while (got := httpx.get(f"{base}/api/v1/jobs/{job}", timeout=10).json())["status"] in (
+                "queued", "running") and time.monotonic() < end:
+            time.sleep(1)
+        assert got["status"] == "succeeded", got
+        dmis = httpx.get(f"{base}/api/v1/jobs/{job}/program.dms", timeout=30)
+        assert dmis.text.startswith("DMISMN/")
     finally:
         server.terminate()
         _, err = server.communicate(timeout=30)

@@ -143,3 +143,26 @@ def test_api_keys_are_checked_when_the_settings_are_read() -> None:
         Settings(api_keys="acme:xyz")
     with pytest.raises(ValidationError, match="tenant:sha256hex"):
         Settings(api_keys=":" + digest)
+
+
+def test_migrate_brings_a_new_database_to_the_current_schema(tmp_path: Path) -> None:
+    """`probepath migrate` (what docker-compose's one-shot service runs) creates the tables
+    at the head revision, and a second run changes nothing."""
+    import sqlite3
+
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path)}
+    for _ in range(2):
+        done = subprocess.run([str(SCRIPT), "migrate"], env=env, capture_output=True,
+                              text=True, timeout=120)
+        assert done.returncode == 0, done.stderr
+    with sqlite3.connect(tmp_path / "probepath.db") as db:
+        tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+        (revision,) = db.execute("SELECT version_num FROM alembic_version").fetchone()
+    assert {"bodies", "mp_sets", "jobs"} <= tables
+    from alembic.config import Config
+    from alembic.script import ScriptDirectory
+
+    from app.db import MIGRATIONS
+    cfg = Config()
+    cfg.set_main_option("script_location", str(MIGRATIONS))
+    assert revision == ScriptDirectory.from_config(cfg).get_current_head()

@@ -25,5 +25,6 @@ def test_compose_is_valid_and_names_only_known_settings() -> None:
         Settings(**values)
     assert services["api"]["command"] == ["probepath", "serve"]
     assert services["worker"]["command"] == ["probepath", "worker"]
+    assert services["migrate"]["command"] == ["probepath", "migrate"]
     for name in ("api", "postgres", "redis"):
         assert "healthcheck" in services[name]

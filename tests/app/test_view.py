@@ -76,7 +76,36 @@ def test_view_draws_every_mp_and_path_leg_and_saves_a_screenshot(tmp_path) -> No
     assert attrs.get("ready") == "1", attrs
     assert int(attrs["mps"]) == len(scene["mps"]) == 3
     assert int(attrs["legs"]) == len(scene["legs"]) > 0
+    # the canvas fills the scene's box, which is the window less the 360 px panel
+    win_w, win_h = (int(v) for v in attrs["window"].split("x"))
+    assert attrs["canvas"] == attrs["box"] == f"{win_w - 360}x{win_h}", attrs
     assert shot.is_file() and shot.stat().st_size > 10_000
     from PIL import Image
     img = Image.open(shot).convert("L")
     assert max(img.getextrema()) - min(img.getextrema()) > 30
+
+
+NPM = shutil.which("npm")
+WEB = Path(__file__).resolve().parents[2] / "web"
+
+
+@pytest.mark.skipif(NPM is None, reason="npm is not installed")
+def test_the_committed_view_bundle_is_what_web_src_builds(tmp_path) -> None:
+    """app/static/view.js (committed, so the wheel carries it) equals a fresh build of web/
+    with the locked versions: a change to web/src without a rebuild fails here."""
+    work = tmp_path / "web"
+    work.mkdir()
+    for name in ("package.json", "package-lock.json"):
+        shutil.copy(WEB / name, work / name)
+    shutil.copytree(WEB / "src", work / "src")
+    got = subprocess.run([str(NPM), "ci", "--no-audit", "--no-fund", "--loglevel=error"],
+                         cwd=work, capture_output=True, text=True, timeout=300)
+    if got.returncode != 0 and ("ENOTFOUND" in got.stderr or "EAI_AGAIN" in got.stderr):
+        pytest.skip(f"the npm registry cannot be reached: {got.stderr[-300:]}")
+    assert got.returncode == 0, got.stderr
+    out = tmp_path / "view.js"
+    built = subprocess.run([str(work / "node_modules/.bin/esbuild"), "src/view.js", "--bundle",
+                            "--minify", "--format=iife", f"--outfile={out}"], cwd=work,
+                           capture_output=True, text=True, timeout=120)
+    assert built.returncode == 0, built.stderr
+    assert out.read_bytes() == BUNDLE.read_bytes(), "app/static/view.js is stale: make web"

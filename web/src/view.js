@@ -80,6 +80,20 @@ async function main() {
     `<th>change</th></tr>${rows}</table><p>gap ${(100 * summary.gap).toFixed(2)}%</p>` +
     `<h3>Inaccessible</h3><ul>${left || "<li>none</li>"}</ul>`;
 
+  // the canvas fills its box and follows it when the window (or the panel) is resized
+  function fit() {
+    const w = Math.max(1, root.clientWidth), h = Math.max(1, root.clientHeight);
+    renderer.setSize(w, h);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+    document.body.dataset.canvas = `${renderer.domElement.width}x${renderer.domElement.height}`;
+    document.body.dataset.box = `${w}x${h}`;
+    document.body.dataset.window = `${window.innerWidth}x${window.innerHeight}`;
+  }
+  new ResizeObserver(fit).observe(root);
+  window.addEventListener("resize", fit);
+  fit();
+
   function frame() { renderer.render(world, camera); requestAnimationFrame(frame); }
   renderer.render(world, camera);
   requestAnimationFrame(frame);
