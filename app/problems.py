@@ -89,6 +89,15 @@ def responses(*errors: type[ProblemError]) -> dict[int | str, dict[str, Any]]:
             for e in errors}
 
 
+def links(status: int, param: str, *operations: str) -> dict[int | str, dict[str, Any]]:
+    """OpenAPI links from a ``status`` answer to the operations that take its ``id`` as
+    ``param`` (clients and fuzzers follow them to the resource just made)."""
+    return {status: {"links": {
+        "".join(w.capitalize() for w in op.split("_")): {
+            "operationId": op, "parameters": {param: "$response.body#/id"}}
+        for op in operations}}}
+
+
 def _reply(status: int, title: str, detail: str, field: str | None = None,
            headers: dict[str, str] | None = None) -> JSONResponse:
     body = Problem(title=title, status=status, detail=detail, field=field)

@@ -12,7 +12,7 @@ from sqlalchemy.orm import Session
 
 from app.deps import SessionDep, SettingsDep, StoreDep, TenantDep
 from app.models import BodyRow, MPSetRow
-from app.problems import Conflict, FullDisk, Invalid, NotFound, TooLarge, responses
+from app.problems import Conflict, FullDisk, Invalid, NotFound, TooLarge, links, responses
 from app.schemas import BodyRead, MPSetCreate, MPSetRead, MPSetSummary, Page
 from app.service import (
     create_body,
@@ -65,7 +65,9 @@ def _create_body_committed(session: Session, *args: Any) -> BodyRow:
 
 
 @router.post("/bodies", status_code=201, response_model=BodyRead, operation_id="create_body",
-             responses=responses(Invalid, TooLarge, FullDisk))
+             responses={**responses(Invalid, TooLarge, FullDisk),
+                        **links(201, "body_id", "get_body", "create_mp_set", "list_mp_sets",
+                                "delete_body")})
 async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
                     tenant: TenantDep, response: Response,
                     file: Annotated[UploadFile, File()],
@@ -114,7 +116,14 @@ def _create_mp_set_committed(session: Session, *args: Any) -> MPSetRow:
 
 
 @router.post("/bodies/{body_id}/mp-sets", status_code=201, response_model=MPSetSummary,
-             operation_id="create_mp_set", responses=responses(NotFound, Invalid, TooLarge),
+             operation_id="create_mp_set",
+             responses={**responses(NotFound, Invalid, TooLarge),
+                        201: {"links": {
+                            "GetMpSet": {"operationId": "get_mp_set",
+                                         "parameters": {"mp_set_id": "$response.body#/id"}},
+                            "CreateJob": {"operationId": "create_job", "requestBody": {
+                                "body_id": "$response.body#/body_id",
+                                "mp_set_id": "$response.body#/id"}}}}},
              openapi_extra={"requestBody": {"content": {
                  "application/json": {"schema": MPSetCreate.model_json_schema()},
                  "multipart/form-data": {"schema": {"type": "object", "properties": {

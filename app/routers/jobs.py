@@ -9,7 +9,7 @@ from fastapi.responses import HTMLResponse, PlainTextResponse
 
 from app.deps import DatabaseDep, RunnerDep, SessionDep, StoreDep, TenantDep
 from app.models import JobRow
-from app.problems import Conflict, Invalid, NotFound, responses
+from app.problems import Conflict, Invalid, NotFound, links, responses
 from app.queue import request_cancel
 from app.schemas import JobCreate, JobRead, JobStatus, Page
 from app.service import (
@@ -27,7 +27,10 @@ router = APIRouter(tags=["jobs"])
 
 
 @router.post("/jobs", status_code=202, response_model=JobRead, operation_id="create_job",
-             responses=responses(NotFound, Invalid))
+             responses={**responses(NotFound, Invalid),
+                        **links(202, "job_id", "get_job", "cancel_job", "get_job_plan",
+                                "get_job_program", "get_job_report", "get_job_picture",
+                                "get_job_scene", "get_job_view", "get_job_summary")})
 def post_job(session: SessionDep, runner: RunnerDep, tenant: TenantDep, response: Response,
              request: JobCreate,
              idempotency_key: Annotated[str | None, Header(max_length=200)] = None) -> JobRow:

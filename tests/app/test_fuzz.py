@@ -10,14 +10,21 @@ from fastapi.testclient import TestClient
 from hypothesis import HealthCheck, settings
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
+from app.execution import work_loop
 from app.main import create_app
 from app.settings import Settings
+from tests.app.conftest import MPS, plate_stl
 
 _DATA = Path(tempfile.mkdtemp(prefix="probepath-fuzz-"))
-APP = create_app(Settings(data_dir=_DATA, workers=0, seed_example=False))
+SETTINGS = Settings(data_dir=_DATA, workers=0, seed_example=False)
+APP = create_app(SETTINGS)
 _client = TestClient(APP)
 _client.__enter__()  # run the lifespan once: migrations, state
 schema = schemathesis.openapi.from_asgi("/openapi.json", APP)
+_plate = _client.post("/api/v1/bodies", files={"file": ("plate.stl", plate_stl())},
+                      data={"units": "mm"}).json()["id"]
+SEEDED = {"body_id": _plate, "mp_set_id": _client.post(
+    f"/api/v1/bodies/{_plate}/mp-sets", json={"name": "m", "points": MPS}).json()["id"]}
 
 
 @schema.parametrize()
@@ -28,3 +35,50 @@ def test_no_5xx_and_every_response_matches_its_schema(case) -> None:
     ones the OpenAPI document declares. (Schema-valid requests may still be refused: a
     mesh file or an MP set is valid by its content, which no schema describes.)"""
     case.call_and_validate(excluded_checks=[positive_data_acceptance])
+
+
+class _Workflow(schema.as_state_machine()):  # type: ignore[misc]
+    """Stateful phase: chains calls along the OpenAPI links (MP set -> job -> its status,
+    results, cancel). A mesh and MPs are valid by their content, which no schema describes,
+    so MP sets are added to a stored plate with real MPs and jobs planned on them; a job is
+    run at once, so the linked result routes answer for a finished job."""
+
+    def before_call(self, case) -> None:  # type: ignore[no-untyped-def]
+        name = case.operation.definition.raw.get("operationId")
+        if name == "create_mp_set":
+            case.path_parameters = {**(case.path_parameters or {}),
+                                    "body_id": SEEDED["body_id"]}
+            case.body = {"name": "m", "points": MPS}
+            case.media_type = "application/json"
+        elif name == "create_job":
+            case.body = {**SEEDED, "config": {"home": [100.0, 0.0, 300.0]},
+                         "solver": {"time_limit": 0.5}}
+            case.media_type = "application/json"
+
+    def after_call(self, response, case) -> None:  # type: ignore[no-untyped-def]
+        super().after_call(response, case)
+        if case.operation.definition.raw.get("operationId") == "create_job" and \
+                response.status_code == 202:
+            work_loop(SETTINGS, "fuzz", once=True)
+            REACHED.add("job")
+        elif case.operation.path.startswith("/api/v1/jobs/{job_id}") and \
+                response.status_code == 200:
+            REACHED.add(str(case.operation.definition.raw.get("operationId")))
+
+    def validate_response(self, response, case, additional_checks=None,  # type: ignore[no-untyped-def]
+                          **kwargs) -> None:
+        case.validate_response(response, excluded_checks=[positive_data_acceptance],
+                               additional_checks=additional_checks)
+
+
+REACHED: set[str] = set()
+TestWorkflow = _Workflow.TestCase
+TestWorkflow.settings = settings(max_examples=15, stateful_step_count=6, deadline=None,
+                                 derandomize=True, suppress_health_check=list(HealthCheck))
+
+
+def test_zz_the_stateful_phase_reached_a_job() -> None:
+    """The links took the stateful phase from a new job to its finished results (this test
+    runs after it)."""
+    assert "job" in REACHED and REACHED & {"get_job_plan", "get_job_program", "get_job_summary",
+                                           "get_job_report", "get_job_scene"}, REACHED
