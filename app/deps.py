@@ -10,6 +10,7 @@ from typing import Annotated
 from fastapi import Depends, Header, Request
 from sqlalchemy.orm import Session
 
+from app.artifacts import Artifacts
 from app.db import Database
 from app.models import DEFAULT_TENANT
 from app.problems import Unauthorized
@@ -39,6 +40,11 @@ def _store(request: Request) -> MeshStore:
     return store
 
 
+def _artifacts(request: Request) -> Artifacts:
+    artifacts: Artifacts = request.app.state.artifacts
+    return artifacts
+
+
 def _runner(request: Request) -> Runner:
     runner: Runner = request.app.state.runner
     return runner
@@ -63,5 +69,6 @@ SessionDep = Annotated[Session, Depends(get_session)]
 TenantDep = Annotated[str, Depends(get_tenant)]
 SettingsDep = Annotated[Settings, Depends(_settings)]
 StoreDep = Annotated[MeshStore, Depends(_store)]
+ArtifactsDep = Annotated[Artifacts, Depends(_artifacts)]
 RunnerDep = Annotated[Runner, Depends(_runner)]
 DatabaseDep = Annotated[Database, Depends(_db)]

@@ -14,6 +14,7 @@ from fastapi.staticfiles import StaticFiles
 from sqlalchemy import select
 
 from app import problems
+from app.artifacts import Artifacts
 from app.db import Database, upgrade
 from app.models import BodyRow, JobRow
 from app.routers import bodies, health, jobs
@@ -58,6 +59,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.state.settings = settings
         app.state.db = Database(settings.sqlalchemy_url)
         app.state.store = MeshStore(settings.data_dir)
+        app.state.artifacts = Artifacts(settings.data_dir)
         if settings.seed_example:
             seed_example(app.state.db, app.state.store, settings)
         app.state.runner = make_runner(settings)

@@ -107,16 +107,19 @@ def get_body(session: Session, body_id: str, tenant: str = DEFAULT_TENANT) -> Bo
     return _owned(session, BodyRow, body_id, tenant, "body", "body_id")
 
 
-def delete_body(session: Session, body_id: str, tenant: str = DEFAULT_TENANT) -> None:
-    """Delete a body and its MP sets, refused while a job uses it."""
+def delete_body(session: Session, body_id: str, tenant: str = DEFAULT_TENANT) -> list[str]:
+    """Delete a body and its MP sets, refused while a job uses it; the ids of the finished
+    jobs deleted with it."""
     row = get_body(session, body_id, tenant)
     busy = session.scalar(select(func.count()).select_from(JobRow).where(
         JobRow.body_id == body_id, JobRow.status.in_(ACTIVE)))
     if busy:
         raise Conflict(f"body {body_id!r} is used by {busy} queued or running job(s)", "body_id")
+    jobs = list(session.scalars(select(JobRow.id).where(JobRow.body_id == body_id)))
     session.execute(delete(JobRow).where(JobRow.body_id == body_id))
     session.execute(delete(MPSetRow).where(MPSetRow.body_id == body_id))
     session.delete(row)
+    return jobs
 
 
 def create_mp_set(session: Session, settings: Settings, body_id: str, name: str,

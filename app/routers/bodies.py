@@ -10,7 +10,7 @@ from fastapi.responses import PlainTextResponse
 from pydantic import ValidationError
 from sqlalchemy.orm import Session
 
-from app.deps import SessionDep, SettingsDep, StoreDep, TenantDep
+from app.deps import ArtifactsDep, SessionDep, SettingsDep, StoreDep, TenantDep
 from app.models import BodyRow, MPSetRow
 from app.problems import Conflict, FullDisk, Invalid, NotFound, TooLarge, links, responses
 from app.schemas import BodyRead, MPSetCreate, MPSetRead, MPSetSummary, Page
@@ -102,10 +102,13 @@ def read_body(session: SessionDep, tenant: TenantDep, body_id: str) -> BodyRow:
 
 @router.delete("/bodies/{body_id}", status_code=204, operation_id="delete_body",
                responses=responses(NotFound, Conflict))
-def remove_body(session: SessionDep, tenant: TenantDep, body_id: str) -> Response:
+def remove_body(session: SessionDep, artifacts: ArtifactsDep, tenant: TenantDep,
+                body_id: str) -> Response:
     """Delete a body with its MP sets and finished jobs; refused while a job uses it."""
-    delete_body(session, body_id, tenant)
+    jobs = delete_body(session, body_id, tenant)
     session.commit()
+    for job_id in jobs:  # only once the rows are gone
+        artifacts.forget(job_id)
     return Response(status_code=204)
 
 

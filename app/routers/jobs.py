@@ -7,7 +7,7 @@ from typing import Annotated, Any, Literal
 from fastapi import APIRouter, Header, Query, Response
 from fastapi.responses import HTMLResponse, PlainTextResponse
 
-from app.deps import DatabaseDep, RunnerDep, SessionDep, StoreDep, TenantDep
+from app.deps import ArtifactsDep, DatabaseDep, RunnerDep, SessionDep, StoreDep, TenantDep
 from app.models import JobRow
 from app.problems import Conflict, Invalid, NotFound, links, responses
 from app.queue import request_cancel
@@ -112,24 +112,35 @@ def _job_inputs(session: SessionDep, store: StoreDep, tenant: str,
             response_class=HTMLResponse, responses={
                 200: {"content": {"text/html": {}}, "description": "the report"},
                 **responses(NotFound, Conflict)})
-def read_report(session: SessionDep, store: StoreDep, tenant: TenantDep,
-                job_id: str) -> HTMLResponse:
+def read_report(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
+                tenant: TenantDep, job_id: str) -> HTMLResponse:
     """A one-page report: Table 4 against the baseline, gap, pictures, MPs left out."""
     from planner.report.html import report_html
-    result, body, mps = _job_inputs(session, store, tenant, job_id)
-    return HTMLResponse(report_html(result, body, mps, title=f"probepath job {job_id}"))
+
+    def make() -> bytes:
+        result, body, mps = _job_inputs(session, store, tenant, job_id)
+        return report_html(result, body, mps, title=f"probepath job {job_id}").encode()
+
+    job_result(session, job_id, tenant)  # 404 / 409 before anything is rendered or read
+    return HTMLResponse(artifacts.get_or_make(job_id, "report.html", make))
 
 
 @router.get("/jobs/{job_id}/picture.png", operation_id="get_job_picture",
             response_class=Response, responses={
                 200: {"content": {"image/png": {}}, "description": "a picture"},
                 **responses(NotFound, Conflict)})
-def read_picture(session: SessionDep, store: StoreDep, tenant: TenantDep, job_id: str,
+def read_picture(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
+                 tenant: TenantDep, job_id: str,
                  view: Literal["side", "top", "front", "iso"] = "side") -> Response:
     """The body, MPs and path from a standard view, as PNG."""
     from planner.report.pictures import render
-    result, body, mps = _job_inputs(session, store, tenant, job_id)
-    return Response(render(body, mps, result.plan, view), media_type="image/png")
+
+    def make() -> bytes:
+        result, body, mps = _job_inputs(session, store, tenant, job_id)
+        return render(body, mps, result.plan, view)
+
+    job_result(session, job_id, tenant)
+    return Response(artifacts.get_or_make(job_id, f"{view}.png", make), media_type="image/png")
 
 
 @router.get("/jobs/{job_id}/scene.json", operation_id="get_job_scene",

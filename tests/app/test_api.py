@@ -187,6 +187,31 @@ def test_job_runs_to_success_with_plan_and_summary(client: TestClient,
     assert r.status_code == 200 and r.content[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_a_report_is_rendered_once_and_deleted_with_its_body(client: TestClient,
+                                                             settings: Settings,
+                                                             monkeypatch) -> None:
+    """report.html and the pictures of a finished job are rendered on the first request and
+    served from the data folder afterwards (the renderer is not called again); deleting the
+    body removes them."""
+    import planner.report.html as html
+
+    body = upload_body(client)
+    job = _job(client, body, add_mps(client, body))["id"]
+    work_loop(settings, "test-worker", once=True)
+    calls: list[str] = []
+    real = html.report_html
+    monkeypatch.setattr(html, "report_html", lambda *a, **k: calls.append("r") or real(*a, **k))
+    first = client.get(f"/api/v1/jobs/{job}/report.html")
+    second = client.get(f"/api/v1/jobs/{job}/report.html")
+    assert first.status_code == second.status_code == 200 and first.text == second.text
+    assert calls == ["r"]
+    client.get(f"/api/v1/jobs/{job}/picture.png", params={"view": "iso"})
+    folder = settings.data_dir / "artifacts" / job
+    assert sorted(p.name for p in folder.iterdir()) == ["iso.png", "report.html"]
+    assert client.delete(f"/api/v1/bodies/{body}").status_code == 204
+    assert not folder.exists()
+
+
 def test_idempotency_key_returns_the_same_job(client: TestClient) -> None:
     """Resubmitting with one Idempotency-Key gives the same job, not a new one."""
     body = upload_body(client)

@@ -128,3 +128,46 @@ def test_parallel_claimer_processes_never_claim_one_job_twice(served) -> None:
     claimed = [j for got in per_worker for j in got]
     assert sorted(claimed) == sorted(jobs), "a job was claimed twice or not at all"
     assert sum(1 for got in per_worker if got) >= 2, "the claimers did not overlap"
+
+
+def _big_stl(triangles: int = 250_000) -> bytes:
+    """A wavy sheet of about ``triangles`` triangles, as binary STL."""
+    import io
+
+    import numpy as np
+    import trimesh
+    side = int((triangles / 2) ** 0.5) + 2
+    u, v = np.meshgrid(np.linspace(0, 2000, side), np.linspace(0, 1000, side))
+    verts = np.column_stack([u.ravel(), v.ravel(), (20 * np.sin(u / 90) * np.cos(v / 70)).ravel()])
+    k = np.arange(side * side).reshape(side, side)[:-1, :-1].ravel()
+    faces = np.vstack([np.column_stack([k, k + 1, k + side]),
+                       np.column_stack([k + 1, k + side + 1, k + side])])
+    buf = io.BytesIO()
+    trimesh.Trimesh(verts, faces, process=False).export(buf, file_type="stl")
+    return buf.getvalue()
+
+
+def test_healthz_answers_within_half_a_second_while_a_big_body_is_parsed(served) -> None:
+    """Parsing a 250k-triangle upload runs off the event loop: /healthz keeps answering."""
+    api, db_url = served
+    if not db_url.startswith("sqlite"):
+        pytest.skip("one database is enough: the event loop is the same")
+    data = _big_stl()
+    done: list[httpx.Response] = []
+    upload = threading.Thread(target=lambda: done.append(httpx.post(
+        f"{api}/bodies", files={"file": ("big.stl", data)}, data={"units": "mm"},
+        timeout=300)))
+    health = api.removesuffix("/api/v1") + "/healthz"
+    slowest, polls = 0.0, 0
+    upload.start()
+    with httpx.Client(timeout=10) as client:
+        while upload.is_alive():
+            t = time.monotonic()
+            assert client.get(health).status_code == 200
+            slowest, polls = max(slowest, time.monotonic() - t), polls + 1
+            time.sleep(0.02)
+    upload.join()
+    assert done[0].status_code == 201, done[0].text
+    assert done[0].json()["triangles"] >= 250_000
+    assert polls >= 10, "the upload ended before /healthz was asked often enough"
+    assert slowest < 0.5, f"/healthz took {slowest:.2f} s during the upload"
