@@ -9,6 +9,8 @@ within the lease goes back on the list. Results are merged by chunk number, each
 from __future__ import annotations
 
 import json
+import os
+import socket
 import time
 import uuid
 from collections.abc import Callable, Iterator
@@ -23,6 +25,14 @@ from planner.paths.matrix import ChunkResult, ChunkRunner, compute_chunk
 
 PREFIX = "probepath:matrix:"
 TTL = 24 * 3600
+LEDGER = f"{PREFIX}ledger"
+"""A hash: chunks computed per worker process (host-pid), over every job; for operators
+and the scale-out test, which shows both workers did work."""
+
+
+def worker_name() -> str:
+    """This process as the ledger names it."""
+    return f"{socket.gethostname()}-{os.getpid()}"
 
 
 def _keys(tag: str) -> tuple[str, str, str, str]:
@@ -75,7 +85,9 @@ def distributed_runner(broker_url: str, context: dict[str, Any],
                     pairs = np.asarray(data["pairs"], dtype=np.int64).reshape(-1, 2)
                     got.add(data["i"])
                     quiet_since = time.monotonic()
-                    yield compute_chunk(own, np.asarray(points), np.asarray(normals), pairs)
+                    result = compute_chunk(own, np.asarray(points), np.asarray(normals), pairs)
+                    r.hincrby(LEDGER, worker_name(), 1)
+                    yield result
                     continue
                 popped = r.blpop([done], timeout=1)
                 if popped is not None:
@@ -118,5 +130,6 @@ def help_with(broker_url: str, tag: str,
         pairs = np.asarray(data["pairs"], dtype=np.int64).reshape(-1, 2)
         result = compute_chunk(search, points, normals, pairs)
         r.rpush(done, json.dumps({"i": data["i"], "result": result.to_dict()}))
+        r.hincrby(LEDGER, worker_name(), 1)
         count += 1
     return count

@@ -99,3 +99,70 @@ def test_a_large_job_on_two_celery_workers_succeeds(tmp_path) -> None:
         summary = plan["plan"]["summary"]
         assert len(plan["plan"]["sequence"]) + len(summary["inaccessible"]) == 40
         assert len(plan["plan"]["sequence"]) >= 36
+
+
+def test_scale_out_on_postgresql_redis_and_two_celery_workers_survives_a_sigkill(
+        tmp_path) -> None:
+    """The documented scale-out, all real: PostgreSQL, Redis, two `probepath worker`
+    processes. Both compute matrix chunks (the ledger counts them per process); the helper
+    is SIGKILLed while it holds chunks, nothing is lost (its chunks are handed out again),
+    and the job ends once, succeeded, with the exact matrix's plan."""
+    from signal import SIGKILL
+
+    from tests.app.conftest import PG_URL, _postgres_up, _reset_postgres
+    if not _postgres_up():
+        pytest.skip("PostgreSQL is not reachable on 127.0.0.1:5432")
+    _reset_postgres()
+    broker = "redis://127.0.0.1:6379/12"
+    redis_lib.Redis.from_url(broker).flushdb()
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
+           "PROBEPATH_BROKER_URL": broker, "PROBEPATH_SEED_EXAMPLE": "0",
+           "PROBEPATH_DATABASE_URL": PG_URL, "PROBEPATH_DISTRIBUTE_PAIRS": "0",
+           "PROBEPATH_CHUNK_HELPERS": "2", "PROBEPATH_JOB_LEASE_SECONDS": "5"}
+    s = Settings(data_dir=tmp_path, runner="celery", broker_url=broker, database_url=PG_URL,
+                 seed_example=False, job_lease_seconds=5)
+    with TestClient(create_app(s)) as client:
+        body = upload_body(client)
+        points = [p.model_dump() for p in _grid_mps(150)]
+        mps = client.post(f"/api/v1/bodies/{body}/mp-sets",
+                          json={"name": "grid", "points": points}).json()["id"]
+        job = client.post("/api/v1/jobs", json={
+            "body_id": body, "mp_set_id": mps, "config": {"home": [100.0, 0.0, 300.0]},
+            "solver": {"time_limit": 1}}).json()["id"]
+        workers = {subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo",
+                                     f"--hostname=w{k}@%h"], env=env,
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                   for k in range(2)}
+        ledger = redis_lib.Redis.from_url(broker)
+        try:
+            _wait(client, job, {"running"}, seconds=60)
+            from app.db import Database
+            from app.models import JobRow
+            with Database(PG_URL).session() as db:
+                coordinator = str(db.get(JobRow, job).worker)  # type: ignore[union-attr]
+            pids = {w.pid: w for w in workers}
+            end = time.monotonic() + 60
+            helper = None
+            while time.monotonic() < end and helper is None:
+                counts = {k.decode(): int(v) for k, v in ledger.hgetall(
+                    "probepath:matrix:ledger").items()}
+                busy = [int(k.rsplit("-", 1)[1]) for k, v in counts.items() if v > 0]
+                helper = next((pid for pid in busy if pid in pids
+                               and not coordinator.endswith(f"-{pid}")), None)
+                time.sleep(0.05)
+            assert helper is not None, "the second worker never computed a chunk"
+            both = dict(counts)
+            os.kill(helper, SIGKILL)
+            got = _wait(client, job, {"succeeded", "failed"}, seconds=240)
+        finally:
+            for w in workers:
+                w.kill()
+            for w in workers:
+                w.wait(20)
+        assert got["status"] == "succeeded", got
+        assert len([v for v in both.values() if v > 0]) == 2, both
+        assert got["attempts"] == 1, "the coordinator's job should not have restarted"
+        plan = client.get(f"/api/v1/jobs/{job}/plan").json()
+        assert len(plan["plan"]["sequence"]) + len(plan["plan"]["summary"]["inaccessible"]) == 150
+        listed = client.get("/api/v1/jobs").json()
+        assert listed["total"] == 1 and listed["items"][0]["status"] == "succeeded"
