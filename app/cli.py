@@ -112,7 +112,7 @@ def _serve(args: argparse.Namespace) -> int:
 
 def _worker(args: argparse.Namespace) -> int:
     try:
-        from app.celery_app import celery
+        from app.jobs.celery_app import celery
     except ImportError as exc:
         return _missing_extra(exc)
     except ValueError as exc:  # pydantic's ValidationError: settings refused

@@ -12,9 +12,9 @@ from sqlalchemy.orm import Session
 
 from app.artifacts import Artifacts
 from app.db import Database
+from app.jobs.runner import Runner
 from app.models import DEFAULT_TENANT
 from app.problems import Unauthorized
-from app.runner import Runner
 from app.settings import Settings
 from app.storage import MeshStore
 

@@ -11,14 +11,12 @@ from pathlib import Path
 from fastapi import APIRouter, FastAPI
 from fastapi.routing import APIRoute
 from fastapi.staticfiles import StaticFiles
-from sqlalchemy import select
 
-from app import problems
+from app import problems, repository
 from app.artifacts import Artifacts
 from app.db import Database, upgrade
-from app.models import BodyRow, JobRow
+from app.jobs.runner import make_runner
 from app.routers import bodies, health, jobs
-from app.runner import make_runner
 from app.service import create_body, create_mp_set
 from app.settings import Settings, get_settings
 from app.storage import MeshStore
@@ -34,7 +32,7 @@ def _operation_id(route: APIRoute) -> str:
 def seed_example(db: Database, store: MeshStore, settings: Settings) -> None:
     """Store the built-in example body and its 543 MPs, once."""
     with db.session() as s:
-        if s.scalar(select(BodyRow.id).where(BodyRow.name == EXAMPLE_NAME)):
+        if repository.body_named(s, EXAMPLE_NAME):
             return
         import trimesh
 
@@ -65,7 +63,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.state.runner = make_runner(settings)
         app.state.runner.start()
         with app.state.db.session() as s:  # a restart loses no queued job
-            for job_id in s.scalars(select(JobRow.id).where(JobRow.status == "queued")):
+            for job_id in repository.queued_job_ids(s):
                 app.state.runner.submit(job_id)
         yield
         app.state.runner.stop()

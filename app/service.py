@@ -3,19 +3,15 @@
 from __future__ import annotations
 
 import json
-import logging
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
-from sqlalchemy import delete, func, select
-from sqlalchemy.dialects.postgresql import insert as pg_insert
-from sqlalchemy.dialects.sqlite import insert as sqlite_insert
 from sqlalchemy.orm import Session
 
+from app import repository
 from app.models import DEFAULT_TENANT, BodyRow, JobRow, MPSetRow, new_id, now
 from app.problems import Conflict, Invalid, NotFound, TooLarge
-from app.runner import Runner
-from app.schemas import JobCreate
+from app.schemas import BodyRead, JobCreate, JobRead, MPSetSummary, Page
 from app.settings import Settings
 from app.storage import MeshStore
 from planner.config import PlanConfig
@@ -24,8 +20,10 @@ from planner.geometry.body import MESH_FORMATS, UNIT_SCALE, Body, load_body
 from planner.io.mps import CSV_COLUMNS, OPTIONAL_COLUMNS, read_mp_file
 from planner.points import MPSet
 
+if TYPE_CHECKING:
+    from planner.planning import PlanResult
+
 ACTIVE = ("queued", "running")
-log = logging.getLogger("probepath.service")
 
 
 def file_type_of(filename: str) -> str:
@@ -65,8 +63,7 @@ def create_body(session: Session, store: MeshStore, settings: Settings, name: st
     row = BodyRow(tenant=tenant, name=name, units=units, transform=matrix, file_type=kind,
                   sha256=digest,
                   triangles=len(body.faces), bounds=body.bounds.tolist(), area=body.area)
-    session.add(row)
-    session.flush()
+    repository.add(session, row)
     return row
 
 
@@ -96,8 +93,8 @@ Owned = TypeVar("Owned", BodyRow, MPSetRow, JobRow)
 def _owned(session: Session, model: type[Owned], row_id: str, tenant: str, what: str,
            field: str) -> Owned:
     """The tenant's row of ``model``, or 404: another tenant's row does not exist for it."""
-    row = session.get(model, row_id)
-    if row is None or row.tenant != tenant:
+    row = repository.owned(session, model, row_id, tenant)
+    if row is None:
         raise NotFound(f"no {what} {row_id!r}", field)
     return row
 
@@ -111,14 +108,11 @@ def delete_body(session: Session, body_id: str, tenant: str = DEFAULT_TENANT) ->
     """Delete a body and its MP sets, refused while a job uses it; the ids of the finished
     jobs deleted with it."""
     row = get_body(session, body_id, tenant)
-    busy = session.scalar(select(func.count()).select_from(JobRow).where(
-        JobRow.body_id == body_id, JobRow.status.in_(ACTIVE)))
+    busy = len(repository.jobs_on_body(session, body_id, ACTIVE))
     if busy:
         raise Conflict(f"body {body_id!r} is used by {busy} queued or running job(s)", "body_id")
-    jobs = list(session.scalars(select(JobRow.id).where(JobRow.body_id == body_id)))
-    session.execute(delete(JobRow).where(JobRow.body_id == body_id))
-    session.execute(delete(MPSetRow).where(MPSetRow.body_id == body_id))
-    session.delete(row)
+    jobs = repository.jobs_on_body(session, body_id)
+    repository.delete_body_with_sets_and_jobs(session, row)
     return jobs
 
 
@@ -132,8 +126,7 @@ def create_mp_set(session: Session, settings: Settings, body_id: str, name: str,
     _check_near(mps, body, settings)
     stored = [p.model_dump(exclude_none=True) for p in mps]
     row = MPSetRow(tenant=tenant, body_id=body_id, name=name, count=len(mps), points=stored)
-    session.add(row)
-    session.flush()
+    repository.add(session, row)
     return row
 
 
@@ -164,7 +157,7 @@ def submit_job(session: Session, request: JobCreate, key: str | None,
     """
     key = f"{tenant}:{key}" if key else None
     if key:
-        existing = session.scalar(select(JobRow).where(JobRow.idempotency_key == key))
+        existing = repository.job_by_key(session, key)
         if existing is not None:
             return existing, False
     get_body(session, request.body_id, tenant)
@@ -182,27 +175,12 @@ def submit_job(session: Session, request: JobCreate, key: str | None,
               "attempts": 0, "created_at": now()}
     if key is None:
         row = JobRow(**values)
-        session.add(row)
-        session.flush()
+        repository.add(session, row)
         return row, True
-    insert = pg_insert if session.get_bind().dialect.name == "postgresql" else sqlite_insert
-    done = session.execute(insert(JobRow).values(**values)
-                           .on_conflict_do_nothing(index_elements=["idempotency_key"]))
-    found = session.scalar(select(JobRow).where(JobRow.idempotency_key == key)
-                           .execution_options(populate_existing=True))
+    inserted = repository.insert_job_once(session, values)
+    found = repository.job_by_key(session, key, fresh=True)
     assert found is not None  # inserted here, or by the request that won
-    return found, bool(done.rowcount == 1)  # type: ignore[attr-defined]
-
-
-def hand_to_runner(runner: Runner, job_id: str) -> None:
-    """Tell the runner about a committed job. A broker that is away loses nothing: the job
-    is queued in the database, and the Celery runner's reaper sends it once the lease has
-    passed (the embedded workers poll the table)."""
-    try:
-        runner.submit(job_id)
-    except Exception:
-        log.warning("job %s is queued but the runner could not be told now; it is sent "
-                    "again later", job_id, exc_info=True)
+    return found, inserted
 
 
 def get_job(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> JobRow:
@@ -243,12 +221,43 @@ def csv_template() -> str:
 
 
 
-def page(session: Session, model: Any, schema: Any, where: list[Any], limit: int,
-         offset: int) -> Any:
-    """One page of ``model`` rows (newest first) as ``Page[schema]``."""
-    from app.schemas import Page
-    rows = session.scalars(select(model).where(*where).order_by(model.created_at.desc())
-                           .limit(limit).offset(offset)).all()
-    total = session.scalar(select(func.count()).select_from(model).where(*where)) or 0
+def _page(session: Session, model: Any, schema: Any, tenant: str, where: list[Any],
+          limit: int, offset: int) -> Any:
+    """One page of the tenant's ``model`` rows (newest first) as ``Page[schema]``."""
+    rows, total = repository.page(session, model, tenant, where, limit, offset)
     return Page[schema](items=[schema.model_validate(r) for r in rows], total=total,
                         limit=limit, offset=offset)
+
+
+def list_bodies(session: Session, tenant: str, limit: int, offset: int) -> Page[BodyRead]:
+    """The tenant's bodies, newest first."""
+    result: Page[BodyRead] = _page(session, BodyRow, BodyRead, tenant, [], limit, offset)
+    return result
+
+
+def list_mp_sets(session: Session, tenant: str, body_id: str, limit: int,
+                 offset: int) -> Page[MPSetSummary]:
+    """A body's MP sets, newest first (404 for another tenant's body)."""
+    get_body(session, body_id, tenant)
+    result: Page[MPSetSummary] = _page(session, MPSetRow, MPSetSummary, tenant,
+                                       [MPSetRow.body_id == body_id], limit, offset)
+    return result
+
+
+def list_jobs(session: Session, tenant: str, status: str | None, limit: int,
+              offset: int) -> Page[JobRead]:
+    """The tenant's jobs, newest first, optionally with one status."""
+    where = [JobRow.status == status] if status else []
+    result: Page[JobRead] = _page(session, JobRow, JobRead, tenant, where, limit, offset)
+    return result
+
+
+def job_inputs(session: Session, store: MeshStore, tenant: str,
+               job_id: str) -> tuple[PlanResult, Body, MPSet]:
+    """A succeeded job's result with its body and MPs (404, or 409 while not succeeded)."""
+    from planner.planning import PlanResult
+    data = job_result(session, job_id, tenant)
+    job = get_job(session, job_id, tenant)
+    body = load_stored_body(get_body(session, job.body_id, tenant), store)
+    mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
+    return PlanResult.from_dict(data), body, mps

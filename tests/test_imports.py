@@ -88,3 +88,28 @@ def test_planner_never_imports_the_service() -> None:
                      else [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
             assert not any(n == "app" or n.startswith("app.") for n in names), name
 
+
+
+QUERY_MODULES = {"app.repository", "app.jobs.queue"}
+"""Where the service's tables are queried: the repository, and the job queue's claims."""
+
+
+def test_only_the_repository_and_the_job_queue_query_the_tables() -> None:
+    """Routers translate HTTP, the service holds the rules: neither builds a query
+    (select/update/delete/insert from SQLAlchemy, or Session.get/scalar/execute)."""
+    offenders = []
+    for name, path in module_names("app").items():
+        if name in QUERY_MODULES or name.startswith("app.migrations"):
+            continue
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.module and \
+                    node.module.startswith("sqlalchemy") and \
+                    {a.name for a in node.names} & {"select", "update", "delete", "insert"}:
+                offenders.append(f"{name}: imports {node.module}")
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) and \
+                    node.func.attr in {"scalar", "scalars", "execute"} and \
+                    isinstance(node.func.value, ast.Name) and \
+                    node.func.value.id in {"s", "session"}:
+                offenders.append(f"{name}:{node.lineno}: session.{node.func.attr}")
+    assert offenders == []

@@ -21,9 +21,10 @@ from app.service import (
     delete_body,
     get_body,
     get_mp_set,
-    page,
     read_mp_upload,
 )
+from app.service import list_bodies as list_stored_bodies
+from app.service import list_mp_sets as list_stored_mp_sets
 from planner.errors import first_error
 
 router = APIRouter(tags=["bodies"])
@@ -88,9 +89,7 @@ async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
 def list_bodies(session: SessionDep, tenant: TenantDep, limit: Limit = 50,
                 offset: Offset = 0) -> Page[BodyRead]:
     """Stored bodies, newest first."""
-    result: Page[BodyRead] = page(session, BodyRow, BodyRead, [BodyRow.tenant == tenant],
-                                  limit, offset)
-    return result
+    return list_stored_bodies(session, tenant, limit, offset)
 
 
 @router.get("/bodies/{body_id}", response_model=BodyRead, operation_id="get_body",
@@ -171,10 +170,7 @@ async def post_mp_set(request: Request, session: SessionDep, settings: SettingsD
 def list_mp_sets(session: SessionDep, tenant: TenantDep, body_id: str, limit: Limit = 50,
                  offset: Offset = 0) -> Page[MPSetSummary]:
     """The MP sets of a body."""
-    get_body(session, body_id, tenant)
-    result: Page[MPSetSummary] = page(session, MPSetRow, MPSetSummary,
-                                      [MPSetRow.body_id == body_id], limit, offset)
-    return result
+    return list_stored_mp_sets(session, tenant, body_id, limit, offset)
 
 
 @router.get("/mp-sets/template.csv", operation_id="get_mp_csv_template",

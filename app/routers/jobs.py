@@ -8,20 +8,19 @@ from fastapi import APIRouter, Header, Query, Response
 from fastapi.responses import HTMLResponse, PlainTextResponse
 
 from app.deps import ArtifactsDep, DatabaseDep, RunnerDep, SessionDep, StoreDep, TenantDep
+from app.jobs.queue import request_cancel
+from app.jobs.runner import hand_to_runner
 from app.models import JobRow
 from app.problems import Conflict, Invalid, NotFound, links, responses
-from app.queue import request_cancel
 from app.schemas import JobCreate, JobRead, JobStatus, Page
 from app.service import (
-    get_body,
     get_job,
     get_mp_set,
-    hand_to_runner,
+    job_inputs,
     job_result,
-    load_stored_body,
-    page,
     submit_job,
 )
+from app.service import list_jobs as list_stored_jobs
 
 router = APIRouter(tags=["jobs"])
 
@@ -49,9 +48,7 @@ def list_jobs(session: SessionDep, tenant: TenantDep, status: JobStatus | None =
               limit: Annotated[int, Query(ge=1, le=200)] = 50,
               offset: Annotated[int, Query(ge=0, le=1_000_000_000)] = 0) -> Page[JobRead]:
     """Jobs, newest first, optionally with one status."""
-    where = [JobRow.tenant == tenant, *([JobRow.status == status] if status else [])]
-    result: Page[JobRead] = page(session, JobRow, JobRead, where, limit, offset)
-    return result
+    return list_stored_jobs(session, tenant, status, limit, offset)
 
 
 @router.get("/jobs/{job_id}", response_model=JobRead, operation_id="get_job",
@@ -97,17 +94,6 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str) -> PlainTe
         "Content-Disposition": f'attachment; filename="probepath-{job_id}.dms"'})
 
 
-def _job_inputs(session: SessionDep, store: StoreDep, tenant: str,
-                job_id: str) -> tuple[Any, Any, Any]:
-    from planner.planning import PlanResult
-    from planner.points import MPSet
-    data = job_result(session, job_id, tenant)
-    job = get_job(session, job_id, tenant)
-    body = load_stored_body(get_body(session, job.body_id, tenant), store)
-    mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
-    return PlanResult.from_dict(data), body, mps
-
-
 @router.get("/jobs/{job_id}/report.html", operation_id="get_job_report",
             response_class=HTMLResponse, responses={
                 200: {"content": {"text/html": {}}, "description": "the report"},
@@ -118,7 +104,7 @@ def read_report(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
     from planner.report.html import report_html
 
     def make() -> bytes:
-        result, body, mps = _job_inputs(session, store, tenant, job_id)
+        result, body, mps = job_inputs(session, store, tenant, job_id)
         return report_html(result, body, mps, title=f"probepath job {job_id}").encode()
 
     job_result(session, job_id, tenant)  # 404 / 409 before anything is rendered or read
@@ -136,7 +122,7 @@ def read_picture(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
     from planner.report.pictures import render
 
     def make() -> bytes:
-        result, body, mps = _job_inputs(session, store, tenant, job_id)
+        result, body, mps = job_inputs(session, store, tenant, job_id)
         return render(body, mps, result.plan, view)
 
     job_result(session, job_id, tenant)
@@ -149,7 +135,7 @@ def read_scene(session: SessionDep, store: StoreDep, tenant: TenantDep,
                job_id: str) -> dict[str, Any]:
     """What the 3D view draws: the body decimated for display, MPs, path legs, rotations."""
     from planner.report.scene import scene_data
-    result, body, mps = _job_inputs(session, store, tenant, job_id)
+    result, body, mps = job_inputs(session, store, tenant, job_id)
     return scene_data(body, mps, result.plan)
 
 

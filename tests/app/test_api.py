@@ -6,7 +6,7 @@ import json
 
 from fastapi.testclient import TestClient
 
-from app.execution import work_loop
+from app.jobs.execution import work_loop
 from app.main import create_app
 from app.settings import Settings
 from tests.app.conftest import MPS, add_mps, plate_stl, upload_body

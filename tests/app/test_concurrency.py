@@ -17,7 +17,7 @@ import httpx
 import pytest
 
 from app.db import Database
-from app.queue import claim
+from app.jobs.queue import claim
 from tests.app.conftest import MPS, PG_URL, _postgres_up, _reset_postgres, plate_stl
 
 JOB = {"config": {"home": [100.0, 0.0, 300.0]}, "solver": {"time_limit": 1}}

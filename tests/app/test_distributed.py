@@ -14,7 +14,7 @@ import pytest
 import redis as redis_lib
 from fastapi.testclient import TestClient
 
-from app.distributed import _keys, distributed_runner, help_with
+from app.jobs.distributed import _keys, distributed_runner, help_with
 from app.main import create_app
 from app.settings import Settings
 from planner.config import PlanConfig

@@ -10,7 +10,7 @@ from fastapi.testclient import TestClient
 from hypothesis import HealthCheck, settings
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
-from app.execution import work_loop
+from app.jobs.execution import work_loop
 from app.main import create_app
 from app.settings import Settings
 from tests.app.conftest import MPS, plate_stl

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import planner.geometry.nodes
-from app import geometry
-from app.geometry import GeometryCache, geometry_key
+from app.jobs import geometry
+from app.jobs.geometry import GeometryCache, geometry_key
 from planner.config import PlanConfig
 from tests.scenes import plate_with_wall
 

@@ -8,9 +8,9 @@ from fastapi.testclient import TestClient
 from sqlalchemy import update
 
 from app.db import Database
-from app.execution import work_loop
+from app.jobs.execution import work_loop
+from app.jobs.queue import claim, finish, give_back, heartbeat
 from app.models import JobRow, now
-from app.queue import claim, finish, give_back, heartbeat
 from app.settings import Settings
 from tests.app.conftest import add_mps, upload_body
 

@@ -8,7 +8,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 import planner.planning
-from app.execution import work_loop
+from app.jobs.execution import work_loop
 from app.settings import Settings
 from planner.sequencing import SolverName
 from tests.app.conftest import add_mps, upload_body

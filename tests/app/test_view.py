@@ -15,7 +15,7 @@ import httpx
 import pytest
 from fastapi.testclient import TestClient
 
-from app.execution import work_loop
+from app.jobs.execution import work_loop
 from app.main import create_app
 from app.settings import Settings
 from tests.app.conftest import add_mps, upload_body

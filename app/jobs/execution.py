@@ -10,10 +10,11 @@ import time
 import traceback
 from collections.abc import Callable
 
+from app import repository
 from app.db import Database
-from app.geometry import GeometryCache, geometry_key
+from app.jobs.geometry import GeometryCache, geometry_key
+from app.jobs.queue import claim, finish, give_back, heartbeat
 from app.models import BodyRow, JobRow, MPSetRow
-from app.queue import claim, finish, give_back, heartbeat
 from app.service import load_stored_body
 from app.settings import Settings
 from app.storage import MeshStore
@@ -31,7 +32,7 @@ log = logging.getLogger("probepath.worker")
 ChunkRunnerFactory = Callable[[str, dict[str, object], CollisionChecker, PlanConfig], ChunkRunner]
 """Makes the chunk runner a large job shares its matrix through: called with the body's id,
 the job's stored configuration, the prepared checker and the configuration. The runner that
-starts the worker hands it in (Celery's, see ``app.celery_app``); execution knows no queue."""
+starts the worker hands it in (Celery's, see ``app.jobs.celery_app``); execution knows no queue."""
 
 
 _CACHES: dict[str, GeometryCache] = {}
@@ -50,7 +51,7 @@ def helper_search(settings: Settings, context: dict[str, object]) -> LocalPathSe
     prepared through this process's geometry cache."""
     db = Database(settings.sqlalchemy_url)
     with db.session() as s:
-        row = s.get(BodyRow, str(context["body_id"]))
+        row = repository.by_id(s, BodyRow, str(context["body_id"]))
         assert row is not None
     config = PlanConfig.from_dict(dict(context["config"]))  # type: ignore[call-overload]
     body = load_stored_body(row, MeshStore(settings.data_dir))
@@ -70,10 +71,10 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
     its matrix through the chunk runner it makes.
     """
     with db.session() as s:
-        job = s.get(JobRow, job_id)
+        job = repository.by_id(s, JobRow, job_id)
         assert job is not None
-        body_row = s.get(BodyRow, job.body_id)
-        mp_row = s.get(MPSetRow, job.mp_set_id)
+        body_row = repository.by_id(s, BodyRow, job.body_id)
+        mp_row = repository.by_id(s, MPSetRow, job.mp_set_id)
         config_data, solver = dict(job.config), dict(job.solver)
         attempt = job.attempts
     state: dict[str, str] = {"stop": ""}

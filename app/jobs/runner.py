@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import multiprocessing as mp
 import os
 import signal
@@ -10,6 +11,8 @@ from multiprocessing.process import BaseProcess
 from typing import Any, Protocol
 
 from app.settings import Settings
+
+log = logging.getLogger("probepath.runner")
 
 
 class Runner(Protocol):
@@ -25,7 +28,7 @@ class Runner(Protocol):
 
 
 def _embedded_worker(settings_data: dict[str, Any], name: str, parent: int) -> None:
-    from app.execution import work_loop
+    from app.jobs.execution import work_loop
     signal.signal(signal.SIGTERM, lambda *_: os._exit(0))
     work_loop(Settings(**settings_data), name, parent=parent)
 
@@ -59,7 +62,7 @@ class EmbeddedRunner:
 
     def _supervise(self) -> None:
         from app.db import Database
-        from app.queue import give_back, held_by
+        from app.jobs.queue import give_back, held_by
         db = Database(self.settings.sqlalchemy_url)
         while not self._stop.wait(0.5):
             for k, p in enumerate(self.processes):
@@ -113,7 +116,7 @@ class CeleryRunner:
     """
 
     def __init__(self, settings: Settings) -> None:
-        from app.celery_app import make_celery
+        from app.jobs.celery_app import make_celery
         self.settings = settings
         self.celery = make_celery(settings)
         self._stop = threading.Event()
@@ -125,22 +128,13 @@ class CeleryRunner:
         self._reaper.start()
 
     def _reap(self) -> None:
-        from datetime import UTC, datetime, timedelta
-
-        from sqlalchemy import and_, or_, select
-
         from app.db import Database
-        from app.models import JobRow
+        from app.jobs.queue import to_send_again
         db = Database(self.settings.sqlalchemy_url)
         lease = self.settings.job_lease_seconds
         while not self._stop.wait(max(lease / 2, 0.5)):
-            cutoff = datetime.now(UTC) - timedelta(seconds=lease)
             try:
-                with db.session() as s:
-                    stale = s.scalars(select(JobRow.id).where(or_(
-                        and_(JobRow.status == "running", JobRow.heartbeat_at < cutoff),
-                        and_(JobRow.status == "queued", JobRow.created_at < cutoff)))).all()
-                for job_id in stale:
+                for job_id in to_send_again(db, lease):
                     self.submit(job_id)
             except Exception:  # the database or broker is away for a while: try again later
                 continue
@@ -163,6 +157,17 @@ class CeleryRunner:
             return True
         except Exception:
             return False
+
+
+def hand_to_runner(runner: Runner, job_id: str) -> None:
+    """Tell the runner about a committed job. A broker that is away loses nothing: the job
+    is queued in the database, and the Celery runner's reaper sends it once the lease has
+    passed (the embedded workers poll the table)."""
+    try:
+        runner.submit(job_id)
+    except Exception:
+        log.warning("job %s is queued but the runner could not be told now; it is sent "
+                    "again later", job_id, exc_info=True)
 
 
 def make_runner(settings: Settings) -> Runner:

@@ -120,6 +120,16 @@ def held_by(db: Database, worker: str) -> list[str]:
                                                       JobRow.status == "running")))
 
 
+def to_send_again(db: Database, lease_seconds: float) -> list[str]:
+    """Jobs a Celery runner sends again: running ones whose worker went silent past the
+    lease, and queued ones that waited a lease unclaimed (a lost message)."""
+    cutoff = datetime.now(UTC) - timedelta(seconds=lease_seconds)
+    with db.session() as s:
+        return list(s.scalars(select(JobRow.id).where(or_(
+            and_(JobRow.status == "running", JobRow.heartbeat_at < cutoff),
+            and_(JobRow.status == "queued", JobRow.created_at < cutoff)))))
+
+
 def request_cancel(db: Database, job_id: str) -> str:
     """Ask a job to stop: a queued job is cancelled at once, a running one at its next
     report. Returns the status after the request."""

@@ -8,9 +8,9 @@ import socket
 from celery import Celery
 
 from app.db import Database
-from app.distributed import distributed_runner, help_with
-from app.execution import ChunkRunnerFactory, helper_search, run_job
-from app.queue import claim
+from app.jobs.distributed import distributed_runner, help_with
+from app.jobs.execution import ChunkRunnerFactory, helper_search, run_job
+from app.jobs.queue import claim
 from app.settings import Settings, get_settings
 from planner.config import PlanConfig
 from planner.geometry.collision import CollisionChecker
