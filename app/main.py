@@ -16,6 +16,7 @@ from app import problems, repository
 from app.artifacts import Artifacts
 from app.db import Database, upgrade
 from app.jobs.runner import make_runner
+from app.limits import BodyLimit
 from app.routers import bodies, health, jobs
 from app.service import create_body, create_mp_set
 from app.settings import Settings, get_settings
@@ -73,6 +74,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                   description="Collision-free, time-optimal CMM probe paths for car bodies.",
                   generate_unique_id_function=_operation_id)
     problems.install(app)
+    app.add_middleware(BodyLimit, limit=settings.max_upload_bytes)
     api = APIRouter(prefix="/api/v1", responses=problems.responses(
         problems.ProblemError, problems.Invalid, problems.Unauthorized, problems.Unavailable))
     api.include_router(bodies.router)

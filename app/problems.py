@@ -82,6 +82,14 @@ class FullDisk(ProblemError):
     status, title = 507, "Insufficient storage"
 
 
+class BodyTooLarge(StarletteHTTPException):
+    """A request body counted past the limit (:mod:`app.limits`): an HTTP exception, so
+    FastAPI passes it on from a body read rather than calling it a parse error."""
+
+    def __init__(self, limit: int) -> None:
+        super().__init__(413, f"the body exceeds the limit of {limit} bytes")
+
+
 def responses(*errors: type[ProblemError]) -> dict[int | str, dict[str, Any]]:
     """The ``responses=`` entry that declares these errors in the OpenAPI document."""
     ref = {"schema": {"$ref": "#/components/schemas/Problem"}}
@@ -142,6 +150,10 @@ def install(app: FastAPI) -> None:
         if exc.errno == errno.ENOSPC:
             return await _problem(request, FullDisk("the disk is full; nothing was stored"))
         return _reply(500, "Internal error", f"storage failed: {exc.strerror or exc}")
+
+    @app.exception_handler(BodyTooLarge)
+    async def _too_large(_: Request, exc: BodyTooLarge) -> JSONResponse:
+        return _reply(413, "Payload too large", str(exc.detail), "body")
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:

@@ -378,3 +378,25 @@ def test_a_job_whose_commit_fails_gets_a_5xx_problem_and_is_never_enqueued(
     assert "nothing was stored" in r.json()["detail"]
     assert told == []
     assert client.get("/api/v1/jobs").json()["total"] == 0
+
+
+def test_every_request_body_has_a_byte_limit(tmp_path) -> None:
+    """A job request over PROBEPATH_MAX_UPLOAD_BYTES gets 413 naming the body, whether its
+    Content-Length says so or it arrives chunked without one (counted as it comes); one
+    under the limit is read as usual."""
+    s = Settings(data_dir=tmp_path, workers=0, seed_example=False, max_upload_bytes=2000)
+    big = json.dumps({"body_id": "b", "mp_set_id": "m", "config": {"pad": "x" * 5000}})
+    with TestClient(create_app(s)) as client:
+        r = client.post("/api/v1/jobs", content=big, headers={"content-type": "application/json"})
+        assert r.status_code == 413 and r.headers["content-type"] == "application/problem+json"
+        assert r.json()["field"] == "body" and "2000 bytes" in r.json()["detail"]
+
+        def chunks():  # type: ignore[no-untyped-def]
+            for k in range(0, len(big), 500):
+                yield big[k:k + 500].encode()
+
+        r = client.post("/api/v1/jobs", content=chunks(),
+                        headers={"content-type": "application/json"})
+        assert r.status_code == 413 and r.json()["field"] == "body"
+        r = client.post("/api/v1/jobs", json={"body_id": "b", "mp_set_id": "m"})
+        assert r.status_code == 404  # read, then refused for what it says

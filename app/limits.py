@@ -1,0 +1,58 @@
+"""A byte limit on every request body, counted as it arrives.
+
+Starlette has no request-size limit of its own and a JSON body is read whole before a route
+sees it, so this ASGI middleware refuses a body over ``limit`` bytes: at once when its
+Content-Length says so, else at the chunk that passes the limit, the rest unread (the route's
+read raises :class:`BodyTooLarge`, an HTTP exception FastAPI passes on, which
+:mod:`app.problems` answers as a 413 problem). Routes that take uploads count again with
+their own field names.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from app.problems import PROBLEM, BodyTooLarge
+
+
+class BodyLimit:
+    """Refuse request bodies over ``limit`` bytes with 413 problem+json."""
+
+    def __init__(self, app: ASGIApp, limit: int) -> None:
+        self.app = app
+        self.limit = limit
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        declared = dict(scope.get("headers") or []).get(b"content-length", b"")
+        if declared.isdigit() and int(declared) > self.limit:
+            await self._refuse(send, f"the body of {int(declared)} bytes exceeds the limit of "
+                                     f"{self.limit} bytes")
+            return
+        seen = 0
+
+        async def counted() -> Message:
+            nonlocal seen
+            message = await receive()
+            if message["type"] == "http.request":
+                seen += len(message.get("body", b""))
+                if seen > self.limit:
+                    raise BodyTooLarge(self.limit)
+            return message
+
+        await self.app(scope, counted, send)
+
+    @staticmethod
+    async def _refuse(send: Send, detail: str) -> None:
+        body: dict[str, Any] = {"type": "about:blank", "title": "Payload too large", "status": 413,
+                                "detail": detail, "field": "body"}
+        data = json.dumps(body).encode()
+        await send({"type": "http.response.start", "status": 413,
+                    "headers": [(b"content-type", PROBLEM.encode()),
+                                (b"content-length", str(len(data)).encode())]})
+        await send({"type": "http.response.body", "body": data})
