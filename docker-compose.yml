@@ -7,6 +7,9 @@ x-probepath-env: &probepath-env
   PROBEPATH_DATA_DIR: /data
   PROBEPATH_HOST: 0.0.0.0
   PROBEPATH_PORT: "8000"
+  # without keys the API listens on the container's loopback only (unreachable through the
+  # port): `docker compose up` refuses to start until they are set (`probepath hash-key KEY`)
+  PROBEPATH_API_KEYS: ${PROBEPATH_API_KEYS:?set PROBEPATH_API_KEYS to tenant:sha256hex entries}
 
 services:
   postgres:

@@ -11,6 +11,15 @@ from app.settings import Settings
 ROOT = Path(__file__).resolve().parents[2]
 
 
+SAMPLE_KEYS = "acme:" + "ab" * 32
+
+
+def _substituted(value: object) -> object:
+    """A ``${NAME:?message}`` value as compose would fill it from a valid environment."""
+    text = str(value)
+    return SAMPLE_KEYS if text.startswith("${PROBEPATH_API_KEYS") else value
+
+
 def test_compose_is_valid_and_names_only_known_settings() -> None:
     """The file parses; it has api, worker, postgres, redis and a one-shot migration; every
     PROBEPATH_ variable it sets is a field of Settings, with a value Settings accepts."""
@@ -21,8 +30,10 @@ def test_compose_is_valid_and_names_only_known_settings() -> None:
     for name in ("api", "worker", "migrate"):
         env = services[name]["environment"]
         assert set(env) <= known, set(env) - known
-        values = {k.removeprefix("PROBEPATH_").lower(): v for k, v in env.items()}
+        values = {k.removeprefix("PROBEPATH_").lower(): _substituted(v) for k, v in env.items()}
         Settings(**values)
+        assert str(env["PROBEPATH_API_KEYS"]).startswith("${PROBEPATH_API_KEYS:?"), \
+            "the API must not start without keys: it would listen on loopback only"
     assert services["api"]["command"] == ["probepath", "serve"]
     assert services["worker"]["command"] == ["probepath", "worker"]
     assert services["migrate"]["command"] == ["probepath", "migrate"]
