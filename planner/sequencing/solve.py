@@ -141,17 +141,36 @@ def solve(problem: TourProblem, solver: SolverName | str = SolverName.DEFAULT,
 # --- the default: fast-tsp's Lin-Kernighan search -----------------------------------------
 
 _LIMIT = 20000  # largest scaled finite leg; A_inf legs get twice that
+_MAX = 65535  # fast-tsp's largest distance
 
 
-def _integer_costs(c: FloatArray, problem: TourProblem) -> npt.NDArray[np.int64]:
+def _integer_costs(c: FloatArray, problem: TourProblem, limit: int = _LIMIT,
+                   penalty: int | None = None) -> npt.NDArray[np.int64]:
     """Scale legs to integers for fast-tsp (at most 65535): the longest finite leg maps
-    to 20000, A_inf legs to 40000."""
+    to ``limit``, A_inf legs to ``penalty`` (default twice ``limit``)."""
     finite = np.isfinite(problem.costs)
     top = max(problem.finite_max, tol.time)
-    scaled = np.rint(np.minimum(c, top) * (_LIMIT / top)).astype(np.int64)
-    scaled[~finite] = 2 * _LIMIT
+    scaled = np.rint(np.minimum(c, top) * (limit / top)).astype(np.int64)
+    scaled[~finite] = 2 * limit if penalty is None else penalty
     np.fill_diagonal(scaled, 0)
     return scaled
+
+
+def _provable_costs(c: FloatArray, problem: TourProblem) -> tuple[npt.NDArray[np.int64], int]:
+    """Integer legs under which every finite tour is cheaper than every tour with an A_inf
+    leg, and the penalty used.
+
+    A finite tour has ``n`` legs of at most ``limit``, so it costs at most ``n * limit``;
+    the penalty is one more. With fast-tsp's 16-bit distances (and the asymmetric rewrite's
+    offset, which must exceed every leg and fit beside it) the finite legs get only
+    ``~32766 / (n + 1)`` levels, so this is the fallback when the finer scaling returned a
+    tour with an A_inf leg, not the first try.
+    """
+    n = problem.size
+    ceiling = _MAX - 1 if problem.symmetric else (_MAX - 3) // 2
+    limit = max(1, ceiling // (n + 1))
+    penalty = n * limit + 1
+    return _integer_costs(c, problem, limit, penalty), penalty
 
 
 def _budget(stop: StoppingCriterion) -> tuple[float, bool]:
@@ -163,27 +182,22 @@ def _budget(stop: StoppingCriterion) -> tuple[float, bool]:
     return (min(seconds) if seconds else float("inf")), converge or not seconds
 
 
-def _run_default(problem: TourProblem, c: FloatArray, stop: StoppingCriterion, seed: int,
-                 params: DefaultParams) -> _Found:
-    seconds, converge = _budget(stop)
-    d = _integer_costs(c, problem)
-    n = problem.size
-    threads = params.threads
-    if problem.symmetric:
-        tour = np.array(fast_tsp.find_tour(d, duration_seconds=seconds, max_threads=threads,
+def _fast_tsp(d: npt.NDArray[np.int64], symmetric: bool, offset: int, seconds: float,
+              converge: bool, threads: int | None) -> IntArray:
+    """fast-tsp on integer legs ``d`` (n, n); an asymmetric ``d`` through the
+    Jonker-Volgenant rewrite with twin edges offset by ``offset`` (more than any leg)."""
+    n = len(d)
+    if symmetric:
+        return np.array(fast_tsp.find_tour(d, duration_seconds=seconds, max_threads=threads,
                                            stop_when_converged=converge), dtype=np.int64)
-        return tour, 1, []
     # Jonker-Volgenant: node i and its twin n + i, tied by a free edge; leg i -> j is the
-    # edge (i, n + j), offset by M so that every tour uses all the free edges.
-    big = 65535
-    m = 2 * _LIMIT + 1
-    sym = np.full((2 * n, 2 * n), big, dtype=np.int64)
-    sym[:n, n:] = np.minimum(d + m, big - 1)
+    # edge (i, n + j), offset so that every tour uses all the free edges.
+    sym = np.full((2 * n, 2 * n), _MAX, dtype=np.int64)
+    sym[:n, n:] = np.minimum(d + offset, _MAX - 1)
     sym[n:, :n] = sym[:n, n:].T
     sym[np.arange(n), n + np.arange(n)] = 0
     sym[n + np.arange(n), np.arange(n)] = 0
     np.fill_diagonal(sym, 0)
-    sym = np.minimum(sym, big)
     t = np.array(fast_tsp.find_tour(sym, duration_seconds=seconds, max_threads=threads,
                                     stop_when_converged=converge), dtype=np.int64)
     t = np.roll(t, -int(np.flatnonzero(t == 0)[0]))
@@ -192,7 +206,25 @@ def _run_default(problem: TourProblem, c: FloatArray, stop: StoppingCriterion, s
     tour = t[::2]
     if not np.array_equal(t[1::2] - n, np.roll(tour, -1)):
         raise RuntimeError("the symmetric rewrite returned a tour that skips a twin edge")
-    return tour, 1, []
+    return tour
+
+
+def _run_default(problem: TourProblem, c: FloatArray, stop: StoppingCriterion, seed: int,
+                 params: DefaultParams) -> _Found:
+    """fast-tsp on finely scaled legs; when that tour takes an A_inf leg, once more on legs
+    scaled so that any finite tour is provably cheaper (:func:`_provable_costs`), keeping
+    that tour when it is finite. (A penalty of twice the longest leg let a short tour with
+    one A_inf leg beat every finite one.)"""
+    seconds, converge = _budget(stop)
+    tour = _fast_tsp(_integer_costs(c, problem), problem.symmetric, 2 * _LIMIT + 1, seconds,
+                     converge, params.threads)
+    if np.isfinite(tour_cost(tour, problem.costs)):
+        return tour, 1, []
+    d, penalty = _provable_costs(c, problem)
+    second = _fast_tsp(d, problem.symmetric, penalty + 1, seconds, converge, params.threads)
+    if np.isfinite(tour_cost(second, problem.costs)):
+        return second, 2, []
+    return tour, 2, []
 
 
 # --- the paper's methods ----------------------------------------------------------------------

@@ -162,3 +162,55 @@ def test_stopping_criteria_refuse_negative_budgets() -> None:
             make(-1)
     with pytest.raises(ValueError, match="unknown solver"):
         solve(_random(5, 0), "lkh")
+
+
+def _sparse_instances(count: int, n: int = 8) -> list[np.ndarray]:
+    """Random asymmetric and symmetric instances with about 45% A_inf legs."""
+    rng = np.random.default_rng(0)
+    out = []
+    for k in range(count):
+        c = rng.uniform(1, 100, (n, n))
+        mask = rng.random((n, n)) < 0.45
+        if k % 2 == 0:
+            c, mask = (c + c.T) / 2, mask | mask.T
+        c[mask] = np.inf
+        np.fill_diagonal(c, 0)
+        out.append(c)
+    return out
+
+
+def _brute_force(c: np.ndarray) -> tuple[float, tuple[int, ...]]:
+    """The optimum over every tour from node 0 (enumeration, independent of the solvers)."""
+    import itertools
+    best: tuple[float, tuple[int, ...]] = (np.inf, ())
+    for rest in itertools.permutations(range(1, len(c))):
+        t = (0, *rest)
+        cost = float(sum(c[a, b] for a, b in zip(t, (*t[1:], 0), strict=True)))
+        best = min(best, (cost, t))
+    return best
+
+
+def test_the_default_solver_finds_the_finite_optimum_where_a_2x_penalty_prefers_a_inf() -> None:
+    """On 8-node instances with a finite optimum, the default solver returns that optimum.
+    Among them are instances where, under the old integer legs (A_inf twice the longest leg,
+    and through the asymmetric rewrite's offset and 16-bit cap only about 1.3 times), a tour
+    with an A_inf leg is cheaper than every finite tour: the case that made the solver
+    report "infeasible" (39 of 197 such instances before the fix)."""
+    from planner.sequencing.solve import _LIMIT, _integer_costs
+    checked = counterexamples = 0
+    for c in _sparse_instances(80):
+        best, _ = _brute_force(c)
+        if not np.isfinite(best):
+            continue
+        checked += 1
+        problem = TourProblem(c)
+        old = _integer_costs(c, problem).astype(float)
+        if not problem.symmetric:  # what the old rewrite gave fast-tsp: legs offset, capped
+            old = np.minimum(old + 2 * _LIMIT + 1, 65534)
+            np.fill_diagonal(old, 0)
+        _, old_tour = _brute_force(old)
+        legs = zip(old_tour, (*old_tour[1:], 0), strict=True)
+        counterexamples += any(not np.isfinite(c[a, b]) for a, b in legs)
+        got = solve(TourProblem(c), "default", MaxIterations(1))
+        assert got.is_feasible() and got.cost == pytest.approx(best, rel=1e-9)
+    assert checked >= 30 and counterexamples >= 3
