@@ -58,6 +58,9 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction[
                     help="the solver's parameters, a JSON or TOML table (for sa: t0_fraction, "
                     "moves_per_temperature, cooling); unknown keys are refused")
     pl.add_argument("--seed", type=int, default=0)
+    pl.add_argument("--orientations", choices=["fixed", "joint"],
+                    help="head orientations: each MP's closest free one (fixed), or chosen "
+                    "with the sequence (joint); default: the configuration's")
     pl.add_argument("--compare", type=float, metavar="S",
                     help="also run every solver for S seconds (Table 3 in the report)")
     pl.add_argument("-o", "--outdir", type=Path, required=True)
@@ -203,6 +206,8 @@ def _plan(args: argparse.Namespace) -> int:
     if args.solver_params is not None:  # read before the inputs: a bad file fails at once
         params = SOLVERS[SolverName(args.solver)].params.from_file(args.solver_params)
     config, body, mps = _load(args)
+    if args.orientations:
+        config = config.model_copy(update={"orientations": args.orientations})
     bar = _Bar()
     result = plan(body, mps, config, solver=args.solver, stop=MaxRuntime(args.time_limit),
                   seed=args.seed, workers=args.workers, progress=bar,

@@ -6,7 +6,7 @@ import json
 import tomllib
 from enum import StrEnum
 from pathlib import Path
-from typing import Self
+from typing import Literal, Self
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
@@ -193,6 +193,11 @@ class PlanConfig(_Model):
                                 "feature; smaller features are inaccessible")
     hole_touches: int = Field(4, ge=3, le=64, description="touches around a hole or thread")
     clearance_margin: float = Field(100.0, gt=0, description="baseline clearance cube margin")
+    orientations: Literal["fixed", "joint"] = Field(
+        "fixed", description="fixed: each MP's closest free head orientation; joint: chosen "
+                             "with the sequence from a few candidates per MP")
+    orientation_rounds: int = Field(4, ge=1, le=50, description="joint: rounds of exact "
+                                    "orientation assignment and re-sequencing")
     probe: ProbeConfig = ProbeConfig()
     machine: MachineConfig = MachineConfig()
 

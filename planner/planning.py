@@ -28,9 +28,11 @@ from planner.paths.matrix import (
     TimeMatrix,
     build_time_matrix,
     prepare,
+    with_poses,
     with_via_points,
 )
 from planner.points import MPSet
+from planner.probe.orientations import Candidates, assign_orientations, orientation_candidates
 from planner.sequencing import (
     MaxRuntime,
     SolveResult,
@@ -40,6 +42,7 @@ from planner.sequencing import (
     lower_bound,
     solve,
 )
+from planner.tolerances import tol
 from planner.verify import Contact, verify_plan
 
 Progress = Callable[[str, float], None]
@@ -197,6 +200,43 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
                                 "dummy_step, or leave these MPs out")
     found = lower_bound(problem, upper=result.cost) if bound else 0.0
     return Sequencing([int(nodes[k]) for k in result.tour], result, found, inaccessible)
+
+
+def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Candidates,
+                   config: PlanConfig, solver: str, seconds: float, seed: int,
+                   params: SolverParams | Mapping[str, object] | None,
+                   report: Callable[[float], None] | None = None
+                   ) -> tuple[TimeMatrix, Sequencing, list[float]]:
+    """Orientations chosen with the order: for the current tour, every MP's orientation
+    exactly (:func:`assign_orientations`); then a new tour on the matrix those give; for
+    ``config.orientation_rounds`` rounds or until the tour stops getting cheaper.
+
+    Returns
+    -------
+    tm : TimeMatrix
+        With the chosen orientations' angles and poses.
+    seq : Sequencing
+        The cheapest tour found, on ``tm``.
+    history : list of float
+        The tour cost at the start and after each round, s.
+    """
+    history = [seq.result.cost]
+    rounds = config.orientation_rounds
+    for r in range(rounds):
+        poses = list(tm.poses)
+        stops = [v for v in seq.tour if v != 0]
+        picks = assign_orientations(seq.tour, candidates.poses, config.home_angles, config)
+        for v, k in zip(stops, picks, strict=True):
+            poses[v - 1] = candidates.poses[v - 1][k]
+        moved = with_poses(tm, poses, config)
+        again = sequence(moved, mps, solver, MaxRuntime(seconds), seed, params, bound=False)
+        if report is not None:
+            report((r + 1) / rounds)
+        if again.result.cost >= history[-1] - tol.time:
+            break
+        tm, seq = moved, again
+        history.append(seq.result.cost)
+    return tm, seq, history
 
 
 INSERT_TRIES = 60
@@ -452,6 +492,18 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         stop = MaxRuntime(stop.seconds) if isinstance(stop, MaxRuntime) else stop
         with _time_progress(lambda f: report("sequence", f), stop):
             seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
+    orientation_stats: dict[str, float] = {}
+    if config.orientations == "joint":
+        frame = head_frame(config.machine, mps.normals)
+        candidates = orientation_candidates(tm.points[1:], mps, tm.poses, config,
+                                            checker.bvh, frame)
+        seconds = stop.seconds / 2 if isinstance(stop, MaxRuntime) else 2.0
+        tm, seq, history = joint_sequence(tm, mps, seq, candidates, config, solver, seconds,
+                                          seed, params, lambda f: report("orientations", f))
+        orientation_stats = {"orientation_cover": len(candidates.cover),
+                             "orientation_candidates": int(sum(candidates.counts)),
+                             "orientation_rounds_kept": len(history) - 1,
+                             "tour_cost_fixed_orientations": history[0]}
     legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
     times["sequence"] = time.perf_counter() - t
     t = time.perf_counter()
@@ -508,6 +560,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     report("done", 1.0)
     stats = {k: v for k, v in vars(tm.stats).items()}
     stats["mps_moved_off_unsafe_legs"] = rounds
+    stats.update(orientation_stats)
     stats["verifier_repairs"] = repairs
     # what the tip-only matrix says the final tour costs, beside what its realised legs cost
     stats["tour_cost_on_matrix"] = float(sum(tm.times[i, j]

@@ -276,6 +276,18 @@ def with_via_points(tm: TimeMatrix, config: PlanConfig) -> TimeMatrix:
     return _assemble(tm.points, tm.normals, tm.angles, tm.poses, paths, config, stats)
 
 
+def with_poses(tm: TimeMatrix, poses: list[Pose], config: PlanConfig) -> TimeMatrix:
+    """The matrix with other head orientations for the MPs: same local paths and
+    translations, rotation times for the new angles."""
+    angles = np.vstack([config.home_angles,
+                        [p.angles if p.angles else (np.nan, np.nan) for p in poses]])
+    rot = rotation_time(angles[:, None, :], angles[None, :, :], config)
+    rot = np.where(np.isnan(rot), np.inf, rot)
+    times = tm.translation + rot
+    np.fill_diagonal(times, 0.0)
+    return replace(tm, times=times, rotation=rot, angles=angles, poses=list(poses))
+
+
 def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet,
            config: PlanConfig, workers: int = 1) -> list[Pose]:
     # one frame for all: a horizontal arm's default ram direction comes from every normal

@@ -1,0 +1,74 @@
+"""Head orientations chosen with the sequence (``orientations = "joint"``) against the fixed
+rule (each MP's closest free orientation), on the same body, MPs, machine and solver budget.
+
+Plans the built-in example (543 MPs) for the bridge and the horizontal arm, and with
+``--drivaer`` also ``--mps`` MPs on the DrivAer body's -Y side (../shared/data), each once per
+mode, and prints per plan: MPs measured, total time and its rotation share, rotations, probe
+directions, the verifier's contacts, and wall time; then joint / fixed for the total and the
+wall difference. Run:
+``.venv/bin/python bench/bench_orientations.py [--kinds bridge,horizontal_arm] [--drivaer]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from planner.config import PlanConfig
+from planner.example import example, side_mps
+from planner.geometry.body import Body, load_body
+from planner.planning import PlanResult, plan
+from planner.points import MPSet
+from planner.sequencing import MaxRuntime
+
+DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
+
+
+def _line(mode: str, r: PlanResult, wall: float) -> str:
+    s = r.plan.summary
+    v = r.verification
+    return (f"  {mode:5s}: {s.measured} MPs, total {s.total_time:8.1f} s (rotation "
+            f"{s.rotation_time:7.1f} s, {s.rotations} rotations, {s.probe_directions} directions), "
+            f"verifier {len(v['contacts'])} contacts; wall {wall:5.1f} s")
+
+
+def _compare(name: str, body: Body, mps: MPSet, base: PlanConfig, seconds: float) -> None:
+    got = {}
+    for mode in ("fixed", "joint"):
+        t = time.perf_counter()
+        r = plan(body, mps, base.model_copy(update={"orientations": mode}),
+                 stop=MaxRuntime(seconds))
+        got[mode] = (r, time.perf_counter() - t)
+    print(name)
+    for mode, (r, wall) in got.items():
+        print(_line(mode, r, wall))
+    (f, fw), (j, jw) = got["fixed"], got["joint"]
+    print(f"  joint / fixed total: {j.plan.summary.total_time / f.plan.summary.total_time:.2f}x;"
+          f" joint wall {jw - fw:+.1f} s; same MPs measured: "
+          f"{sorted(j.plan.sequence) == sorted(f.plan.sequence)}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--kinds", default="bridge,horizontal_arm")
+    ap.add_argument("--time-limit", type=float, default=10.0)
+    ap.add_argument("--drivaer", action="store_true")
+    ap.add_argument("--mps", type=int, default=300)
+    args = ap.parse_args()
+    body, mps = example()
+    for kind in args.kinds.split(","):
+        config = PlanConfig(machine={"kind": kind}, home=(2300.0, -2500.0, 1900.0))
+        _compare(f"example, {len(mps)} MPs, {kind}", body, mps, config, args.time_limit)
+    if args.drivaer:
+        car = load_body(DRIVAER, units="m")
+        side = side_mps(car, args.mps)
+        lo, hi = car.bounds
+        home = (float((lo[0] + hi[0]) / 2), float(lo[1] - 800), float(hi[2] + 300))
+        config = PlanConfig(machine={"kind": "horizontal_arm"}, home=home)
+        _compare(f"DrivAer -Y side, {len(side)} MPs, horizontal_arm", car, side, config,
+                 args.time_limit)
+
+
+if __name__ == "__main__":
+    main()

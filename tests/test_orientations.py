@@ -1,0 +1,89 @@
+"""Head orientations chosen with the sequence: the cover, the exact assignment."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from planner.config import PlanConfig
+from planner.probe.head import index_grid, rotation_time, stylus_direction
+from planner.probe.orientations import assign_orientations, cone_cover
+from planner.probe.pose import Pose
+
+CFG = PlanConfig()
+
+
+def _total(tour_angles: list[tuple[float, float]], home: tuple[float, float]) -> float:
+    stops = [home, *tour_angles, home]
+    return float(sum(rotation_time(np.array(a), np.array(b), CFG)
+                     for a, b in itertools.pairwise(stops)))
+
+
+def test_the_assignment_is_the_cheapest_of_every_combination() -> None:
+    """On random tours of 5 MPs with 3 candidates each, the dynamic programme's rotation
+    time equals the best of all 243 combinations (enumerated)."""
+    rng = np.random.default_rng(1)
+    grid = index_grid(CFG.probe)
+    for _ in range(20):
+        choices = [[Pose((float(a), float(b)), 0.0) for a, b in grid[rng.choice(len(grid), 3)]]
+                   for _ in range(5)]
+        tour = [0, 3, 1, 5, 2, 4]
+        picks = assign_orientations(tour, choices, (0.0, 0.0), CFG)
+        got = _total([choices[v - 1][k].angles for v, k in zip(tour[1:], picks, strict=True)],
+                     (0.0, 0.0))
+        best = min(_total([choices[v - 1][k].angles for v, k in zip(tour[1:], combo,
+                                                                        strict=True)],
+                          (0.0, 0.0))
+                   for combo in itertools.product(range(3), repeat=5))
+        assert got == best
+
+
+def test_one_shared_orientation_is_chosen_over_alternating_ones() -> None:
+    """Two MPs that each could take A30B0 or their own closer orientation: the assignment
+    takes the shared one for both (one rotation out and back instead of three)."""
+    shared = Pose((30.0, 0.0), 10.0)
+    choices = [[Pose((37.5, 90.0), 0.0), shared], [Pose((37.5, -90.0), 0.0), shared]]
+    assert assign_orientations([0, 1, 2], choices, (30.0, 0.0), CFG) == [1, 1]
+
+
+def test_the_cover_serves_every_mp_within_the_touch_limit() -> None:
+    """Every normal that some grid orientation serves within 45 deg is served by one of the
+    cover's orientations, and the cover is far smaller than the grid."""
+    rng = np.random.default_rng(2)
+    normals = rng.normal(size=(300, 3))
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    dirs = stylus_direction(index_grid(CFG.probe))
+    cover = cone_cover(normals, dirs, 45.0)
+    cos = np.cos(np.radians(45.0)) - 1e-9
+    servable = ((-normals @ dirs.T) >= cos).any(axis=1)
+    served = ((-normals @ dirs[cover].T) >= cos).any(axis=1)
+    assert np.array_equal(served, servable)
+    assert 0 < len(cover) <= 12 < len(dirs)
+
+
+def test_joint_orientations_share_one_direction_where_the_fixed_rule_alternates() -> None:
+    """MPs whose normals lean 25 deg alternately to either side: the fixed rule takes each
+    one's closest orientation and turns the head between every pair; chosen with the
+    sequence, one vertical orientation serves all of them. Same MPs, fewer rotations, less
+    time, and the verifier finds no contact in either plan."""
+    from planner.planning import plan
+    from planner.points import MPSet
+    from planner.sequencing import MaxIterations
+    from tests.scenes import mp, sheet
+
+    s, c = np.sin(np.radians(25)), np.cos(np.radians(25))
+    mps = MPSet([mp(f"M{k}", (40.0 + 40 * k, 40.0 + 30 * (k % 2), 0.0),
+                    (0.0, s if k % 2 else -s, c)) for k in range(8)])
+    got = {}
+    for mode in ("fixed", "joint"):
+        config = PlanConfig(home=(200.0, 100.0, 400.0), orientations=mode)
+        got[mode] = plan(sheet(400.0), mps, config, stop=MaxIterations(20), workers=1)
+    fixed, joint = got["fixed"].plan.summary, got["joint"].plan.summary
+    assert sorted(got["joint"].plan.sequence) == sorted(got["fixed"].plan.sequence)
+    assert fixed.measured == joint.measured == 8
+    assert fixed.rotations >= 3 and joint.rotations < fixed.rotations
+    assert joint.probe_directions < fixed.probe_directions
+    assert joint.total_time < fixed.total_time
+    assert got["joint"].verification["contacts"] == got["fixed"].verification["contacts"] == []
+    assert got["joint"].matrix_stats["orientation_cover"] >= 1
