@@ -14,6 +14,7 @@ from app.artifacts import Artifacts
 from app.db import Database
 from app.jobs.runner import Runner
 from app.models import DEFAULT_TENANT
+from app.parsing import MeshParser
 from app.problems import Unauthorized
 from app.settings import Settings
 from app.storage import MeshStore
@@ -45,6 +46,11 @@ def _artifacts(request: Request) -> Artifacts:
     return artifacts
 
 
+def _parser(request: Request) -> MeshParser:
+    parser: MeshParser = request.app.state.parser
+    return parser
+
+
 def _runner(request: Request) -> Runner:
     runner: Runner = request.app.state.runner
     return runner
@@ -70,5 +76,6 @@ TenantDep = Annotated[str, Depends(get_tenant)]
 SettingsDep = Annotated[Settings, Depends(_settings)]
 StoreDep = Annotated[MeshStore, Depends(_store)]
 ArtifactsDep = Annotated[Artifacts, Depends(_artifacts)]
+ParserDep = Annotated[MeshParser, Depends(_parser)]
 RunnerDep = Annotated[Runner, Depends(_runner)]
 DatabaseDep = Annotated[Database, Depends(_db)]

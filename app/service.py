@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
@@ -42,8 +43,10 @@ def file_type_of(filename: str) -> str:
 
 def create_body(session: Session, store: MeshStore, settings: Settings, name: str,
                 filename: str, data: bytes, units: str, transform: str | None,
-                tenant: str = DEFAULT_TENANT) -> BodyRow:
-    """Validate a mesh upload, store the file once and add its row."""
+                tenant: str = DEFAULT_TENANT,
+                parse: Callable[..., Body] = load_body) -> BodyRow:
+    """Validate a mesh upload, store the file once and add its row. ``parse`` is
+    :func:`load_body` or a stand-in that runs it elsewhere (:class:`app.parsing.MeshParser`)."""
     if len(data) > settings.max_upload_bytes:
         raise TooLarge(f"the file has {len(data)} bytes; the limit is "
                        f"{settings.max_upload_bytes}", "file")
@@ -52,8 +55,7 @@ def create_body(session: Session, store: MeshStore, settings: Settings, name: st
     kind = file_type_of(filename)
     matrix = _transform(transform)
     try:
-        body = load_body(data, units=units,  # type: ignore[arg-type]
-                         transform=matrix, file_type=kind)
+        body = parse(data, units=units, transform=matrix, file_type=kind)
     except InputError as exc:  # what is wrong with the mesh is wrong with the uploaded file
         raise Invalid(exc.reason, "file" if exc.field.startswith("body") else exc.field) from exc
     if len(body.faces) > settings.max_triangles:

@@ -22,6 +22,10 @@ class InputError(ValueError):
         self.field = field
         self.reason = reason
 
+    def __reduce__(self) -> tuple[type[InputError], tuple[str, str]]:
+        """Pickled with its field and reason (it crosses process boundaries)."""
+        return type(self), (self.field, self.reason)
+
 
 class PlanningError(RuntimeError):
     """Valid input for which the planner cannot give a program it has verified safe."""

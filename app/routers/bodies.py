@@ -10,7 +10,7 @@ from fastapi.responses import PlainTextResponse
 from pydantic import ValidationError
 from sqlalchemy.orm import Session
 
-from app.deps import ArtifactsDep, SessionDep, SettingsDep, StoreDep, TenantDep
+from app.deps import ArtifactsDep, ParserDep, SessionDep, SettingsDep, StoreDep, TenantDep
 from app.models import BodyRow, MPSetRow
 from app.problems import Conflict, FullDisk, Invalid, NotFound, TooLarge, links, responses
 from app.schemas import BodyRead, MPSetCreate, MPSetRead, MPSetSummary, Page
@@ -70,7 +70,7 @@ def _create_body_committed(session: Session, *args: Any) -> BodyRow:
                         **links(201, "body_id", "get_body", "create_mp_set", "list_mp_sets",
                                 "delete_body")})
 async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
-                    tenant: TenantDep, response: Response,
+                    tenant: TenantDep, parser: ParserDep, response: Response,
                     file: Annotated[UploadFile, File()],
                     name: Annotated[str, Form(min_length=1, max_length=200)] = "body",
                     units: Annotated[str, Form()] = "mm",
@@ -78,9 +78,11 @@ async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
     """Upload a mesh (STL, OBJ, PLY, glTF/GLB, or gzipped), with its units and an optional
     rigid transform (a JSON 4x4 matrix). Answers with its triangle count, bounds and area."""
     data = await _read_capped(file, settings.max_upload_bytes)
-    # parsing a mesh takes up to seconds: off the event loop, which keeps serving meanwhile
+    # parsing a mesh takes seconds of GIL-holding work: in a process of its own (the
+    # thread only waits for it), so the event loop keeps serving meanwhile
     row = await run_in_threadpool(_create_body_committed, session, store, settings, name,
-                                  file.filename or "", data, units, transform, tenant)
+                                  file.filename or "", data, units, transform, tenant,
+                                  parser)
     response.headers["Location"] = f"/api/v1/bodies/{row.id}"
     return row
 

@@ -170,4 +170,5 @@ def test_healthz_answers_within_half_a_second_while_a_big_body_is_parsed(served)
     assert done[0].status_code == 201, done[0].text
     assert done[0].json()["triangles"] >= 250_000
     assert polls >= 10, "the upload ended before /healthz was asked often enough"
+    print(f"slowest /healthz {slowest:.3f} s over {polls} polls")
     assert slowest < 0.5, f"/healthz took {slowest:.2f} s during the upload"
