@@ -17,7 +17,7 @@ from app.artifacts import Artifacts
 from app.db import Database, upgrade
 from app.jobs.runner import make_runner
 from app.limits import BodyLimit
-from app.parsing import MeshParser
+from app.parsing import shared_parser
 from app.routers import bodies, health, jobs
 from app.service import create_body, create_mp_set
 from app.settings import Settings, get_settings
@@ -60,7 +60,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.state.db = Database(settings.sqlalchemy_url)
         app.state.store = MeshStore(settings.data_dir)
         app.state.artifacts = Artifacts(settings.data_dir)
-        app.state.parser = MeshParser()
+        app.state.parser = shared_parser()
         if settings.seed_example:
             seed_example(app.state.db, app.state.store, settings)
         app.state.runner = make_runner(settings)
@@ -70,7 +70,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 app.state.runner.submit(job_id)
         yield
         app.state.runner.stop()
-        app.state.parser.close()
         app.state.db.engine.dispose()
 
     app = FastAPI(title="probepath", version="0.1.0", lifespan=lifespan,
