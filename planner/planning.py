@@ -515,12 +515,21 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     if compare_seconds:
         t = time.perf_counter()
         report("compare", 0.0)
+        runs = []
         for k, name in enumerate(("sa", "aco", "ga", "default")):
-            r = sequence(tm, mps, name, MaxRuntime(compare_seconds), seed)
+            runs.append((name, sequence(tm, mps, name, MaxRuntime(compare_seconds), seed,
+                                        bound=False)))
+            report("compare", (k + 1) / 4)
+        # one bound for all four (the bound's step size depends on the upper cost it is
+        # given, so a bound per run moved every gap against its own yardstick)
+        nodes = np.array(sorted(runs[0][1].tour))
+        common = lower_bound(TourProblem(tm.times[np.ix_(nodes, nodes)]),
+                             upper=min(r.result.cost for _, r in runs))
+        for name, r in runs:
             comparison.append({"solver": name, "cost": r.result.cost,
                                "runtime": r.result.runtime, "iterations": r.result.iterations,
-                               "gap": (r.result.cost - r.bound) / r.bound if r.bound else 0.0})
-            report("compare", (k + 1) / 4)
+                               "bound": common,
+                               "gap": (r.result.cost - common) / common if common else 0.0})
         times["compare"] = time.perf_counter() - t
     times["assemble"] = times["verify"] = 0.0
     verification: dict[str, Any] = {}

@@ -86,3 +86,17 @@ def test_table4_counts_are_integers_and_times_tenths_in_summary_and_report(plann
     page = report_html(result, body, mps, views=())
     assert (f"<tr><td>number of dummy points</td><td>{result.baseline.summary.dummy_points}"
             f"</td><td>{s.dummy_points}</td>") in page
+
+
+def test_every_solver_of_the_comparison_is_measured_against_one_bound(planned) -> None:
+    """Table 3's gaps share one lower bound (computed once for the matrix), no more than
+    the cheapest tour; each gap is its cost over that bound."""
+    _, _, result = planned
+    rows = result.solver_comparison
+    assert [r["solver"] for r in rows] == ["sa", "aco", "ga", "default"]
+    bounds = {r["bound"] for r in rows}
+    assert len(bounds) == 1
+    (bound,) = bounds
+    assert 0 < bound <= min(r["cost"] for r in rows) + 1e-9
+    for r in rows:
+        assert r["gap"] == pytest.approx((r["cost"] - bound) / bound)
