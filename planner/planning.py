@@ -493,8 +493,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         with _time_progress(lambda f: report("sequence", f), stop):
             seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
     orientation_stats: dict[str, float] = {}
+    frame = head_frame(config.machine, mps.normals)
     if config.orientations == "joint":
-        frame = head_frame(config.machine, mps.normals)
         candidates = orientation_candidates(tm.points[1:], mps, tm.poses, config,
                                             checker.bvh, frame)
         seconds = stop.seconds / 2 if isinstance(stop, MaxRuntime) else 2.0
@@ -504,7 +504,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
                              "orientation_candidates": int(sum(candidates.counts)),
                              "orientation_rounds_kept": len(history) - 1,
                              "tour_cost_fixed_orientations": history[0]}
-    legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
+    legs = LegPlanner(tm, checker, config, frame)
     times["sequence"] = time.perf_counter() - t
     t = time.perf_counter()
     report("legs", 0.0)
