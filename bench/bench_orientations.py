@@ -3,10 +3,12 @@ rule (each MP's closest free orientation), on the same body, MPs, machine and so
 
 Plans the built-in example (543 MPs) for the bridge and the horizontal arm, and with
 ``--drivaer`` also ``--mps`` MPs on the DrivAer body's -Y side (../shared/data), each once per
-mode, and prints per plan: MPs measured, total time and its rotation share, rotations, probe
-directions, the verifier's contacts, and wall time; then joint / fixed for the total and the
-wall difference. Run:
-``.venv/bin/python bench/bench_orientations.py [--kinds bridge,horizontal_arm] [--drivaer]``.
+mode (``--repeat`` times: the solver's runs differ), and prints per plan: MPs measured, total
+time and its rotation share, rotations, probe directions, the verifier's contacts, and wall
+time; then joint / fixed for the total, the wall difference, and the competent hand program
+of the same MPs (the plan's baseline). Run:
+``.venv/bin/python bench/bench_orientations.py [--kinds bridge,horizontal_arm] [--drivaer]
+[--repeat 3]``.
 """
 
 from __future__ import annotations
@@ -33,20 +35,30 @@ def _line(mode: str, r: PlanResult, wall: float) -> str:
             f"verifier {len(v['contacts'])} contacts; wall {wall:5.1f} s")
 
 
-def _compare(name: str, body: Body, mps: MPSet, base: PlanConfig, seconds: float) -> None:
-    got = {}
-    for mode in ("fixed", "joint"):
-        t = time.perf_counter()
-        r = plan(body, mps, base.model_copy(update={"orientations": mode}),
-                 stop=MaxRuntime(seconds))
-        got[mode] = (r, time.perf_counter() - t)
-    print(name)
-    for mode, (r, wall) in got.items():
-        print(_line(mode, r, wall))
-    (f, fw), (j, jw) = got["fixed"], got["joint"]
-    print(f"  joint / fixed total: {j.plan.summary.total_time / f.plan.summary.total_time:.2f}x;"
-          f" joint wall {jw - fw:+.1f} s; same MPs measured: "
-          f"{sorted(j.plan.sequence) == sorted(f.plan.sequence)}")
+def _compare(name: str, body: Body, mps: MPSet, base: PlanConfig, seconds: float,
+             repeat: int) -> None:
+    print(name, flush=True)
+    ratios = []
+    for _ in range(repeat):
+        got = {}
+        for mode in ("fixed", "joint"):
+            t = time.perf_counter()
+            r = plan(body, mps, base.model_copy(update={"orientations": mode}),
+                     stop=MaxRuntime(seconds))
+            got[mode] = (r, time.perf_counter() - t)
+        for mode, (r, wall) in got.items():
+            print(_line(mode, r, wall))
+        (f, fw), (j, jw) = got["fixed"], got["joint"]
+        ratio = j.plan.summary.total_time / f.plan.summary.total_time
+        ratios.append(ratio)
+        hand = j.baseline.summary.total_time
+        print(f"  joint / fixed total: {ratio:.3f}x; joint wall {jw - fw:+.1f} s; same MPs "
+              f"measured: {sorted(j.plan.sequence) == sorted(f.plan.sequence)}; hand program "
+              f"{hand:.1f} s (joint {j.plan.summary.total_time / hand:.3f}x, fixed "
+              f"{f.plan.summary.total_time / hand:.3f}x)", flush=True)
+    if repeat > 1:
+        print(f"  joint / fixed over {repeat} runs: {min(ratios):.3f}x to {max(ratios):.3f}x, "
+              f"median {sorted(ratios)[len(ratios) // 2]:.3f}x", flush=True)
 
 
 def main() -> None:
@@ -55,11 +67,13 @@ def main() -> None:
     ap.add_argument("--time-limit", type=float, default=10.0)
     ap.add_argument("--drivaer", action="store_true")
     ap.add_argument("--mps", type=int, default=300)
+    ap.add_argument("--repeat", type=int, default=1)
     args = ap.parse_args()
     body, mps = example()
     for kind in args.kinds.split(","):
         config = PlanConfig(machine={"kind": kind}, home=(2300.0, -2500.0, 1900.0))
-        _compare(f"example, {len(mps)} MPs, {kind}", body, mps, config, args.time_limit)
+        _compare(f"example, {len(mps)} MPs, {kind}", body, mps, config, args.time_limit,
+                 args.repeat)
     if args.drivaer:
         car = load_body(DRIVAER, units="m")
         side = side_mps(car, args.mps)
@@ -67,7 +81,7 @@ def main() -> None:
         home = (float((lo[0] + hi[0]) / 2), float(lo[1] - 800), float(hi[2] + 300))
         config = PlanConfig(machine={"kind": "horizontal_arm"}, home=home)
         _compare(f"DrivAer -Y side, {len(side)} MPs, horizontal_arm", car, side, config,
-                 args.time_limit)
+                 args.time_limit, args.repeat)
 
 
 if __name__ == "__main__":

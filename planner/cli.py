@@ -59,8 +59,10 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction[
                     "moves_per_temperature, cooling); unknown keys are refused")
     pl.add_argument("--seed", type=int, default=0)
     pl.add_argument("--orientations", choices=["fixed", "joint"],
-                    help="head orientations: each MP's closest free one (fixed), or chosen "
-                    "with the sequence (joint); default: the configuration's")
+                    help="head orientations: chosen with the sequence (joint, the default "
+                    "configuration's), or each MP's closest free one (fixed)")
+    pl.add_argument("--bound-time", type=float, default=30.0, metavar="S",
+                    help="time budget of the lower bound, s (the plan says when it ran out)")
     pl.add_argument("--compare", type=float, metavar="S",
                     help="also run every solver for S seconds (Table 3 in the report)")
     pl.add_argument("-o", "--outdir", type=Path, required=True)
@@ -211,7 +213,7 @@ def _plan(args: argparse.Namespace) -> int:
     bar = _Bar()
     result = plan(body, mps, config, solver=args.solver, stop=MaxRuntime(args.time_limit),
                   seed=args.seed, workers=args.workers, progress=bar,
-                  compare_seconds=args.compare, params=params)
+                  compare_seconds=args.compare, params=params, bound_seconds=args.bound_time)
     bar.close()
     args.outdir.mkdir(parents=True, exist_ok=True)
     result.save(args.outdir / "plan.json")

@@ -194,10 +194,16 @@ class PlanConfig(_Model):
     hole_touches: int = Field(4, ge=3, le=64, description="touches around a hole or thread")
     clearance_margin: float = Field(100.0, gt=0, description="baseline clearance cube margin")
     orientations: Literal["fixed", "joint"] = Field(
-        "fixed", description="fixed: each MP's closest free head orientation; joint: chosen "
-                             "with the sequence from a few candidates per MP")
+        "joint", description="joint: each MP's head orientation chosen with the sequence "
+                             "from its free candidates; fixed: each MP's closest free "
+                             "orientation (the rule before, kept for comparison)")
     orientation_rounds: int = Field(4, ge=1, le=50, description="joint: rounds of exact "
                                     "orientation assignment and re-sequencing")
+    touch_angle_weight: float = Field(
+        0.01, ge=0, description="joint: seconds charged per degree a touch leans from -n "
+                                "beyond preferred_touch_angle (trades touch quality for time)")
+    preferred_touch_angle: float = Field(
+        0.0, ge=0, lt=90, description="joint: touch lean from -n, deg, that costs nothing")
     probe: ProbeConfig = ProbeConfig()
     machine: MachineConfig = MachineConfig()
 
@@ -211,6 +217,9 @@ class PlanConfig(_Model):
         if self.search_margin < self.clearance:
             raise ValueError("search_margin (epsilon) must be at least clearance (D0), or the "
                              "DSV box misses nodes that are within D0 of the segment")
+        if self.preferred_touch_angle > self.probe.max_touch_angle:
+            raise ValueError("preferred_touch_angle must be at most probe.max_touch_angle: no "
+                             "orientation leaning more may measure")
         if sum(c * c for c in self.home_normal) == 0:
             raise ValueError("home_normal is zero")
         if self.safety_distance - self.probe.tip_diameter / 2 < self.min_approach:

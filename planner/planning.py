@@ -6,7 +6,7 @@ import contextlib
 import itertools
 import threading
 import time
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -32,8 +32,16 @@ from planner.paths.matrix import (
     with_via_points,
 )
 from planner.points import MPSet
-from planner.probe.orientations import Candidates, assign_orientations, orientation_candidates
+from planner.probe.orientations import (
+    Candidates,
+    assign_orientations,
+    least_rotation,
+    orientation_candidates,
+    reinsert,
+    touch_cost,
+)
 from planner.sequencing import (
+    Bound,
     MaxRuntime,
     SolveResult,
     SolverParams,
@@ -41,6 +49,7 @@ from planner.sequencing import (
     TourProblem,
     lower_bound,
     solve,
+    tour_bound,
 )
 from planner.tolerances import tol
 from planner.verify import Contact, verify_plan
@@ -105,6 +114,13 @@ class PlanResult:
         s = self.plan.summary
         lines.append(f"MPs measured: {s.measured}, inaccessible: {len(s.inaccessible)}")
         lines.extend(f"  {k}: {why}" for k, why in s.inaccessible.items())
+        lines.append("baseline: a competent hand program of the same MPs (each MP's closest "
+                     "free tip, grouped by tip, nearest-neighbour sweeps)")
+        lines.append(f"optimised {s.touch_line()}")
+        lines.append(f"baseline  {self.baseline.summary.touch_line()}")
+        fixed = self.fixed_orientations()
+        if fixed:
+            lines.append(fixed)
         lines.append(f"solver {self.solver}: tour {self.tour_cost:.1f} s, lower bound "
                      f"{self.lower_bound:.1f} s, gap {100 * self.gap:.2f}%")
         if self.verification:
@@ -116,6 +132,17 @@ class PlanResult:
         lines.append("stages: " + ", ".join(f"{k} {v:.1f} s" for k, v in
                                             self.stage_seconds.items()))
         return "\n".join(lines)
+
+    def fixed_orientations(self) -> str:
+        """The joint orientations against the fixed rule with the same solver and budget, on
+        the tip-only matrix (empty when the plan used the fixed rule)."""
+        st = self.matrix_stats
+        if "tour_cost_fixed_orientations" not in st:
+            return ""
+        fixed, joint = st["tour_cost_fixed_orientations"], st["tour_cost_joint_orientations"]
+        return (f"orientations chosen with the sequence: tour {joint:.1f} s on the matrix "
+                f"against {fixed:.1f} s with each MP's closest free orientation, same solver "
+                f"and budget ({joint / fixed:.2f}x)")
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data for JSON."""
@@ -202,14 +229,30 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
     return Sequencing([int(nodes[k]) for k in result.tour], result, found, inaccessible)
 
 
+JOINT_STARTS = 2
+"""Tours on the optimistic matrix the joint search starts from (the solver's runs differ,
+and the best of two varies less than one)."""
+
+
 def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Candidates,
                    config: PlanConfig, solver: str, seconds: float, seed: int,
                    params: SolverParams | Mapping[str, object] | None,
                    report: Callable[[float], None] | None = None
                    ) -> tuple[TimeMatrix, Sequencing, list[float]]:
-    """Orientations chosen with the order: for the current tour, every MP's orientation
-    exactly (:func:`assign_orientations`); then a new tour on the matrix those give; for
-    ``config.orientation_rounds`` rounds or until the tour stops getting cheaper.
+    """Orientations chosen with the order.
+
+    A first tour is found on an optimistic matrix (every pair at its least rotation over
+    the two MPs' candidates, :func:`least_rotation`), so MPs that can share an orientation
+    come together (:data:`JOINT_STARTS` such tours). Then, from each, for
+    ``config.orientation_rounds`` rounds or until nothing gets cheaper: every MP's
+    orientation exactly for the current tour (:func:`assign_orientations`), and a new tour
+    on the matrix those give. The objective is the tour's time plus its touches'
+    :func:`touch_cost`; when nothing beats the fixed rule's tour ``seq``, that tour is kept.
+
+    Parameters
+    ----------
+    seconds : float
+        The solver's budget for each tour.
 
     Returns
     -------
@@ -218,25 +261,53 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     seq : Sequencing
         The cheapest tour found, on ``tm``.
     history : list of float
-        The tour cost at the start and after each round, s.
+        The objective of the fixed tour and of each kept improvement, s.
     """
-    history = [seq.result.cost]
+    def objective(m: TimeMatrix, tour: list[int]) -> float:
+        legs = itertools.pairwise([*tour, 0])
+        return (float(sum(m.times[i, j] for i, j in legs))
+                + sum(touch_cost(m.poses[v - 1], config) for v in tour if v))
+
+    history = [objective(tm, seq.tour)]
+    best_tm, best = tm, seq
     rounds = config.orientation_rounds
-    for r in range(rounds):
-        poses = list(tm.poses)
-        stops = [v for v in seq.tour if v != 0]
-        picks = assign_orientations(seq.tour, candidates.poses, config.home_angles, config)
-        for v, k in zip(stops, picks, strict=True):
-            poses[v - 1] = candidates.poses[v - 1][k]
-        moved = with_poses(tm, poses, config)
-        again = sequence(moved, mps, solver, MaxRuntime(seconds), seed, params, bound=False)
-        if report is not None:
-            report((r + 1) / rounds)
-        if again.result.cost >= history[-1] - tol.time:
-            break
-        tm, seq = moved, again
-        history.append(seq.result.cost)
-    return tm, seq, history
+    optimistic = tm.translation + least_rotation(candidates.poses, config.home_angles, config)
+    for start in range(JOINT_STARTS):
+        tour = sequence(replace(tm, times=optimistic), mps, solver, MaxRuntime(seconds),
+                        seed + start, params, bound=False)
+        for r in range(rounds):
+            poses = list(tm.poses)
+            picks = assign_orientations(tour.tour, candidates.poses, config.home_angles, config)
+            for v, k in zip([v for v in tour.tour if v != 0], picks, strict=True):
+                poses[v - 1] = candidates.poses[v - 1][k]
+            moved = with_poses(tm, poses, config)
+            priced = objective(moved, tour.tour)
+            if priced < history[-1] - tol.time:
+                cost = float(sum(moved.times[i, j]
+                                 for i, j in itertools.pairwise([*tour.tour, 0])))
+                best_tm, best = moved, replace(tour, result=replace(tour.result, cost=cost))
+                history.append(priced)
+            again = sequence(moved, mps, solver, MaxRuntime(seconds), seed + start, params,
+                             bound=False)
+            if report is not None:
+                report((start * rounds + r + 1) / (JOINT_STARTS * rounds))
+            if objective(moved, again.tour) >= min(priced, history[-1]) - tol.time:
+                break
+            tour = again
+            if objective(moved, again.tour) < history[-1] - tol.time:
+                best_tm, best = moved, again
+                history.append(objective(moved, again.tour))
+    if best_tm is not tm:  # polish: move single MPs into better places and orientations
+        order, polished = reinsert(best.tour, list(best_tm.poses), candidates.poses,
+                                   tm.translation, config.home_angles, config)
+        moved = with_poses(best_tm, [p if p is not None else best_tm.poses[i]
+                                     for i, p in enumerate(polished)], config)
+        if objective(moved, order) < history[-1] - tol.time:
+            cost = float(sum(moved.times[i, j] for i, j in itertools.pairwise([*order, 0])))
+            best_tm = moved
+            best = replace(best, tour=order, result=replace(best.result, cost=cost))
+            history.append(objective(moved, order))
+    return best_tm, best, history
 
 
 INSERT_TRIES = 60
@@ -332,6 +403,37 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
                    inaccessible={**seq.inaccessible, **dropped}), times, moved
 
 
+def run_direction(seq: Sequencing, legs: LegPlanner, workers: int = 1) -> Sequencing:
+    """The tour run the way round its legs are safer and quicker.
+
+    On a symmetric matrix a tour and its reverse cost the same, and the solver returns
+    either; but the machine's legs are not symmetric (the head turns at the leg's start,
+    lifted or not), so one way round can meet unsafe legs the other does not. The legs of
+    both ways that turn are realised (side by side in ``workers``; a leg that does not turn
+    is the same either way) and the way with fewer unsafe legs, then the shorter realised
+    time, is kept; a tie keeps ``seq`` as it is.
+
+    Returns
+    -------
+    Sequencing
+    """
+    forward = list(itertools.pairwise([*seq.tour, 0]))
+    back = [(j, i) for i, j in reversed(forward)]
+    turns = {(i, j) for i, j in back if legs.tm.rotation[i, j] > 0}
+    known = set(forward) | turns
+    legs.prefetch(forward + sorted(turns), workers)
+
+    def rank(pairs: list[tuple[int, int]]) -> tuple[int, float]:
+        # a leg without a turn runs the same path in the same orientation either way, so
+        # the reverse's unsafe legs and time differ only on the legs that turn
+        got = [legs.leg(i, j) if (i, j) in known else legs.leg(j, i) for i, j in pairs]
+        return (sum(g is None for g in got), sum(g.time for g in got if g is not None))
+
+    if rank(back) < rank(forward):
+        return replace(seq, tour=[0, *seq.tour[1:][::-1]])
+    return seq
+
+
 VERIFY_ROUNDS = 8
 """Times the tour is repaired after the verifier finds a contact, before planning fails."""
 
@@ -377,15 +479,32 @@ def take_back_contacts(contacts: list[Contact], seq: Sequencing, mps: MPSet,
     return replace(seq, tour=tour, inaccessible={**seq.inaccessible, **dropped})
 
 
-def _bounded(tm: TimeMatrix, seq: Sequencing) -> Sequencing:
-    """``seq`` with the lower bound of the tip-only matrix over the MPs its tour visits.
+class _Bounds:
+    """Lower bounds of the tip-only matrix over sets of nodes, each computed once, each
+    within ``seconds`` (the last one's :class:`Bound` is kept for the plan's statistics)."""
 
-    Realised legs cost at least as much as their tip-only entries but for the few a swung
-    start shortens, so this is a close bound, not a certified one.
-    """
-    nodes = np.array(sorted(seq.tour))
-    return replace(seq, bound=lower_bound(TourProblem(tm.times[np.ix_(nodes, nodes)]),
-                                          upper=seq.result.cost))
+    def __init__(self, tm: TimeMatrix, seconds: float | None) -> None:
+        self.tm, self.seconds = tm, seconds
+        self._known: dict[tuple[int, ...], Bound] = {}
+        self.last: Bound | None = None
+
+    def over(self, nodes: Sequence[int], upper: float) -> float:
+        """The bound over ``nodes`` (home among them), ``upper`` a tour cost on them."""
+        key = tuple(sorted(nodes))
+        if key not in self._known:
+            index = np.array(key)
+            self._known[key] = tour_bound(TourProblem(self.tm.times[np.ix_(index, index)]),
+                                          upper=upper, seconds=self.seconds)
+        self.last = self._known[key]
+        return self.last.value
+
+    def bounded(self, seq: Sequencing) -> Sequencing:
+        """``seq`` with the bound over the MPs its tour visits.
+
+        Realised legs cost at least as much as their tip-only entries but for the few a
+        swung start shortens, so this is a close bound, not a certified one.
+        """
+        return replace(seq, bound=self.over(seq.tour, seq.result.cost))
 
 
 @contextlib.contextmanager
@@ -433,7 +552,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
          chunk_runner: ChunkRunner | None = None,
          compare_seconds: float | None = None,
          params: SolverParams | Mapping[str, object] | None = None,
-         verify: bool = True) -> PlanResult:
+         verify: bool = True, bound_seconds: float | None = 30.0) -> PlanResult:
     """Plan the inspection of ``mps`` on ``body``: matrix, sequence, path and baseline.
 
     Parameters
@@ -464,6 +583,9 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     verify : bool
         Replay the optimised plan with the whole probe assembly (:func:`planner.verify.
         verify_plan`) and keep its report in the result.
+    bound_seconds : float, optional
+        Time budget of each lower bound (None: until it converges); the statistics say
+        whether it converged (``lower_bound_complete``).
 
     Returns
     -------
@@ -493,23 +615,28 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         with _time_progress(lambda f: report("sequence", f), stop):
             seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
     orientation_stats: dict[str, float] = {}
+    fixed_tm = tm  # the fixed rule's poses: the hand-programmed baseline's tips
     frame = head_frame(config.machine, mps.normals)
     if config.orientations == "joint":
         candidates = orientation_candidates(tm.points[1:], mps, tm.poses, config,
-                                            checker.bvh, frame)
-        seconds = stop.seconds / 2 if isinstance(stop, MaxRuntime) else 2.0
+                                            checker.bvh, frame, workers)
+        seconds = stop.seconds / 4 if isinstance(stop, MaxRuntime) else 1.0
+        fixed_cost = seq.result.cost
         tm, seq, history = joint_sequence(tm, mps, seq, candidates, config, solver, seconds,
                                           seed, params, lambda f: report("orientations", f))
-        orientation_stats = {"orientation_cover": len(candidates.cover),
+        orientation_stats = {"orientation_palette": len(candidates.palette),
                              "orientation_candidates": int(sum(candidates.counts)),
                              "orientation_rounds_kept": len(history) - 1,
-                             "tour_cost_fixed_orientations": history[0]}
+                             "tour_cost_fixed_orientations": fixed_cost,
+                             "tour_cost_joint_orientations": seq.result.cost}
     legs = LegPlanner(tm, checker, config, frame)
     times["sequence"] = time.perf_counter() - t
     t = time.perf_counter()
     report("legs", 0.0)
+    seq = run_direction(seq, legs, workers)
     seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers)
-    seq = _bounded(tm, seq)
+    bounds = _Bounds(tm, bound_seconds)
+    seq = bounds.bounded(seq)
     times["legs"] = time.perf_counter() - t
     comparison = []
     if compare_seconds:
@@ -522,9 +649,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
             report("compare", (k + 1) / 4)
         # one bound for all four (the bound's step size depends on the upper cost it is
         # given, so a bound per run moved every gap against its own yardstick)
-        nodes = np.array(sorted(runs[0][1].tour))
-        common = lower_bound(TourProblem(tm.times[np.ix_(nodes, nodes)]),
-                             upper=min(r.result.cost for _, r in runs))
+        common = bounds.over(runs[0][1].tour, min(r.result.cost for _, r in runs))
         for name, r in runs:
             comparison.append({"solver": name, "cost": r.result.cost,
                                "runtime": r.result.runtime, "iterations": r.result.iterations,
@@ -561,16 +686,20 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         times["legs"] += time.perf_counter() - t
     if repairs:  # the tour lost MPs: bound what it visits now
         t = time.perf_counter()
-        seq = _bounded(tm, seq)
+        seq = bounds.bounded(seq)
         times["legs"] += time.perf_counter() - t
     t = time.perf_counter()
-    base = baseline_plan(tm, mps, checker, config, body.bounds, seq.inaccessible)
+    base = baseline_plan(fixed_tm, mps, checker, config, body.bounds, seq.inaccessible,
+                         seq.tour)
     times["assemble"] += time.perf_counter() - t
     report("done", 1.0)
     stats = {k: v for k, v in vars(tm.stats).items()}
     stats["mps_moved_off_unsafe_legs"] = rounds
     stats.update(orientation_stats)
     stats["verifier_repairs"] = repairs
+    if bounds.last is not None:
+        stats["lower_bound_complete"] = bounds.last.complete
+        stats["lower_bound_seconds"] = bounds.last.seconds
     # what the tip-only matrix says the final tour costs, beside what its realised legs cost
     stats["tour_cost_on_matrix"] = float(sum(tm.times[i, j]
                                              for i, j in itertools.pairwise([*seq.tour, 0])))

@@ -97,4 +97,6 @@ def test_solver_parameters_from_the_file_reach_the_solver(tmp_path, monkeypatch)
     assert main(["plan", str(mesh), str(csv), "--config", str(cfg), "--workers", "1",
                  "--solver", "sa", "--solver-params", str(params), "--time-limit", "0.2",
                  "-o", str(tmp_path / "out")]) == 0
-    assert seen == [("sa", SAParams(cooling=0.5, moves_per_temperature=3, t0_fraction=1.0))]
+    # the fixed rule's tour and every tour of the joint orientation search
+    want = ("sa", SAParams(cooling=0.5, moves_per_temperature=3, t0_fraction=1.0))
+    assert seen and all(call == want for call in seen)

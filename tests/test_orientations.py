@@ -5,6 +5,7 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
+import pytest
 
 from planner.config import PlanConfig
 from planner.probe.head import index_grid, rotation_time, stylus_direction
@@ -66,7 +67,8 @@ def test_joint_orientations_share_one_direction_where_the_fixed_rule_alternates(
     """MPs whose normals lean 25 deg alternately to either side: the fixed rule takes each
     one's closest orientation and turns the head between every pair; chosen with the
     sequence, one vertical orientation serves all of them. Same MPs, fewer rotations, less
-    time, and the verifier finds no contact in either plan."""
+    time, and the verifier finds no contact in either plan. The summary shows the price:
+    every touch then leans 25 deg (the 15-30 band), where the fixed rule's lean least."""
     from planner.planning import plan
     from planner.points import MPSet
     from planner.sequencing import MaxIterations
@@ -86,4 +88,53 @@ def test_joint_orientations_share_one_direction_where_the_fixed_rule_alternates(
     assert joint.probe_directions < fixed.probe_directions
     assert joint.total_time < fixed.total_time
     assert got["joint"].verification["contacts"] == got["fixed"].verification["contacts"] == []
-    assert got["joint"].matrix_stats["orientation_cover"] >= 1
+    assert got["joint"].matrix_stats["orientation_palette"] >= 1
+    assert joint.touch_angles == {"15-30": 8}
+    assert joint.touch_angle_max == pytest.approx(25.0)
+    assert fixed.touch_angle_mean < joint.touch_angle_mean
+
+
+def test_the_optimistic_matrix_takes_each_pairs_least_rotation() -> None:
+    """Every entry is the least rotation time over the two MPs' candidate pairs (the
+    candidates enumerated pair by pair); home is one orientation; MPs without candidates
+    are out of reach."""
+    from planner.probe.orientations import least_rotation
+
+    rng = np.random.default_rng(3)
+    grid = index_grid(CFG.probe)
+    choices = [[Pose((float(a), float(b)), 0.0) for a, b in grid[rng.choice(len(grid), k)]]
+               for k in (1, 3, 2, 4, 3)] + [[]]
+    got = least_rotation(choices, (0.0, 0.0), CFG)
+    nodes = [[(0.0, 0.0)], *[[p.angles for p in c] for c in choices]]
+    for i, j in itertools.product(range(len(nodes)), repeat=2):
+        if i == j:
+            assert got[i, j] == 0.0
+        elif not nodes[i] or not nodes[j]:
+            assert got[i, j] == np.inf
+        else:
+            want = min(float(rotation_time(np.array(a), np.array(b), CFG))
+                       for a in nodes[i] for b in nodes[j])
+            assert got[i, j] == want
+
+
+def test_the_touch_weight_trades_a_leaning_touch_against_rotation() -> None:
+    """From home at A30B0 an MP can be touched without turning but leaning 40 deg, or after
+    a 7.5 deg turn (out and back: 15.6 s) square to its surface. The default small weight
+    keeps the lean; at 1 s per degree the turn is cheaper; with 40 deg preferred the lean
+    is free again."""
+    choices = [[Pose((37.5, 0.0), 0.0), Pose((30.0, 0.0), 40.0)]]
+
+    def pick(**kw: float) -> int:
+        return assign_orientations([0, 1], choices, (30.0, 0.0), PlanConfig(**kw))[0]
+
+    assert pick() == 1
+    assert pick(touch_angle_weight=1.0) == 0
+    assert pick(touch_angle_weight=1.0, preferred_touch_angle=40.0) == 1
+
+
+def test_a_preferred_touch_angle_beyond_the_touch_limit_is_refused() -> None:
+    import pydantic
+    import pytest
+
+    with pytest.raises(pydantic.ValidationError, match="preferred_touch_angle"):
+        PlanConfig(preferred_touch_angle=50.0)

@@ -161,7 +161,8 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
                       stop=MaxRuntime(solver["time_limit"]), seed=solver["seed"],
                       progress=report, checker=checker, chunk_runner=runner,
                       compare_seconds=solver.get("compare_seconds"),
-                      params=solver.get("params"))
+                      params=solver.get("params"),
+                      bound_seconds=solver.get("bound_seconds", 30.0))
         status = "succeeded"
         finish(db, job_id, worker, status, result=json.dumps(result.to_dict()))
     except JobStopped as stop:

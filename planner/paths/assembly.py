@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import itertools
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -22,6 +22,9 @@ from planner.tolerances import tol
 
 if TYPE_CHECKING:
     from planner.paths.legs import Leg
+
+TOUCH_BANDS = (0.0, 5.0, 15.0, 30.0, 45.0, 90.0)
+"""Edges of the touch-angle bands the summary counts MPs in, deg."""
 
 MOVE_KINDS = ("rotate", "transition", "dummy", "touch", "retract", "position")
 """``transition`` ends at an approach point or home, ``dummy`` at a dummy point."""
@@ -71,6 +74,11 @@ class Summary:
     total_time: float
     measured: int
     inaccessible: dict[str, str] = field(default_factory=dict)
+    touch_angle_mean: float = 0.0
+    """Mean angle between the stylus and -n over the measured MPs, deg."""
+    touch_angle_max: float = 0.0
+    touch_angles: dict[str, int] = field(default_factory=dict)
+    """MPs per band of that angle (:data:`TOUCH_BANDS`), e.g. ``{"0-5": 120, ...}``."""
 
     @staticmethod
     def format_value(label: str, value: float, thousands: bool = False) -> str:
@@ -96,7 +104,21 @@ class Summary:
                 ("number of dummy points", self.dummy_points),
                 ("number of probe directions", self.probe_directions),
                 ("number of translation segments", self.translation_segments),
+                ("mean touch angle (deg)", self.touch_angle_mean),
                 ("total inspection time (s)", self.total_time)]
+
+    def touch_line(self) -> str:
+        """The touch-angle distribution in one line.
+
+        Examples
+        --------
+        >>> Summary(0, 0, 0, 0, 0, 0, 0, 0, 2, touch_angle_mean=8.0, touch_angle_max=12.0,
+        ...         touch_angles={"0-5": 1, "5-15": 1}).touch_line()
+        'touch angle from -n: 0-5 deg 1, 5-15 deg 1; mean 8.0 deg, max 12.0 deg'
+        """
+        bands = ", ".join(f"{band} deg {count}" for band, count in self.touch_angles.items())
+        return (f"touch angle from -n: {bands or 'none'}; mean {self.touch_angle_mean:.1f} "
+                f"deg, max {self.touch_angle_max:.1f} deg")
 
 
 @dataclass(frozen=True)
@@ -176,8 +198,18 @@ class PathBuilder:
         for p, kind in zip(path.points[1:], path.kinds, strict=True):
             self.go(kind, p, mp.id)
 
-    def summary(self, measured: int, inaccessible: dict[str, str]) -> Summary:
-        """Table 4 of the moves so far."""
+    def summary(self, measured: int, inaccessible: dict[str, str],
+                touch_angles: Sequence[float] = ()) -> Summary:
+        """Table 4 of the moves so far; ``touch_angles`` are the measured MPs' angles between
+        stylus and -n, deg."""
+        leans = np.asarray(touch_angles, dtype=np.float64)
+        # a band holds lo < angle <= hi (the first also 0): a touch at the 45 deg limit
+        # belongs with those inside it
+        band = np.digitize(leans, TOUCH_BANDS[1:-1], right=True)
+        counts = np.bincount(band, minlength=len(TOUCH_BANDS) - 1)
+        bands = {f"{lo:g}-{hi:g}": int(c)
+                 for lo, hi, c in zip(TOUCH_BANDS[:-1], TOUCH_BANDS[1:], counts, strict=True)
+                 if c}
         def total(*kinds: str) -> float:
             return float(sum(m.time for m in self.moves if m.kind in kinds))
         rot = [m for m in self.moves if m.kind == "rotate"]
@@ -189,7 +221,9 @@ class PathBuilder:
             dummy_points=sum(m.kind == "dummy" for m in self.moves),
             probe_directions=len(self.directions), translation_segments=len(trans),
             total_time=float(sum(m.time for m in self.moves)), measured=measured,
-            inaccessible=inaccessible)
+            inaccessible=inaccessible,
+            touch_angle_mean=float(leans.mean()) if len(leans) else 0.0,
+            touch_angle_max=float(leans.max()) if len(leans) else 0.0, touch_angles=bands)
 
 
 def assemble(tm: TimeMatrix, mps: MPSet, tour: list[int], config: PlanConfig,
@@ -241,7 +275,13 @@ def assemble(tm: TimeMatrix, mps: MPSet, tour: list[int], config: PlanConfig,
         if j:
             b.measure(mps, j - 1)
     sequence = [mps[j - 1].id for j in tour if j]
-    return Plan(name, sequence, b.moves, b.summary(len(sequence), inaccessible))
+    return Plan(name, sequence, b.moves, b.summary(len(sequence), inaccessible,
+                                                   touch_angles(tm, tour)))
+
+
+def touch_angles(tm: TimeMatrix, tour: Sequence[int]) -> list[float]:
+    """The angle between stylus and -n of every MP on ``tour`` (matrix nodes), deg."""
+    return [tm.poses[j - 1].angle_to_normal for j in tour if j]
 
 
 def _run_leg(b: PathBuilder, leg: Leg | None, tm: TimeMatrix, mps: MPSet, config: PlanConfig,

@@ -1,7 +1,12 @@
-"""The hand-programming baseline: what engineers do today in PC-DMIS-style programming.
+"""The hand-programming baseline: a program as a competent engineer writes it today in
+PC-DMIS-style programming, measuring exactly the MPs the plan measures.
 
-Features are measured in their given order, grouped by probe direction (the groups in
-the order their first feature appears). Between two features the probe moves straight
+Each MP takes the tip closest to its normal that is free (the fixed rule, as the
+programming software proposes it). The MPs are grouped by tip: the programmer measures one
+tip's MPs before changing tip, takes next the tip the head turns to quickest from the one it
+holds (the nearest group on a tie), and sweeps each group nearest-neighbour from where the
+probe is (straight-line distance: what the programmer sees on the screen). Between two
+features the probe moves straight
 when that move is free; otherwise it retracts along both normals by the clearance
 distance and moves between those points when that is free; otherwise it retracts along
 the normal to a clearance cube (the body's box grown by the margin), travels on the
@@ -13,6 +18,7 @@ fallback is the optimised local path between the two approach points.
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -22,10 +28,11 @@ from scipy.sparse.csgraph import dijkstra
 from planner.arrays import FloatArray
 from planner.config import PlanConfig
 from planner.geometry.collision import CollisionChecker
-from planner.paths.assembly import PathBuilder, Plan
+from planner.paths.assembly import PathBuilder, Plan, touch_angles
 from planner.paths.localpath import AXES
 from planner.paths.matrix import TimeMatrix
 from planner.points import MPSet
+from planner.probe.head import rotation_time
 from planner.tolerances import tol
 
 
@@ -93,28 +100,63 @@ class ClearanceCube:
         return pts[route] if route else np.empty((0, 3))
 
 
-def baseline_order(tm: TimeMatrix, mps: MPSet) -> list[int]:
-    """Matrix nodes of the accessible MPs, in given order grouped by probe direction."""
+def baseline_order(tm: TimeMatrix, nodes: Sequence[int], config: PlanConfig) -> list[int]:
+    """The order a competent programmer measures ``nodes`` in, from home (0).
+
+    Parameters
+    ----------
+    tm : TimeMatrix
+        With the fixed rule's poses.
+    nodes : sequence of int
+        Matrix nodes (MP index + 1) to measure; each must have a pose.
+    config : PlanConfig
+
+    Returns
+    -------
+    list of int
+        0, then ``nodes`` grouped by head angles: groups by least rotation from the angles
+        the head holds (then by straight distance to the group's nearest MP), each swept
+        nearest-neighbour.
+    """
     groups: dict[tuple[float, float], list[int]] = {}
-    for i, pose in enumerate(tm.poses):
-        if pose.angles is not None:
-            groups.setdefault(pose.angles, []).append(i + 1)
-    return [0, *[node for g in groups.values() for node in g]]
+    for v in nodes:
+        angles = tm.poses[v - 1].angles
+        if angles is None:
+            raise ValueError(f"node {v} has no pose; the baseline measures only posed MPs")
+        groups.setdefault(angles, []).append(v)
+    order = [0]
+    angles, here = config.home_angles, tm.points[0]
+    while groups:
+        turn = {key: round(float(rotation_time(angles, key, config)), 6) for key in groups}
+        gap = {key: float(np.linalg.norm(tm.points[v] - here, axis=1).min())
+               for key, v in groups.items()}
+        angles = min(groups, key=lambda key: (turn[key], gap[key]))
+        left = groups.pop(angles)
+        while left:
+            k = int(np.argmin(np.linalg.norm(tm.points[left] - here, axis=1)))
+            order.append(left.pop(k))
+            here = tm.points[order[-1]]
+    return order
 
 
 def baseline_plan(tm: TimeMatrix, mps: MPSet, checker: CollisionChecker, config: PlanConfig,
-                  body_bounds: FloatArray, inaccessible: dict[str, str]) -> Plan:
+                  body_bounds: FloatArray, inaccessible: dict[str, str],
+                  measured: Sequence[int] | None = None) -> Plan:
     """The hand-programming baseline on the same body, MPs and time model.
 
     Parameters
     ----------
     tm : TimeMatrix
+        With the fixed rule's poses (one per MP, the tip closest to its normal).
     mps : MPSet
     checker : CollisionChecker
     config : PlanConfig
     body_bounds : (2, 3) float
     inaccessible : dict
         MP id to the reason it is left out.
+    measured : sequence of int, optional
+        The matrix nodes the plan measures (default: every MP with a pose); the baseline
+        measures exactly these.
 
     Returns
     -------
@@ -124,7 +166,9 @@ def baseline_plan(tm: TimeMatrix, mps: MPSet, checker: CollisionChecker, config:
     lo = np.minimum(body_bounds[0] - m, np.min(tm.points, axis=0) - m)
     hi = np.maximum(body_bounds[1] + m, np.max(tm.points, axis=0) + m)
     cube = ClearanceCube(lo, hi)
-    order = baseline_order(tm, mps)
+    if measured is None:
+        measured = [i + 1 for i, pose in enumerate(tm.poses) if pose.accessible]
+    order = baseline_order(tm, [v for v in measured if v != 0], config)
     b = PathBuilder(config, tm.points[0], config.home_angles)
     nodes = [*order, 0]
     for i, j in itertools.pairwise(nodes):
@@ -140,7 +184,8 @@ def baseline_plan(tm: TimeMatrix, mps: MPSet, checker: CollisionChecker, config:
         if j:
             b.measure(mps, j - 1)
     sequence = [mps[j - 1].id for j in order if j]
-    return Plan("baseline", sequence, b.moves, b.summary(len(sequence), inaccessible))
+    return Plan("baseline", sequence, b.moves,
+                b.summary(len(sequence), inaccessible, touch_angles(tm, order)))
 
 
 def _hand_legs(tm: TimeMatrix, i: int, j: int, cube: ClearanceCube,

@@ -1,9 +1,11 @@
 """Head orientations chosen together with the sequence (issue 13, first step).
 
-Each MP gets a few candidate orientations: its closest free one (the fixed rule's choice)
-and every orientation of a small cover of all MPs' touch cones that is free for it. For a
-given order, the orientation of every MP is then chosen exactly by dynamic programming over
-the tour (layers of candidates, O(n k^2)), minimising the rotation time; the planner
+Each MP gets candidate orientations: its closest free one (the fixed rule's choice) and
+every orientation of a palette (the fixed rule's orientations and a few touch-cone covers)
+that is free for it. The planner first finds a tour on an optimistic matrix (each pair's
+least rotation over their candidates, :func:`least_rotation`), which groups MPs that can
+share an orientation; for a given order the orientation of every MP is then chosen exactly
+by dynamic programming over the tour (layers of candidates, O(n k^2)), and the planner
 alternates that assignment with re-sequencing on the matrix it gives.
 
 Written here, not taken from a library: the assignment is a shortest path through layered
@@ -14,8 +16,9 @@ index grid; neither is a packaged algorithm with this cost model.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -25,6 +28,7 @@ from planner.config import PlanConfig
 from planner.geometry.bvh import BodyBVH
 from planner.machine import HeadFrame
 from planner.machine.sweep import AssemblySweep
+from planner.parallel import map_in_workers
 from planner.points import MPSet
 from planner.probe.head import index_grid, rotation_time
 from planner.probe.pose import Pose, ProbeShape, in_travel, measuring_moves_free
@@ -59,6 +63,12 @@ def cone_cover(normals: FloatArray, dirs: FloatArray, limit_deg: float) -> IntAr
     return np.array(chosen, dtype=np.int64)
 
 
+COVER_LIMITS = (1.0, 2 / 3, 4 / 9)
+"""Touch-cone covers drawn into the palette, as fractions of ``probe.max_touch_angle``: a
+cover at the full limit gives the fewest orientations, the tighter ones orientations that
+suit MPs the wide cover serves only at the cone's edge (where the pose is often blocked)."""
+
+
 @dataclass(frozen=True)
 class Candidates:
     """Per MP, the orientations it may be measured in, the fixed rule's first.
@@ -67,12 +77,12 @@ class Candidates:
     ----------
     poses : list of list of Pose
         ``poses[i]`` for MP i (empty when it is inaccessible).
-    cover : (c,) int
-        The grid indices of the cover the candidates were drawn from.
+    palette : (c, 2) float
+        The (A, B) orientations the candidates were drawn from.
     """
 
     poses: list[list[Pose]]
-    cover: IntArray
+    palette: FloatArray
 
     @property
     def counts(self) -> list[int]:
@@ -80,11 +90,32 @@ class Candidates:
         return [len(p) for p in self.poses]
 
 
+def orientation_palette(mps: MPSet, fixed: Sequence[Pose], config: PlanConfig,
+                        frame: HeadFrame) -> FloatArray:
+    """The orientations every MP's candidates are drawn from: those the fixed rule gives
+    some MP (each is free somewhere) and those of greedy touch-cone covers at
+    :data:`COVER_LIMITS` of the touch limit.
+
+    Returns
+    -------
+    (c, 2) float
+        (A, B) in degrees, sorted.
+    """
+    probe = config.probe
+    grid = index_grid(probe)
+    dirs = frame.stylus(grid)
+    picked = {(float(a), float(b)) for g in COVER_LIMITS
+              for a, b in grid[cone_cover(mps.normals, dirs, g * probe.max_touch_angle)]}
+    picked |= {p.angles for p in fixed if p.angles is not None}
+    return np.array(sorted(picked), dtype=np.float64).reshape(-1, 2)
+
+
 def orientation_candidates(approach: FloatArray, mps: MPSet, fixed: Sequence[Pose],
-                           config: PlanConfig, bvh: BodyBVH, frame: HeadFrame) -> Candidates:
-    """The fixed pose of every accessible MP, plus each cover orientation within its touch
-    cone and the machine's travel whose whole probe is free at the approach point and on
-    the MP's measuring moves.
+                           config: PlanConfig, bvh: BodyBVH, frame: HeadFrame,
+                           workers: int = 1) -> Candidates:
+    """The fixed pose of every accessible MP, plus each palette orientation
+    (:func:`orientation_palette`) within its touch cone and the machine's travel whose
+    whole probe is free at the approach point and on the MP's measuring moves.
 
     Parameters
     ----------
@@ -96,44 +127,107 @@ def orientation_candidates(approach: FloatArray, mps: MPSet, fixed: Sequence[Pos
     config : PlanConfig
     bvh : BodyBVH
     frame : HeadFrame
+    workers : int
+        Processes for the pose checks.
 
     Returns
     -------
     Candidates
     """
+    palette = orientation_palette(mps, fixed, config, frame)
+    state = {"approach": approach, "mps": mps, "fixed": list(fixed), "config": config,
+             "bvh": bvh, "frame": frame, "palette": palette}
+    pieces = min(len(mps), 4 * workers) if workers > 1 else 1
+    chunks = [c for c in np.array_split(np.arange(len(mps)), pieces) if len(c)]
+    found = [p for chunk in map_in_workers(_candidate_chunk, chunks, state, workers)
+             for p in chunk]
+    return Candidates(found, palette)
+
+
+def _candidate_chunk(state: Mapping[str, Any], chunk: IntArray) -> list[list[Pose]]:
+    config: PlanConfig = state["config"]
+    mps: MPSet = state["mps"]
+    bvh: BodyBVH = state["bvh"]
+    frame: HeadFrame = state["frame"]
+    palette: FloatArray = state["palette"]
     probe = config.probe
-    grid = index_grid(probe)
-    dirs = frame.stylus(grid)
-    cover = cone_cover(mps.normals, dirs, probe.max_touch_angle)
+    dirs = frame.stylus(palette)
     shape = ProbeShape(config, frame)
     sweep = AssemblySweep(bvh, config, frame)
     limit = np.cos(np.radians(probe.max_touch_angle)) - tol.cosine
     reach = probe.stylus_length + probe.body_length
     out: list[list[Pose]] = []
-    for i, pose in enumerate(fixed):
+    for i in chunk.tolist():
+        pose: Pose = state["fixed"][i]
+        q = state["approach"][i]
         if not pose.accessible:
             out.append([])
             continue
+        cosines = -dirs @ mps.normals[i]
         found = [pose]
-        for g in cover:
-            angles = (float(grid[g, 0]), float(grid[g, 1]))
-            cosine = float(-mps.normals[i] @ dirs[g])
-            if angles == pose.angles or cosine < limit:
+        for g in np.flatnonzero(cosines >= limit).tolist():
+            angles = (float(palette[g, 0]), float(palette[g, 1]))
+            if angles == pose.angles:
                 continue
-            if not in_travel((approach[i] - reach * dirs[g])[None], config.machine)[0]:
+            if not in_travel((q - reach * dirs[g])[None], config.machine)[0]:
                 continue
-            if bvh.any_collides(shape.place(approach[i], dirs[g])):
+            if bvh.any_collides(shape.place(q, dirs[g])):
                 continue
             if measuring_moves_free(mps[i], dirs[g], sweep, config):
-                found.append(Pose(angles, float(np.degrees(np.arccos(min(cosine, 1.0))))))
+                touch = float(np.degrees(np.arccos(min(float(cosines[g]), 1.0))))
+                found.append(Pose(angles, touch))
         out.append(found)
-    return Candidates(out, cover)
+    return out
+
+
+def least_rotation(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, float],
+                   config: PlanConfig) -> FloatArray:
+    """The rotation time between every two MPs, each in whichever of its candidates makes
+    it least (an optimistic matrix: a tour on it groups MPs that can share an orientation,
+    and the exact assignment then prices it).
+
+    Parameters
+    ----------
+    choices : sequence of sequences of Pose
+        Per MP its candidates (empty: inaccessible).
+    home_angles : (A, B)
+    config : PlanConfig
+
+    Returns
+    -------
+    (n + 1, n + 1) float
+        Home first; inf to and from MPs without candidates; 0 on the diagonal.
+    """
+    keys = sorted({p.angles for c in choices for p in c if p.angles is not None}
+                  | {home_angles})
+    index = {a: k for k, a in enumerate(keys)}
+    angles = np.array(keys, dtype=np.float64)
+    between = rotation_time(angles[:, None, :], angles[None, :, :], config)  # (P, P)
+    member = np.zeros((len(choices) + 1, len(keys)), dtype=bool)
+    member[0, index[home_angles]] = True
+    for i, c in enumerate(choices):
+        member[i + 1, [index[p.angles] for p in c if p.angles is not None]] = True
+    # from each node, the least rotation to every orientation: (n + 1, P)
+    start = np.where(member[:, :, None], between[None], np.inf).min(axis=1)
+    out = np.empty((len(member), len(member)))
+    for j in range(len(member)):  # a loop over targets keeps memory at (n + 1, P)
+        out[:, j] = np.where(member[j][None, :], start, np.inf).min(axis=1)
+    np.fill_diagonal(out, 0.0)
+    return out
+
+
+def touch_cost(pose: Pose, config: PlanConfig) -> float:
+    """What a touch's lean costs in the joint objective, s: ``touch_angle_weight`` per degree
+    beyond ``preferred_touch_angle``."""
+    lean = max(0.0, pose.angle_to_normal - config.preferred_touch_angle)
+    return config.touch_angle_weight * lean
 
 
 def assign_orientations(tour: Sequence[int], choices: Sequence[Sequence[Pose]],
                         home_angles: tuple[float, float], config: PlanConfig) -> list[int]:
     """The candidate index of every MP on ``tour`` that minimises the tour's rotation time
-    (exact, by dynamic programming over the layers of candidates).
+    plus every touch's :func:`touch_cost` (exact, by dynamic programming over the layers of
+    candidates).
 
     Parameters
     ----------
@@ -154,14 +248,94 @@ def assign_orientations(tour: Sequence[int], choices: Sequence[Sequence[Pose]],
         return []
     home = np.asarray(home_angles, dtype=np.float64)[None]
     angles = [np.array([p.angles for p in choices[i]], dtype=np.float64) for i in stops]
-    cost = rotation_time(home[:, None, :], angles[0][None, :, :], config)[0]  # (k0,)
+    lean = [np.array([touch_cost(p, config) for p in choices[i]]) for i in stops]
+    cost = rotation_time(home[:, None, :], angles[0][None, :, :], config)[0] + lean[0]
     back: list[npt.NDArray[np.int64]] = []
-    for prev, cur in itertools.pairwise(angles):
+    for k, (prev, cur) in enumerate(itertools.pairwise(angles), start=1):
         step = cost[:, None] + rotation_time(prev[:, None, :], cur[None, :, :], config)
         back.append(np.argmin(step, axis=0))
-        cost = step.min(axis=0)
+        cost = step.min(axis=0) + lean[k]
     cost = cost + rotation_time(angles[-1][:, None, :], home[None, :, :], config)[:, 0]
     pick = [int(np.argmin(cost))]
     for b in reversed(back):
         pick.append(int(b[pick[-1]]))
     return pick[::-1]
+
+
+def reinsert(tour: Sequence[int], chosen: Sequence[Pose | None],
+             choices: Sequence[Sequence[Pose]], translation: FloatArray,
+             home_angles: tuple[float, float], config: PlanConfig,
+             passes: int = 10) -> tuple[list[int], list[Pose | None]]:
+    """A local search that moves MPs and changes their orientation in one step: each MP in
+    turn is taken out of the tour and put back where, in whichever of its candidates, the
+    tour's time (translation plus rotation) plus its touch cost grows least; it moves when
+    that is cheaper than where it was. Passes repeat until none moves an MP.
+
+    The alternation of exact assignment and re-sequencing cannot make this move: an MP
+    measured among the wrong neighbours costs two turns, and neither its orientation alone
+    nor its place alone removes them.
+
+    Parameters
+    ----------
+    tour : sequence of int
+        Matrix nodes from home (0).
+    chosen : sequence of Pose or None
+        Per MP, the pose it has now (None for MPs off the tour).
+    choices : sequence of sequences of Pose
+        Per MP, its candidates.
+    translation : (n + 1, n + 1) float
+        Translation time between nodes (inf where no local path).
+    home_angles : (A, B)
+    config : PlanConfig
+    passes : int
+        Most passes.
+
+    Returns
+    -------
+    tour : list of int
+    chosen : list of Pose or None
+    """
+    order = [int(v) for v in tour]
+    poses = list(chosen)
+    angles = np.full((len(poses) + 1, 2), np.nan)
+    angles[0] = home_angles
+    for i, p in enumerate(poses):
+        if p is not None and p.angles is not None:
+            angles[i + 1] = p.angles
+    for _ in range(passes):
+        moved = False
+        for v in [w for w in order if w != 0]:
+            k = order.index(v)
+            a, b = order[k - 1], order[(k + 1) % len(order)]
+            pose = poses[v - 1]
+            assert pose is not None
+            here = (translation[a, v] + translation[v, b] - translation[a, b]
+                    + _turn(angles[a], angles[v], config) + _turn(angles[v], angles[b], config)
+                    - _turn(angles[a], angles[b], config) + touch_cost(pose, config))
+            rest = order[:k] + order[k + 1:]
+            p_nodes, q_nodes = np.array(rest), np.roll(np.array(rest), -1)
+            cand = np.array([c.angles for c in choices[v - 1]], dtype=np.float64)  # (k, 2)
+            lean = np.array([touch_cost(c, config) for c in choices[v - 1]])
+            ap, aq = angles[p_nodes][:, None, :], angles[q_nodes][:, None, :]
+            cost = ((translation[p_nodes, v] + translation[v, q_nodes]
+                     - translation[p_nodes, q_nodes])[:, None]
+                    + rotation_time(ap, cand[None], config)
+                    + rotation_time(cand[None], aq, config)
+                    - rotation_time(ap[:, 0], aq[:, 0], config)[:, None] + lean[None])
+            with np.errstate(invalid="ignore"):
+                best = int(np.nanargmin(np.where(np.isfinite(cost), cost, np.inf)))
+            gap, pick = divmod(best, len(cand))
+            if not cost[gap, pick] < here - tol.time:
+                continue
+            order = [*rest[:gap + 1], v, *rest[gap + 1:]]
+            poses[v - 1] = choices[v - 1][pick]
+            angles[v] = cand[pick]
+            moved = True
+        if not moved:
+            break
+    start = order.index(0)
+    return order[start:] + order[:start], poses
+
+
+def _turn(a: FloatArray, b: FloatArray, config: PlanConfig) -> float:
+    return float(rotation_time(a, b, config))

@@ -68,7 +68,13 @@ Solver <b>{esc(result.solver)}</b>: tour {result.tour_cost:,.1f} s, lower bound
 <p>Frame: machine coordinates, {esc(body.frame)}.</p>
 {_verification(result)}
 <h2>Inspection time against hand programming (Table 4)</h2>
+<p>The baseline is a competent hand program of the same MPs: each MP's closest free tip,
+MPs grouped by tip, groups in order of the quickest turn, each swept nearest-neighbour,
+clearance moves where a straight move is blocked.</p>
 <table><tr><th>metric</th><th>baseline</th><th>optimised</th><th>change</th></tr>{rows}</table>
+<p>Optimised {esc(result.plan.summary.touch_line())}.<br>
+Baseline {esc(result.baseline.summary.touch_line())}.<br>
+{esc(result.fixed_orientations() or "Head orientations: each MP's closest free one.")}</p>
 {solvers}
 <h2>Pictures</h2>{pictures}
 <h2>MPs left out</h2>

@@ -5,7 +5,7 @@ methods behind it, their typed parameters, small stopping criteria, and a lower
 bound for the gap.
 """
 
-from planner.sequencing.bound import lower_bound
+from planner.sequencing.bound import Bound, lower_bound, tour_bound
 from planner.sequencing.params import (
     ACOParams,
     AnySolverParams,
@@ -30,6 +30,7 @@ __all__ = [
     "SOLVERS",
     "ACOParams",
     "AnySolverParams",
+    "Bound",
     "DefaultParams",
     "FirstOf",
     "GAParams",
@@ -48,5 +49,6 @@ __all__ = [
     "solve",
     "solver_name",
     "solver_params",
+    "tour_bound",
     "tour_cost",
 ]

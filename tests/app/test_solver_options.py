@@ -84,4 +84,6 @@ def test_valid_parameters_reach_the_solver(client: TestClient, settings: Setting
     assert r.status_code == 202, r.text
     work_loop(settings, "test-worker", once=True)
     assert client.get(f"/api/v1/jobs/{r.json()['id']}").json()["status"] == "succeeded"
-    assert seen == [("sa", {"t0_fraction": 1.0, "moves_per_temperature": 20, "cooling": 0.5})]
+    # the fixed rule's tour and every tour of the joint orientation search
+    want = ("sa", {"t0_fraction": 1.0, "moves_per_temperature": 20, "cooling": 0.5})
+    assert seen and all(call == want for call in seen)

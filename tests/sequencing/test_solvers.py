@@ -214,3 +214,22 @@ def test_the_default_solver_finds_the_finite_optimum_where_a_2x_penalty_prefers_
         got = solve(TourProblem(c), "default", MaxIterations(1))
         assert got.is_feasible() and got.cost == pytest.approx(best, rel=1e-9)
     assert checked >= 30 and counterexamples >= 3
+
+
+def test_a_bound_out_of_time_says_so_and_stays_below_the_tour() -> None:
+    """With no time at all the Held-Karp search stops after its first block (a few ms) and
+    marks the bound incomplete; with time it converges (complete) to a tighter bound. Both
+    stay below a tour the solver found, and the block-wise search gives the unbudgeted
+    bound."""
+    from planner.sequencing import tour_bound
+    from planner.sequencing.bound import BLOCK_WORK
+
+    problem = _random(300, 5)
+    tour = solve(problem, stop=MaxRuntime(2.0))
+    none = tour_bound(problem, upper=tour.cost, seconds=0.0)
+    full = tour_bound(problem, upper=tour.cost)
+    assert not none.complete and none.iterations == BLOCK_WORK // 300**2
+    assert full.complete and full.iterations > 0
+    assert none.value <= full.value <= tour.cost + 1e-6
+    assert full.value >= 0.97 * tour.cost
+    assert full.value == lower_bound(problem, upper=tour.cost)
