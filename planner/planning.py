@@ -36,10 +36,12 @@ from planner.probe.orientations import (
     Candidates,
     assign_orientations,
     least_rotation,
+    move_runs,
     orientation_candidates,
     reinsert,
     touch_cost,
 )
+from planner.probe.pose import Pose
 from planner.sequencing import (
     Bound,
     MaxRuntime,
@@ -297,9 +299,11 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
             if objective(moved, again.tour) < history[-1] - tol.time:
                 best_tm, best = moved, again
                 history.append(objective(moved, again.tour))
-    if best_tm is not tm:  # polish: move single MPs into better places and orientations
-        order, polished = reinsert(best.tour, list(best_tm.poses), candidates.poses,
-                                   tm.translation, config.home_angles, config)
+    if best_tm is not tm:  # polish: move runs, then single MPs, to better places and orientations
+        order, polished = move_runs(best.tour, list(best_tm.poses), candidates.poses,
+                                    tm.translation, config.home_angles, config)
+        order, polished = reinsert(order, polished, candidates.poses, tm.translation,
+                                   config.home_angles, config)
         moved = with_poses(best_tm, [p if p is not None else best_tm.poses[i]
                                      for i, p in enumerate(polished)], config)
         if objective(moved, order) < history[-1] - tol.time:
@@ -318,7 +322,8 @@ MOVES_PER_MP = 5
 
 
 def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
-                  workers: int = 1) -> tuple[Sequencing, FloatArray, int]:
+                  workers: int = 1, fallback: Sequence[Pose] | None = None
+                  ) -> tuple[Sequencing, FloatArray, int]:
     """Realise every leg of the tour with the whole assembly and move MPs off unsafe ones.
 
     An MP at the end of a leg that no safe route realises is taken out and put back where
@@ -326,6 +331,10 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
     matrix); an MP that fits nowhere is left out with that reason. The tour's cost is then
     the realised legs' time. With ``workers`` > 1 the tour's legs, and the places tried
     for a moved MP, are realised side by side.
+
+    With ``fallback`` poses (the fixed rule's, when the orientations were chosen with the
+    sequence), an MP about to be left out is first given its fallback pose and tried again;
+    the matrix with it is then ``legs.tm``.
 
     Returns
     -------
@@ -340,6 +349,22 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
     times = tm.times.copy()
     tour = list(seq.tour)
     legs.prefetch(itertools.pairwise([*tour, 0]), workers)
+
+    def repose(node: int) -> bool:
+        """Give ``node`` its ``fallback`` pose, when it has another one (the legs planner
+        then holds the matrix with it: ``legs.tm``)."""
+        nonlocal tm
+        if fallback is None or not fallback[node - 1].accessible:
+            return False
+        if fallback[node - 1].angles == tm.poses[node - 1].angles:
+            return False
+        poses = list(tm.poses)
+        poses[node - 1] = fallback[node - 1]
+        tm = with_poses(tm, poses, legs.config)
+        legs.repose(tm, node)
+        times[node, :], times[:, node] = tm.times[node, :], tm.times[:, node]
+        return True
+
     dropped: dict[str, str] = {}
     moved = 0
     tries: dict[int, int] = {}
@@ -382,11 +407,13 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
         tour.remove(node)
         moved += 1
         tries[node] = tries.get(node, 0) + 1
+        if tries[node] > MOVES_PER_MP and repose(node):  # try once more in its other pose
+            tries[node] = 1
         if tries[node] > MOVES_PER_MP:  # it keeps landing next to unsafe legs
             dropped[mps[node - 1].id] = ("no safe place in the tour: the legs to and from "
                                          "it keep meeting unsafe neighbours")
             continue
-        if not insert(node):
+        if not insert(node) and not (repose(node) and insert(node)):
             dropped[mps[node - 1].id] = ("no safe place in the tour: every leg tried to or "
                                          "from it brings a part of the probe assembly "
                                          "closer to the body than its clearance")
@@ -634,7 +661,9 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     t = time.perf_counter()
     report("legs", 0.0)
     seq = run_direction(seq, legs, workers)
-    seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers)
+    fallback = fixed_tm.poses if tm is not fixed_tm else None
+    seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback)
+    tm = legs.tm
     bounds = _Bounds(tm, bound_seconds)
     seq = bounds.bounded(seq)
     times["legs"] = time.perf_counter() - t
@@ -681,7 +710,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         repairs += 1
         t = time.perf_counter()
         seq = take_back_contacts(check.contacts, seq, mps, legs)
-        seq, _, moved = safe_sequence(tm, mps, legs, seq, workers)
+        seq, _, moved = safe_sequence(tm, mps, legs, seq, workers, fallback)
+        tm = legs.tm
         rounds += moved
         times["legs"] += time.perf_counter() - t
     if repairs:  # the tour lost MPs: bound what it visits now

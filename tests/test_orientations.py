@@ -138,3 +138,40 @@ def test_a_preferred_touch_angle_beyond_the_touch_limit_is_refused() -> None:
 
     with pytest.raises(pydantic.ValidationError, match="preferred_touch_angle"):
         PlanConfig(preferred_touch_angle=50.0)
+
+
+def _turns(tour: list[int], poses: list, home: tuple[float, float]) -> int:
+    held = [home, *[poses[v - 1].angles for v in tour if v], home]
+    return sum(a != b for a, b in itertools.pairwise(held))
+
+
+X, Y = Pose((45.0, 90.0), 0.0), Pose((45.0, -90.0), 0.0)
+
+
+def test_reinsertion_moves_an_mp_into_the_orientation_of_its_neighbours() -> None:
+    """MP 4 can be measured in X or Y and was given Y between X-measured MPs: the head
+    turns four times. Taken out and put back in X, it costs nothing extra: two turns."""
+    from planner.probe.orientations import reinsert
+
+    choices = [[X], [X], [X], [Y, X]]
+    tour, poses = reinsert([0, 1, 4, 2, 3], [X, X, X, Y], choices, np.zeros((5, 5)),
+                           (0.0, 0.0), CFG)
+    assert _turns([0, 1, 4, 2, 3], [X, X, X, Y], (0.0, 0.0)) == 4
+    assert poses[3] == X and _turns(tour, poses, (0.0, 0.0)) == 2
+    assert sorted(tour) == [0, 1, 2, 3, 4] and tour[0] == 0
+
+
+def test_a_stretch_in_one_orientation_moves_where_single_mps_cannot() -> None:
+    """X X Y Y X X: moving either X MP of the last pair alone saves no turn (the other
+    still needs one), so the single-MP search leaves the tour; moving the pair as a run
+    joins the X stretches: three turns instead of four."""
+    from planner.probe.orientations import move_runs, reinsert
+
+    choices = [[X], [X], [Y], [Y], [X], [X]]
+    start, given = [0, 1, 2, 3, 4, 5, 6], [X, X, Y, Y, X, X]
+    free = np.zeros((7, 7))
+    single, single_poses = reinsert(start, given, choices, free, (0.0, 0.0), CFG)
+    assert _turns(single, single_poses, (0.0, 0.0)) == 4
+    tour, poses = move_runs(start, given, choices, free, (0.0, 0.0), CFG)
+    assert _turns(tour, poses, (0.0, 0.0)) == 3
+    assert sorted(tour) == start and tour[0] == 0

@@ -57,6 +57,11 @@ class Leg:
     time: float
 
 
+POOL_MIN_LEGS = 64
+"""Fewer legs than this are realised in this process: a pool's start (the planner pickled,
+the body's BVH rebuilt in each worker) costs about a second, a leg some 10 to 30 ms."""
+
+
 class LegPlanner:
     """Realises the legs of a tour with the whole assembly (see the module's docstring).
 
@@ -89,11 +94,21 @@ class LegPlanner:
         todo = [p for p in dict.fromkeys(pairs) if p not in self._cache]
         if not todo:
             return
+        if workers <= 1 or len(todo) < POOL_MIN_LEGS:
+            for i, j in todo:
+                self.leg(i, j)
+            return
         pieces = min(len(todo), 8 * workers) if workers > 1 else 1
         chunks = [todo[k::pieces] for k in range(pieces)]  # interleaved: mixes hard and easy
         for chunk, legs in zip(chunks, map_in_workers(_realise_chunk, chunks, {"planner": self},
                                                       workers), strict=True):
             self._cache.update(zip(chunk, legs, strict=True))
+
+    def repose(self, tm: TimeMatrix, node: int) -> None:
+        """Use ``tm`` from now on, in which ``node`` has another pose: its legs are
+        realised anew."""
+        self.tm = tm
+        self._cache = {k: v for k, v in self._cache.items() if node not in k}
 
     def forbid(self, i: int, j: int) -> None:
         """Mark the leg from node i to node j unsafe (a check outside found a contact on it)."""

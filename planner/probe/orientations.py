@@ -339,3 +339,90 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose | None],
 
 def _turn(a: FloatArray, b: FloatArray, config: PlanConfig) -> float:
     return float(rotation_time(a, b, config))
+
+
+def move_runs(tour: Sequence[int], chosen: Sequence[Pose | None],
+              choices: Sequence[Sequence[Pose]], translation: FloatArray,
+              home_angles: tuple[float, float], config: PlanConfig,
+              passes: int = 10) -> tuple[list[int], list[Pose | None]]:
+    """A local search over runs (maximal stretches of the tour measured in one
+    orientation): each run in turn is taken out and put back, forwards or reversed, in
+    whichever orientation every MP of the run has among its candidates, where the tour's
+    time plus touch cost grows least; it moves when that is cheaper than where it was.
+
+    This is the move the single-MP search (:func:`reinsert`) cannot make: a stretch measured
+    away from the other MPs that share its orientation costs two turns, and moving one of
+    its MPs at a time gains nothing until the last has moved.
+
+    Parameters and returns as :func:`reinsert`.
+    """
+    order = [int(v) for v in tour]
+    poses = list(chosen)
+
+    def angles_of(v: int) -> tuple[float, float]:
+        if v == 0:
+            return home_angles
+        angles = _posed(poses, v).angles
+        assert angles is not None
+        return angles
+
+    def turn(a: tuple[float, float], b: tuple[float, float]) -> float:
+        return float(rotation_time(np.asarray(a), np.asarray(b), config))
+
+    for _ in range(passes):
+        moved = False
+        start = 1
+        while start < len(order):
+            end = start
+            while end + 1 < len(order) and angles_of(order[end + 1]) == angles_of(order[start]):
+                end += 1
+            run = order[start:end + 1]
+            rest = order[:start] + order[end + 1:]
+            a, b = order[start - 1], order[(end + 1) % len(order)]
+            held = angles_of(run[0])
+            lean = sum(touch_cost(_posed(poses, v), config) for v in run)
+            inner = sum(translation[u, w] for u, w in itertools.pairwise(run))
+            flipped = sum(translation[w, u] for u, w in itertools.pairwise(run)) - inner
+            here = (translation[a, run[0]] + translation[run[-1], b] - translation[a, b]
+                    + turn(angles_of(a), held) + turn(held, angles_of(b))
+                    - turn(angles_of(a), angles_of(b)) + lean)
+            shared = set.intersection(*({c.angles for c in choices[v - 1]} for v in run))
+            best: tuple[float, int, tuple[float, float], bool] | None = None
+            p_nodes, q_nodes = np.array(rest), np.roll(np.array(rest), -1)
+            ap = np.array([angles_of(v) for v in rest])
+            aq = np.roll(ap, -1, axis=0)
+            base = translation[p_nodes, q_nodes] + rotation_time(ap, aq, config)
+            for o in sorted(x for x in shared if x is not None):
+                lean_o = sum(touch_cost(next(c for c in choices[v - 1] if c.angles == o),
+                                        config) for v in run)
+                oo = np.asarray(o)[None]
+                for flip in (False, True):
+                    first, last = (run[-1], run[0]) if flip else (run[0], run[-1])
+                    with np.errstate(invalid="ignore"):  # inf - inf: no local path
+                        cost = (translation[p_nodes, first] + translation[last, q_nodes]
+                                + rotation_time(ap, oo, config) + rotation_time(oo, aq, config)
+                                - base + lean_o + (flipped if flip else 0.0))
+                    cost = np.where(np.isfinite(cost), cost, np.inf)
+                    k = int(np.argmin(cost))
+                    if best is None or cost[k] < best[0]:
+                        best = (float(cost[k]), k, o, flip)
+            if best is None or not best[0] < here - tol.time:
+                start = end + 1
+                continue
+            _, k, o, flip = best
+            piece = run[::-1] if flip else run
+            order = [*rest[:k + 1], *piece, *rest[k + 1:]]
+            for v in run:
+                poses[v - 1] = next(c for c in choices[v - 1] if c.angles == o)
+            moved = True
+            start = 1  # the runs have changed: scan again from the start
+        if not moved:
+            break
+    home = order.index(0)
+    return order[home:] + order[:home], poses
+
+
+def _posed(poses: Sequence[Pose | None], v: int) -> Pose:
+    pose = poses[v - 1]
+    assert pose is not None
+    return pose
