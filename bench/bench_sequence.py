@@ -1,9 +1,9 @@
 """Benchmark of sequencing and planning on the 543-MP example and on TSPLIB.
 
-Prints the paper's Table 3 (SA, ACO, GA and the default solver at equal budgets on one
-matrix, with the lower bound and each gap), the optimised plan against the
-hand-programming baseline (Table 4), and the default solver's gap to the proven optimum
-on every TSPLIB instance in ../shared/data/tsplib. Run:
+Prints the optimised plan against a competent hand program of the same MPs (Table 4), the
+paper's Table 3 (SA, ACO, GA and the default solver at equal budgets on the plan's own
+matrix, with its chosen orientations, against one lower bound), and the default solver's
+gap to the proven optimum on every TSPLIB instance in ../shared/data/tsplib. Run:
 ``.venv/bin/python bench/bench_sequence.py [--budget 10] [--skip-tsplib] [--home X,Y,Z]``
 (home defaults to ``HOME`` below, a corner beside the body; ``probepath plan``'s is
 PlanConfig's).
@@ -19,7 +19,7 @@ from pathlib import Path
 from planner.config import PlanConfig
 from planner.example import example
 from planner.io.tsplib import read_tsplib
-from planner.planning import plan, sequence
+from planner.planning import plan
 from planner.sequencing import FirstOf, MaxRuntime, NoImprovement, TourProblem, solve
 
 HOME = (2300.0, -2500.0, 1900.0)
@@ -39,29 +39,28 @@ def main() -> None:
     body, mps = example()
     cfg = PlanConfig(home=home)
     print(f"example: {len(mps)} MPs, home ({args.home}), other settings PlanConfig's defaults")
-    result = plan(body, mps, cfg, stop=MaxRuntime(args.budget))
+    result = plan(body, mps, cfg, stop=MaxRuntime(args.budget), compare_seconds=args.budget)
     print(f"plan: {result.plan.summary.measured} MPs measured, "
           f"{len(result.plan.summary.inaccessible)} left out; stages "
           + ", ".join(f"{k} {v:.1f} s" for k, v in result.stage_seconds.items()))
     print()
-    print("Table 4: hand-programming baseline against the optimised plan")
+    print("Table 4: a competent hand program of the same MPs against the optimised plan")
     print(result.summary())
     print()
 
-    # Table 3: the same matrix for every solver, equal budgets
-    from planner.paths.matrix import build_time_matrix, prepare
-    tm = build_time_matrix(prepare(body, cfg), mps, cfg)
-    print(f"Table 3: solvers on the example matrix, {args.budget:g} s each, 2 cores available")
+    # Table 3: every solver on the plan's own matrix (its chosen orientations), equal
+    # budgets, one lower bound for all
+    rows = result.solver_comparison
+    print(f"Table 3: solvers on the plan's matrix, {args.budget:g} s each, 2 cores available")
     print(f"{'solver':10s}{'cost (s)':>11s}{'runtime (s)':>13s}{'iterations':>12s}"
           f"{'gap to bound':>14s}")
     costs = {}
-    for name in ("sa", "aco", "ga", "default"):
-        seq = sequence(tm, mps, name, MaxRuntime(args.budget), seed=0)
-        r = seq.result
-        costs[name] = r.cost
-        print(f"{name:10s}{r.cost:11.1f}{r.runtime:13.1f}{r.iterations:12d}"
-              f"{100 * (r.cost - seq.bound) / seq.bound:13.2f}%")
-    print(f"lower bound (Held-Karp): {seq.bound:.1f} s; default vs SA: "
+    for row in rows:
+        costs[row["solver"]] = row["cost"]
+        print(f"{row['solver']:10s}{row['cost']:11.1f}{row['runtime']:13.1f}"
+              f"{row['iterations']:12d}{100 * row['gap']:13.2f}%")
+    print(f"lower bound (Held-Karp, one for all): {rows[0]['bound']:.1f} s "
+          f"(converged: {result.matrix_stats.get('lower_bound_complete')}); default vs SA: "
           f"{100 * (costs['default'] - costs['sa']) / costs['sa']:.1f}%")
 
     if args.skip_tsplib or not (TSPLIB / "optima.csv").is_file():

@@ -28,7 +28,7 @@ from planner.paths.matrix import build_time_matrix, prepare
 from planner.planning import plan, sequence
 from planner.points import MPSet
 from planner.report.html import report_html
-from planner.sequencing import SOLVERS, MaxRuntime, SolverName
+from planner.sequencing import SOLVERS, MaxRuntime, SolverName, TourProblem, tour_bound
 
 Command = Callable[[argparse.Namespace], int]
 
@@ -75,10 +75,14 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction[
     mx.add_argument("-o", "--output", type=Path, help="save the matrix as .npz")
     mx.set_defaults(handler=_matrix)
     cp = sub.add_parser("compare", help="compare the solvers on one matrix (the paper's Table 3)",
-                        description="Run SA, ACO, GA and the default solver on one matrix.")
+                        description="Run SA, ACO, GA and the default solver on the matrix "
+                        "of the fixed rule's orientations, against one lower bound (`plan "
+                        "--compare S` runs them on the plan's own matrix).")
     _inputs(cp)
     cp.add_argument("--time-limit", type=float, default=10.0, help="budget per solver, s")
     cp.add_argument("--seed", type=int, default=0)
+    cp.add_argument("--bound-time", type=float, default=30.0, metavar="S",
+                    help="time budget of the lower bound, s")
     cp.set_defaults(handler=_compare)
     return p, sub
 
@@ -234,12 +238,19 @@ def _compare(args: argparse.Namespace) -> int:
     tm = build_time_matrix(checker, mps, config, workers=args.workers,
                            progress=lambda f: bar("matrix", f))
     bar.close()
+    runs = [(name, sequence(tm, mps, name, MaxRuntime(args.time_limit), args.seed, bound=False))
+            for name in ("sa", "aco", "ga", "default")]
+    # one bound for all four, so that every gap has the same yardstick
+    nodes = np.array(sorted(runs[0][1].tour))
+    bound = tour_bound(TourProblem(tm.times[np.ix_(nodes, nodes)]),
+                       upper=min(s.result.cost for _, s in runs), seconds=args.bound_time)
     print(f"{'solver':10s}{'cost (s)':>12s}{'runtime (s)':>13s}{'iterations':>12s}{'gap':>9s}")
-    for name in ("sa", "aco", "ga", "default"):
-        seq = sequence(tm, mps, name, MaxRuntime(args.time_limit), args.seed)
+    for name, seq in runs:
         r = seq.result
-        gap = 100 * (r.cost - seq.bound) / seq.bound if seq.bound else 0.0
+        gap = 100 * (r.cost - bound.value) / bound.value if bound.value else 0.0
         print(f"{name:10s}{r.cost:12.1f}{r.runtime:13.1f}{r.iterations:12d}{gap:8.2f}%")
+    print(f"lower bound {bound.value:.1f} s"
+          + ("" if bound.complete else f" (its {args.bound_time:g} s budget ran out)"))
     return 0
 
 

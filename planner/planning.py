@@ -407,8 +407,6 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
         tour.remove(node)
         moved += 1
         tries[node] = tries.get(node, 0) + 1
-        if tries[node] > MOVES_PER_MP and repose(node):  # try once more in its other pose
-            tries[node] = 1
         if tries[node] > MOVES_PER_MP:  # it keeps landing next to unsafe legs
             dropped[mps[node - 1].id] = ("no safe place in the tour: the legs to and from "
                                          "it keep meeting unsafe neighbours")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import pytest
 import trimesh
 
 from planner.cli import main
@@ -56,6 +57,12 @@ def test_compare_prints_every_solver(tmp_path, capsys) -> None:
     out = capsys.readouterr().out
     for name in ("sa", "aco", "ga", "default"):
         assert f"\n{name}" in out
+    # every gap is measured against the one bound printed below the table
+    bound = float(out.split("lower bound ")[1].split()[0])
+    for line in out.splitlines():
+        if line.split()[:1] and line.split()[0] in ("sa", "aco", "ga", "default"):
+            cost, gap = float(line.split()[1]), float(line.split()[-1].rstrip("%"))
+            assert gap == pytest.approx(100 * (cost - bound) / bound, abs=0.01 + 1e-3 * gap)
 
 
 def test_example_writes_the_body_and_mps(tmp_path) -> None:
