@@ -317,6 +317,10 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
 INSERT_TRIES = 60
 """Positions tried, cheapest first, when an MP is moved off an unsafe leg."""
 
+FALLBACK_TRIES = 12
+"""Places tried for a moved MP in its chosen orientation before it falls back to the fixed
+rule's pose (an unsafe place is the dearest to try: every route of its legs is searched)."""
+
 MOVES_PER_MP = 5
 """Times an MP is moved off unsafe legs before it is left out."""
 
@@ -375,16 +379,16 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
         times[i, j] = np.inf if leg is None else leg.time
         return leg is not None
 
-    def insert(node: int) -> bool:
-        """Put ``node`` where both its legs are safe, the cheapest places first."""
+    def insert(node: int, places: int = INSERT_TRIES) -> bool:
+        """Put ``node`` where both its legs are safe, the ``places`` cheapest first."""
         cycle = [*tour, 0]
         before, after = np.array(cycle[:-1]), np.array(cycle[1:])
         with np.errstate(invalid="ignore"):  # inf - inf where both legs are A_inf
             extra = tm.times[before, node] + tm.times[node, after] - tm.times[before, after]
         gaps = np.argsort(np.where(np.isfinite(extra), extra, np.inf), kind="stable").tolist()
         batch = 2 * workers if workers > 1 else 1  # places realised side by side
-        for first in range(0, min(len(gaps), INSERT_TRIES), batch):
-            tried = gaps[first:min(first + batch, INSERT_TRIES)]
+        for first in range(0, min(len(gaps), places), batch):
+            tried = gaps[first:min(first + batch, places)]
             legs.prefetch([(cycle[p], node) for p in tried] + [(node, cycle[p + 1])
                                                                 for p in tried], workers)
             place = next((p for p in tried
@@ -411,7 +415,11 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
             dropped[mps[node - 1].id] = ("no safe place in the tour: the legs to and from "
                                          "it keep meeting unsafe neighbours")
             continue
-        if not insert(node) and not (repose(node) and insert(node)):
+        other = fallback is not None and fallback[node - 1].angles not in (
+            None, tm.poses[node - 1].angles)
+        # with another pose to fall back on, a few places in this one, then all in that one
+        if not insert(node, FALLBACK_TRIES if other else INSERT_TRIES) and not (
+                repose(node) and insert(node)):
             dropped[mps[node - 1].id] = ("no safe place in the tour: every leg tried to or "
                                          "from it brings a part of the probe assembly "
                                          "closer to the body than its clearance")
