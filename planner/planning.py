@@ -52,6 +52,7 @@ from planner.sequencing import (
     lower_bound,
     solve,
     tour_bound,
+    tour_cost,
 )
 from planner.tolerances import tol
 from planner.verify import Contact, verify_plan
@@ -266,9 +267,8 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         The objective of the fixed tour and of each kept improvement, s.
     """
     def objective(m: TimeMatrix, tour: list[int]) -> float:
-        legs = itertools.pairwise([*tour, 0])
-        return (float(sum(m.times[i, j] for i, j in legs))
-                + sum(touch_cost(m.poses[v - 1], config) for v in tour if v))
+        return tour_cost(tour, m.times) + sum(touch_cost(m.poses[v - 1], config)
+                                              for v in tour if v)
 
     history = [objective(tm, seq.tour)]
     best_tm, best = tm, seq
@@ -285,8 +285,7 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
             moved = with_poses(tm, poses, config)
             priced = objective(moved, tour.tour)
             if priced < history[-1] - tol.time:
-                cost = float(sum(moved.times[i, j]
-                                 for i, j in itertools.pairwise([*tour.tour, 0])))
+                cost = tour_cost(tour.tour, moved.times)
                 best_tm, best = moved, replace(tour, result=replace(tour.result, cost=cost))
                 history.append(priced)
             again = sequence(moved, mps, solver, MaxRuntime(seconds), seed + start, params,
@@ -304,10 +303,9 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
                                     tm.translation, config.home_angles, config)
         order, polished = reinsert(order, polished, candidates.poses, tm.translation,
                                    config.home_angles, config)
-        moved = with_poses(best_tm, [p if p is not None else best_tm.poses[i]
-                                     for i, p in enumerate(polished)], config)
+        moved = with_poses(best_tm, polished, config)
         if objective(moved, order) < history[-1] - tol.time:
-            cost = float(sum(moved.times[i, j] for i, j in itertools.pairwise([*order, 0])))
+            cost = tour_cost(order, moved.times)
             best_tm = moved
             best = replace(best, tour=order, result=replace(best.result, cost=cost))
             history.append(objective(moved, order))
@@ -354,13 +352,16 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
     tour = list(seq.tour)
     legs.prefetch(itertools.pairwise([*tour, 0]), workers)
 
+    def can_repose(node: int) -> bool:
+        """``node`` has a ``fallback`` pose other than the one it has."""
+        return fallback is not None and fallback[node - 1].angles not in (
+            None, tm.poses[node - 1].angles)
+
     def repose(node: int) -> bool:
         """Give ``node`` its ``fallback`` pose, when it has another one (the legs planner
         then holds the matrix with it: ``legs.tm``)."""
         nonlocal tm
-        if fallback is None or not fallback[node - 1].accessible:
-            return False
-        if fallback[node - 1].angles == tm.poses[node - 1].angles:
+        if fallback is None or not can_repose(node):
             return False
         poses = list(tm.poses)
         poses[node - 1] = fallback[node - 1]
@@ -415,10 +416,8 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
             dropped[mps[node - 1].id] = ("no safe place in the tour: the legs to and from "
                                          "it keep meeting unsafe neighbours")
             continue
-        other = fallback is not None and fallback[node - 1].angles not in (
-            None, tm.poses[node - 1].angles)
         # with another pose to fall back on, a few places in this one, then all in that one
-        if not insert(node, FALLBACK_TRIES if other else INSERT_TRIES) and not (
+        if not insert(node, FALLBACK_TRIES if can_repose(node) else INSERT_TRIES) and not (
                 repose(node) and insert(node)):
             dropped[mps[node - 1].id] = ("no safe place in the tour: every leg tried to or "
                                          "from it brings a part of the probe assembly "
@@ -722,6 +721,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         times["legs"] += time.perf_counter() - t
     if repairs:  # the tour lost MPs: bound what it visits now
         t = time.perf_counter()
+        if bounds.tm is not tm:  # an MP fell back to its fixed pose: other rotations
+            bounds = _Bounds(tm, bound_seconds)
         seq = bounds.bounded(seq)
         times["legs"] += time.perf_counter() - t
     t = time.perf_counter()
@@ -737,7 +738,6 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         stats["lower_bound_complete"] = bounds.last.complete
         stats["lower_bound_seconds"] = bounds.last.seconds
     # what the tip-only matrix says the final tour costs, beside what its realised legs cost
-    stats["tour_cost_on_matrix"] = float(sum(tm.times[i, j]
-                                             for i, j in itertools.pairwise([*seq.tour, 0])))
+    stats["tour_cost_on_matrix"] = tour_cost(seq.tour, tm.times)
     return PlanResult(optimised, base, solver, seq.result.cost, seq.bound, times, stats,
                       comparison, verification, describe_machine(config, mps.normals))

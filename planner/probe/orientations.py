@@ -262,10 +262,10 @@ def assign_orientations(tour: Sequence[int], choices: Sequence[Sequence[Pose]],
     return pick[::-1]
 
 
-def reinsert(tour: Sequence[int], chosen: Sequence[Pose | None],
+def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
              choices: Sequence[Sequence[Pose]], translation: FloatArray,
              home_angles: tuple[float, float], config: PlanConfig,
-             passes: int = 10) -> tuple[list[int], list[Pose | None]]:
+             passes: int = 10) -> tuple[list[int], list[Pose]]:
     """A local search that moves MPs and changes their orientation in one step: each MP in
     turn is taken out of the tour and put back where, in whichever of its candidates, the
     tour's time (translation plus rotation) plus its touch cost grows least; it moves when
@@ -279,8 +279,8 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose | None],
     ----------
     tour : sequence of int
         Matrix nodes from home (0).
-    chosen : sequence of Pose or None
-        Per MP, the pose it has now (None for MPs off the tour).
+    chosen : sequence of Pose
+        Per MP, the pose it has now (those off the tour are left as they are).
     choices : sequence of sequences of Pose
         Per MP, its candidates.
     translation : (n + 1, n + 1) float
@@ -293,14 +293,14 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose | None],
     Returns
     -------
     tour : list of int
-    chosen : list of Pose or None
+    chosen : list of Pose
     """
     order = [int(v) for v in tour]
     poses = list(chosen)
     angles = np.full((len(poses) + 1, 2), np.nan)
     angles[0] = home_angles
     for i, p in enumerate(poses):
-        if p is not None and p.angles is not None:
+        if p.angles is not None:
             angles[i + 1] = p.angles
     for _ in range(passes):
         moved = False
@@ -308,7 +308,6 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose | None],
             k = order.index(v)
             a, b = order[k - 1], order[(k + 1) % len(order)]
             pose = poses[v - 1]
-            assert pose is not None
             here = (translation[a, v] + translation[v, b] - translation[a, b]
                     + _turn(angles[a], angles[v], config) + _turn(angles[v], angles[b], config)
                     - _turn(angles[a], angles[b], config) + touch_cost(pose, config))
@@ -341,10 +340,10 @@ def _turn(a: FloatArray, b: FloatArray, config: PlanConfig) -> float:
     return float(rotation_time(a, b, config))
 
 
-def move_runs(tour: Sequence[int], chosen: Sequence[Pose | None],
+def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
               choices: Sequence[Sequence[Pose]], translation: FloatArray,
               home_angles: tuple[float, float], config: PlanConfig,
-              passes: int = 10) -> tuple[list[int], list[Pose | None]]:
+              passes: int = 10) -> tuple[list[int], list[Pose]]:
     """A local search over runs (maximal stretches of the tour measured in one
     orientation): each run in turn is taken out and put back, forwards or reversed, in
     whichever orientation every MP of the run has among its candidates, where the tour's
@@ -362,7 +361,7 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose | None],
     def angles_of(v: int) -> tuple[float, float]:
         if v == 0:
             return home_angles
-        angles = _posed(poses, v).angles
+        angles = poses[v - 1].angles
         assert angles is not None
         return angles
 
@@ -380,7 +379,7 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose | None],
             rest = order[:start] + order[end + 1:]
             a, b = order[start - 1], order[(end + 1) % len(order)]
             held = angles_of(run[0])
-            lean = sum(touch_cost(_posed(poses, v), config) for v in run)
+            lean = sum(touch_cost(poses[v - 1], config) for v in run)
             inner = sum(translation[u, w] for u, w in itertools.pairwise(run))
             flipped = sum(translation[w, u] for u, w in itertools.pairwise(run)) - inner
             here = (translation[a, run[0]] + translation[run[-1], b] - translation[a, b]
@@ -421,8 +420,3 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose | None],
     home = order.index(0)
     return order[home:] + order[:home], poses
 
-
-def _posed(poses: Sequence[Pose | None], v: int) -> Pose:
-    pose = poses[v - 1]
-    assert pose is not None
-    return pose
