@@ -331,8 +331,8 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
     An MP at the end of a leg that no safe route realises is taken out and put back where
     both its new legs are safe, trying the :data:`INSERT_TRIES` cheapest places (by the
     matrix); an MP that fits nowhere is left out with that reason. The tour's cost is then
-    the realised legs' time. With ``workers`` > 1 the tour's legs, and the places tried
-    for a moved MP, are realised side by side.
+    the realised legs' time. With ``workers`` > 1 the tour's legs are realised side by
+    side; the places tried for a moved MP one at a time.
 
     With ``fallback`` poses (the fixed rule's, when the orientations were chosen with the
     sequence), an MP about to be left out is first given its fallback pose and tried again;
@@ -387,15 +387,12 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
         with np.errstate(invalid="ignore"):  # inf - inf where both legs are A_inf
             extra = tm.times[before, node] + tm.times[node, after] - tm.times[before, after]
         gaps = np.argsort(np.where(np.isfinite(extra), extra, np.inf), kind="stable").tolist()
-        batch = 2 * workers if workers > 1 else 1  # places realised side by side
-        for first in range(0, min(len(gaps), places), batch):
-            tried = gaps[first:min(first + batch, places)]
-            legs.prefetch([(cycle[p], node) for p in tried] + [(node, cycle[p + 1])
-                                                                for p in tried], workers)
-            place = next((p for p in tried
-                          if safe(cycle[p], node) and safe(node, cycle[p + 1])), None)
-            if place is not None:
-                tour.insert(place + 1, node)
+        # one place at a time, in this process: a pool's start costs more than a few legs
+        # (:data:`planner.paths.legs.POOL_MIN_LEGS`), and the second leg of a place whose
+        # first is unsafe is never realised
+        for p in gaps[:places]:
+            if safe(cycle[p], node) and safe(node, cycle[p + 1]):
+                tour.insert(p + 1, node)
                 return True
         return False
 
