@@ -51,7 +51,10 @@ class _Workflow(schema.as_state_machine()):  # type: ignore[misc]
             case.body = {"name": "m", "points": MPS}
             case.media_type = "application/json"
         elif name == "create_job":
-            case.body = {**SEEDED, "config": {"home": [100.0, 0.0, 300.0]},
+            # the fixed rule: this phase tests the HTTP surface, and the joint orientation
+            # search's extra solves made the job's end (and so the links followed) vary
+            case.body = {**SEEDED, "config": {"home": [100.0, 0.0, 300.0],
+                                              "orientations": "fixed"},
                          "solver": {"time_limit": 0.5}}
             case.media_type = "application/json"
 
