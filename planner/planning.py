@@ -39,6 +39,7 @@ from planner.probe.orientations import (
     move_runs,
     orientation_candidates,
     reinsert,
+    rotation_bound,
     touch_cost,
 )
 from planner.probe.pose import Pose
@@ -143,9 +144,14 @@ class PlanResult:
         if "tour_cost_fixed_orientations" not in st:
             return ""
         fixed, joint = st["tour_cost_fixed_orientations"], st["tour_cost_joint_orientations"]
-        return (f"orientations chosen with the sequence: tour {joint:.1f} s on the matrix "
+        line = (f"orientations chosen with the sequence: tour {joint:.1f} s on the matrix "
                 f"against {fixed:.1f} s with each MP's closest free orientation, same solver "
                 f"and budget ({joint / fixed:.2f}x)")
+        if "joint_lower_bound" in st:
+            bound = st["joint_lower_bound"]
+            line += (f"; no tour in any of the candidate orientations takes less than "
+                     f"{bound:.1f} s (gap {100 * (self.tour_cost - bound) / bound:.1f}%)")
+        return line
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data for JSON."""
@@ -366,7 +372,7 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
         poses = list(tm.poses)
         poses[node - 1] = fallback[node - 1]
         tm = with_poses(tm, poses, legs.config)
-        legs.repose(tm, node)
+        legs.repose(tm)
         times[node, :], times[:, node] = tm.times[node, :], tm.times[:, node]
         return True
 
@@ -430,6 +436,73 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
     result = replace(seq.result, cost=cost)
     return replace(seq, tour=tour, result=result,
                    inaccessible={**seq.inaccessible, **dropped}), times, moved
+
+
+POLISH_ROUNDS = 3
+"""Rounds of :func:`polish_realised`: each searches on what the realised legs taught and
+realises the tour it finds."""
+
+
+def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: Candidates,
+                    config: PlanConfig, workers: int = 1,
+                    fallback: Sequence[Pose] | None = None) -> tuple[Sequencing, int]:
+    """Move runs and single MPs again once the legs are realised, and keep what is quicker.
+
+    The repair (:func:`safe_sequence`) puts an MP moved off an unsafe leg in the first safe
+    place it finds, often among MPs in other orientations (two turns where there were
+    none). Each round searches (:func:`planner.probe.orientations.move_runs`, then
+    :func:`~planner.probe.orientations.reinsert`) on the tip-only translation with every
+    leg realised so far in its place (its own time, A_inf when unsafe), realises and
+    repairs the tour it finds, and keeps it when it measures no fewer MPs in less time
+    (plus touch cost); else the tour stays as it was and the rounds stop.
+
+    Parameters
+    ----------
+    mps : MPSet
+    legs : LegPlanner
+        Holds the matrix of ``seq``'s poses (``legs.tm``) and the legs realised so far; on
+        return it holds the kept tour's.
+    seq : Sequencing
+        A safe tour (:func:`safe_sequence`); its cost is the realised time.
+    candidates : Candidates
+    config : PlanConfig
+    workers : int
+    fallback : sequence of Pose, optional
+        As for :func:`safe_sequence`.
+
+    Returns
+    -------
+    seq : Sequencing
+    moved : int
+        MPs the kept rounds' repairs moved.
+    """
+    def objective(m: TimeMatrix, s: Sequencing) -> float:
+        return s.result.cost + sum(touch_cost(m.poses[v - 1], config) for v in s.tour if v)
+
+    moved_total = 0
+    for _ in range(POLISH_ROUNDS):
+        here = legs.tm
+        translation = here.translation.copy()
+        for i, j, leg in legs.realised():
+            translation[i, j] = np.inf if leg is None else leg.time - here.rotation[i, j]
+        order, poses = move_runs(seq.tour, list(here.poses), candidates.poses, translation,
+                                 config.home_angles, config)
+        order, poses = reinsert(order, poses, candidates.poses, translation,
+                                config.home_angles, config)
+        trial_tm = with_poses(here, poses, config)
+        estimate = (tour_cost(order, translation + trial_tm.rotation)
+                    + sum(touch_cost(poses[v - 1], config) for v in order if v))
+        if not estimate < objective(here, seq) - tol.time:
+            break
+        legs.repose(trial_tm)
+        trial, _, moved = safe_sequence(trial_tm, mps, legs, replace(seq, tour=order),
+                                        workers, fallback)
+        if (len(trial.inaccessible) > len(seq.inaccessible)
+                or not objective(legs.tm, trial) < objective(here, seq) - tol.time):
+            legs.repose(here)
+            break
+        seq, moved_total = trial, moved_total + moved
+    return seq, moved_total
 
 
 def run_direction(seq: Sequencing, legs: LegPlanner, workers: int = 1) -> Sequencing:
@@ -506,6 +579,27 @@ def take_back_contacts(contacts: list[Contact], seq: Sequencing, mps: MPSet,
         elif node in previous:
             legs.forbid(previous[node], node)
     return replace(seq, tour=tour, inaccessible={**seq.inaccessible, **dropped})
+
+
+def joint_lower_bound(tm: TimeMatrix, tour: Sequence[int], candidates: Candidates,
+                      config: PlanConfig, seconds: float | None) -> dict[str, float]:
+    """A lower bound on the tour cost over the MPs of ``tour`` in any of their candidate
+    orientations: the Held-Karp bound of the tip-only translation (which no orientation
+    changes) plus :func:`planner.probe.orientations.rotation_bound`.
+
+    Returns
+    -------
+    dict
+        ``joint_lower_bound`` and its parts ``joint_bound_translation`` and
+        ``joint_bound_rotation``, s.
+    """
+    nodes = np.array(sorted(set(tour)))
+    translation = tour_bound(TourProblem(tm.translation[np.ix_(nodes, nodes)]),
+                             seconds=seconds).value
+    rotation = rotation_bound([candidates.poses[v - 1] for v in nodes if v],
+                              config.home_angles, config)
+    return {"joint_lower_bound": translation + rotation,
+            "joint_bound_translation": translation, "joint_bound_rotation": rotation}
 
 
 class _Bounds:
@@ -665,6 +759,9 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     seq = run_direction(seq, legs, workers)
     fallback = fixed_tm.poses if tm is not fixed_tm else None
     seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback)
+    if config.orientations == "joint":
+        seq, moved = polish_realised(mps, legs, seq, candidates, config, workers, fallback)
+        rounds += moved
     tm = legs.tm
     bounds = _Bounds(tm, bound_seconds)
     seq = bounds.bounded(seq)
@@ -722,6 +819,11 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
             bounds = _Bounds(tm, bound_seconds)
         seq = bounds.bounded(seq)
         times["legs"] += time.perf_counter() - t
+    joint_bound: dict[str, float] = {}
+    if config.orientations == "joint":
+        t = time.perf_counter()
+        joint_bound = joint_lower_bound(tm, seq.tour, candidates, config, bound_seconds)
+        times["legs"] += time.perf_counter() - t
     t = time.perf_counter()
     base = baseline_plan(fixed_tm, mps, checker, config, body.bounds, seq.inaccessible,
                          seq.tour)
@@ -730,6 +832,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     stats = {k: v for k, v in vars(tm.stats).items()}
     stats["mps_moved_off_unsafe_legs"] = rounds
     stats.update(orientation_stats)
+    stats.update(joint_bound)
     stats["verifier_repairs"] = repairs
     if bounds.last is not None:
         stats["lower_bound_complete"] = bounds.last.complete

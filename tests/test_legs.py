@@ -97,3 +97,29 @@ def test_a_leg_the_tip_clears_under_a_bar_but_the_probe_would_cut_is_lifted_over
     plan = assemble(tm, mps, [0, 1, 2], config, {}, legs=legs.leg)
     report = verify_plan(plan, mps, body, config)
     assert report.ok, report.contacts
+
+
+def test_a_leg_is_realised_for_the_poses_it_joins_and_kept_when_a_pose_comes_back() -> None:
+    """Plate MP P (down) to wall MP W: realised with W at +X it turns; with W given A0 (no
+    turn) it is another leg, and the planner reports only that one as realised in the
+    present poses; with W's pose back, the first leg is returned as it was (not realised
+    again)."""
+    from planner.paths.matrix import with_poses
+    from planner.probe.pose import Pose
+
+    body = plate_with_wall(100.0)
+    mps = MPSet([mp("P", (40, 0, 0), (0, 0, 1)), mp("W", (100, 0, 60), (-1, 0, 0))])
+    config = PlanConfig(home=(40.0, 0.0, 400.0))
+    checker = CollisionChecker(body, config)
+    tm = build_time_matrix(checker, mps, config, workers=1)
+    legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
+    turning = legs.leg(1, 2)
+    assert turning is not None and turning.rotates
+    down = with_poses(tm, [tm.poses[0], Pose((0.0, 0.0), 90.0)], config)
+    legs.repose(down)
+    straight = legs.leg(1, 2)
+    assert straight is not None and not straight.rotates
+    assert [(i, j) for i, j, _ in legs.realised()] == [(1, 2)]
+    assert next(leg for _, _, leg in legs.realised()) is straight
+    legs.repose(tm)
+    assert legs.leg(1, 2) is turning

@@ -175,3 +175,71 @@ def test_a_stretch_in_one_orientation_moves_where_single_mps_cannot() -> None:
     tour, poses = move_runs(start, given, choices, free, (0.0, 0.0), CFG)
     assert _turns(tour, poses, (0.0, 0.0)) == 3
     assert sorted(tour) == start and tour[0] == 0
+
+
+def test_an_mp_measured_at_a_zero_keeps_the_b_of_its_neighbours() -> None:
+    """Between two MPs at A22.5 B-165, one MP points straight along the B axis (A0): with
+    only (0, 0) the head turns B through 165 deg there and back (2 x 187.8 s); offered at
+    every B of the palette it is measured at A0 B-165, and the two turns are A's 22.5 deg
+    (2 x 22.8 s)."""
+    from planner.probe.orientations import with_held_b
+
+    side = Pose((22.5, -165.0), 5.0)
+    down = Pose((0.0, 0.0), 3.0)
+    held = with_held_b([down], [-165.0, 90.0])
+    assert [p.angles for p in held] == [(0.0, 0.0), (0.0, -165.0), (0.0, 90.0)]
+    assert {p.angle_to_normal for p in held} == {3.0}
+    home = (22.5, -165.0)
+    alone = assign_orientations([0, 1, 2, 3], [[side], [down], [side]], home, CFG)
+    assert alone == [0, 0, 0]
+    assert _total([side.angles, down.angles, side.angles], home) == pytest.approx(2 * 187.8)
+    picks = assign_orientations([0, 1, 2, 3], [[side], held, [side]], home, CFG)
+    assert held[picks[1]].angles == (0.0, -165.0)
+    assert _total([side.angles, (0.0, -165.0), side.angles], home) == pytest.approx(2 * 22.8)
+
+
+def test_a_pose_off_a_zero_gets_no_other_b() -> None:
+    """Away from A0 the B angle moves the stylus: such a pose is offered as it is."""
+    from planner.probe.orientations import with_held_b
+
+    assert with_held_b([Pose((7.5, 0.0), 1.0)], [-165.0, 90.0]) == [Pose((7.5, 0.0), 1.0)]
+
+
+def _best_rotation(choices: list[list[Pose]], home: tuple[float, float]) -> float:
+    """The least rotation time over every order, each priced by the exact assignment."""
+    best = np.inf
+    for order in itertools.permutations(range(1, len(choices) + 1)):
+        tour = [0, *order]
+        picks = assign_orientations(tour, choices, home, CFG)
+        best = min(best, _total([choices[v - 1][k].angles for v, k in
+                                 zip(order, picks, strict=True)], home))
+    return best
+
+
+def test_the_rotation_bound_is_what_the_head_must_sweep_and_no_tour_beats_it() -> None:
+    """One MP only at A30 B90, one at A60 B-45 or A45 B-30, one with an A0 candidate (B
+    free): A must reach 45 and come back (90 deg), B 90 and -30 (240 deg), with at least two
+    pauses: 330.6 s. The best of all orders, each exactly assigned, turns three times along
+    that sweep: 330.9 s."""
+    from planner.probe.orientations import rotation_bound
+
+    choices = [[Pose((30.0, 90.0), 0.0)], [Pose((60.0, -45.0), 0.0), Pose((45.0, -30.0), 0.0)],
+               [Pose((15.0, 120.0), 0.0), Pose((0.0, 0.0), 0.0)]]
+    assert rotation_bound(choices, (0.0, 0.0), CFG) == pytest.approx(330.6)
+    assert _best_rotation(choices, (0.0, 0.0)) == pytest.approx(330.9)
+
+
+def test_no_order_and_assignment_turns_the_head_in_less_than_the_rotation_bound() -> None:
+    """Random candidate sets of 5 MPs on the index grid: the bound is never above the best
+    rotation time over all 120 orders with their exact assignments."""
+    from planner.probe.orientations import rotation_bound
+
+    rng = np.random.default_rng(3)
+    grid = index_grid(CFG.probe)
+    for _ in range(15):
+        choices = [[Pose((float(a), float(b)), 0.0)
+                    for a, b in grid[rng.choice(len(grid), int(rng.integers(1, 4)))]]
+                   for _ in range(5)]
+        home = (0.0, 0.0)
+        bound = rotation_bound(choices, home, CFG)
+        assert 0.0 < bound <= _best_rotation(choices, home) + 1e-9

@@ -6,9 +6,11 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import pytest
 
 from planner import planning
 from planner.config import PlanConfig
+from planner.geometry.collision import CollisionChecker
 from planner.paths.legs import Leg, LegPlanner
 from planner.planning import Sequencing, plan, take_back_contacts
 from planner.points import MPSet
@@ -74,3 +76,87 @@ def test_contacts_leave_out_mps_with_unsafe_touches_and_forbid_unsafe_legs() -> 
     assert out.tour == [0, 1]
     assert "probe_body 1.25 mm from the body (clearance 3 mm) on a touch" in out.inaccessible["B"]
     assert legs.forbidden == [(0, 1), (2, 0)]
+
+
+class _MatrixLegs:
+    """A leg planner whose legs cost what the matrix of the present poses says, and whose
+    ``unsafe`` legs (pairs of nodes with the poses' angles) have no safe route: the repair
+    and the polish are tested on their own, without geometry."""
+
+    def __init__(self, tm, config: PlanConfig, unsafe=()) -> None:
+        self.tm, self.config, self.unsafe = tm, config, set(unsafe)
+        self.cache: dict = {}
+
+    def _key(self, i: int, j: int):
+        return (i, j, tuple(self.tm.angles[i]), tuple(self.tm.angles[j]))
+
+    def leg(self, i: int, j: int) -> Leg | None:
+        key = self._key(i, j)
+        if key not in self.cache:
+            self.cache[key] = None if key in self.unsafe else Leg(
+                np.empty((0, 3)), False, self.tm.points[i], self.tm.points[j][None],
+                float(self.tm.times[i, j]))
+        return self.cache[key]
+
+    def prefetch(self, pairs, workers: int) -> None:
+        for i, j in pairs:
+            self.leg(i, j)
+
+    def repose(self, tm) -> None:
+        self.tm = tm
+
+    def realised(self):
+        for (i, j, ai, aj), leg in list(self.cache.items()):
+            if (ai, aj) == self._key(i, j)[2:]:
+                yield i, j, leg
+
+
+def _polish_scene(unsafe_into_x: bool):
+    from planner.paths.matrix import build_time_matrix, with_poses
+    from planner.probe.orientations import Candidates
+    from planner.probe.pose import Pose
+    from planner.sequencing import tour_cost
+    from planner.sequencing.result import SolveResult, Status
+    from tests.scenes import sheet
+
+    x, y = Pose((7.5, 0.0), 7.5), Pose((7.5, 90.0), 7.5)
+    mps = MPSet([mp(f"M{k}", (20.0 * k, 0.0, 0.0), (0, 0, 1)) for k in range(1, 5)])
+    config = PlanConfig(home=(50.0, 0.0, 300.0), home_angles=(7.5, 0.0))
+    tm = build_time_matrix(CollisionChecker(sheet(), config), mps, config, workers=1)
+    given = with_poses(tm, [x, x, y, x], config)  # M3 in Y between MPs in X: four turns
+    unsafe = {(2, 3, (7.5, 0.0), (7.5, 0.0)), (3, 2, (7.5, 0.0), (7.5, 0.0)),
+              (3, 4, (7.5, 0.0), (7.5, 0.0)), (4, 3, (7.5, 0.0), (7.5, 0.0)),
+              (1, 3, (7.5, 0.0), (7.5, 0.0)), (3, 1, (7.5, 0.0), (7.5, 0.0)),
+              (0, 3, (7.5, 0.0), (7.5, 0.0)), (3, 0, (7.5, 0.0), (7.5, 0.0))} \
+        if unsafe_into_x else set()
+    legs = _MatrixLegs(given, config, unsafe)
+    tour = [0, 1, 2, 3, 4]
+    cost = tour_cost(tour, given.times)
+    seq = Sequencing(tour, SolveResult(tour, cost, Status.FEASIBLE, 0, 0.0, "default", []),
+                     0.0, {})
+    candidates = Candidates([[x, y]] * 4, np.array([[7.5, 0.0], [7.5, 90.0]]))
+    return mps, legs, seq, candidates, config, cost, x, y
+
+
+def test_the_polish_moves_an_mp_the_repair_left_in_another_orientation_back_among_its_own(
+        ) -> None:
+    """M3 was left in Y between MPs in X (as a repair leaves a moved MP): the polish gives it
+    X, the head turns only at home, and the realised cost is the old one less the two turns
+    of 90 deg (2 x 90.3 s)."""
+    mps, legs, seq, candidates, config, cost, x, _ = _polish_scene(unsafe_into_x=False)
+    out, moved = planning.polish_realised(mps, legs, seq, candidates, config)
+    assert [legs.tm.poses[v - 1] for v in out.tour if v] == [x] * 4
+    assert sorted(out.tour) == [0, 1, 2, 3, 4] and not out.inaccessible and moved == 0
+    assert out.result.cost == pytest.approx(cost - 2 * 90.3)
+
+
+def test_the_polish_keeps_the_tour_when_the_quicker_one_has_no_safe_legs() -> None:
+    """Every leg to and from M3 in X is unsafe: the polish's tour cannot be realised without
+    moving M3 back into Y, which gains nothing, so the tour given stays (same poses, same
+    cost, every MP measured)."""
+    mps, legs, seq, candidates, config, cost, x, y = _polish_scene(unsafe_into_x=True)
+    out, _ = planning.polish_realised(mps, legs, seq, candidates, config)
+    assert legs.unsafe & set(legs.cache), "the polish tried M3 in X"
+    assert out.tour == seq.tour and out.result.cost == pytest.approx(cost)
+    assert [legs.tm.poses[v - 1] for v in out.tour if v] == [x, x, y, x]
+    assert not out.inaccessible

@@ -194,7 +194,9 @@ class PathBuilder:
         """The measuring moves of MP ``index`` (the probe is at its approach point)."""
         mp = mps[index]
         path = measuring_path(mp, self.config)
-        self.directions.add(self.angles)
+        # at A = 0 the stylus points the same way whatever B is: one probe direction
+        a, b = self.angles
+        self.directions.add((a, 0.0) if abs(a) <= tol.angle_deg else (a, b))
         for p, kind in zip(path.points[1:], path.kinds, strict=True):
             self.go(kind, p, mp.id)
 

@@ -14,7 +14,7 @@ safe is A_inf.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
@@ -57,6 +57,8 @@ class Leg:
     time: float
 
 
+_LegKey = tuple[int, int, float, float, float, float]
+
 POOL_MIN_LEGS = 64
 """Fewer legs than this are realised in this process: a pool's start (the planner pickled,
 the body's BVH rebuilt in each worker) costs about a second, a leg some 10 to 30 ms."""
@@ -81,17 +83,26 @@ class LegPlanner:
         self.config = config
         self.frame = frame
         self.sweep = AssemblySweep(checker.bvh, config, frame)
-        self._cache: dict[tuple[int, int], Leg | None] = {}
+        # keyed by the two nodes and their poses' angles: a leg depends on the poses (where
+        # the head turns, what the assembly sweeps), so a leg realised in one pose is kept
+        # when a node changes pose and comes back
+        self._cache: dict[_LegKey, Leg | None] = {}
+
+    def _key(self, i: int, j: int) -> _LegKey:
+        a = self.tm.angles
+        return (i, j, float(a[i, 0]), float(a[i, 1]), float(a[j, 0]), float(a[j, 1]))
 
     def leg(self, i: int, j: int) -> Leg | None:
-        """The leg from node i to node j, or None when none is safe (cached)."""
-        if (i, j) not in self._cache:
-            self._cache[(i, j)] = self._realise(i, j)
-        return self._cache[(i, j)]
+        """The leg from node i to node j in their present poses, or None when none is safe
+        (cached)."""
+        key = self._key(i, j)
+        if key not in self._cache:
+            self._cache[key] = self._realise(i, j)
+        return self._cache[key]
 
     def prefetch(self, pairs: Iterable[tuple[int, int]], workers: int) -> None:
         """Realise the legs of ``pairs`` not cached yet, in ``workers`` processes."""
-        todo = [p for p in dict.fromkeys(pairs) if p not in self._cache]
+        todo = [p for p in dict.fromkeys(pairs) if self._key(*p) not in self._cache]
         if not todo:
             return
         if workers <= 1 or len(todo) < POOL_MIN_LEGS:
@@ -102,17 +113,24 @@ class LegPlanner:
         chunks = [todo[k::pieces] for k in range(pieces)]  # interleaved: mixes hard and easy
         for chunk, legs in zip(chunks, map_in_workers(_realise_chunk, chunks, {"planner": self},
                                                       workers), strict=True):
-            self._cache.update(zip(chunk, legs, strict=True))
+            self._cache.update(zip([self._key(*p) for p in chunk], legs, strict=True))
 
-    def repose(self, tm: TimeMatrix, node: int) -> None:
-        """Use ``tm`` from now on, in which ``node`` has another pose: its legs are
-        realised anew."""
+    def repose(self, tm: TimeMatrix) -> None:
+        """Use ``tm`` from now on (the same nodes, some in other poses): legs are realised
+        in the poses ``tm`` gives."""
         self.tm = tm
-        self._cache = {k: v for k, v in self._cache.items() if node not in k}
 
     def forbid(self, i: int, j: int) -> None:
-        """Mark the leg from node i to node j unsafe (a check outside found a contact on it)."""
-        self._cache[(i, j)] = None
+        """Mark the leg from node i to node j unsafe in their present poses (a check outside
+        found a contact on it)."""
+        self._cache[self._key(i, j)] = None
+
+    def realised(self) -> Iterator[tuple[int, int, Leg | None]]:
+        """The legs realised so far between nodes in their present poses: (i, j, leg or
+        None when unsafe)."""
+        for (i, j, *angles), leg in list(self._cache.items()):
+            if self._key(i, j)[2:] == tuple(angles):
+                yield i, j, leg
 
     def _time(self, lift: FloatArray, start: FloatArray, rotates: bool, i: int, j: int,
               after: FloatArray, path: FloatArray) -> float:

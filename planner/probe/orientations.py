@@ -156,6 +156,7 @@ def _candidate_chunk(state: Mapping[str, Any], chunk: IntArray) -> list[list[Pos
     sweep = AssemblySweep(bvh, config, frame)
     limit = np.cos(np.radians(probe.max_touch_angle)) - tol.cosine
     reach = probe.stylus_length + probe.body_length
+    b_values = sorted({float(b) for a, b in palette if abs(a) > tol.angle_deg})
     out: list[list[Pose]] = []
     for i in chunk.tolist():
         pose: Pose = state["fixed"][i]
@@ -176,7 +177,39 @@ def _candidate_chunk(state: Mapping[str, Any], chunk: IntArray) -> list[list[Pos
             if measuring_moves_free(mps[i], dirs[g], sweep, config):
                 touch = float(np.degrees(np.arccos(min(float(cosines[g]), 1.0))))
                 found.append(Pose(angles, touch))
-        out.append(found)
+        out.append(with_held_b(found, b_values))
+    return out
+
+
+def with_held_b(poses: Sequence[Pose], b_values: Sequence[float]) -> list[Pose]:
+    """``poses`` and, for one at A = 0, the same pose at every B of ``b_values``.
+
+    At A = 0 the stylus lies on the B axis, so B does not change where it points (nor, in
+    this model, the probe's shape): the head may keep the B it comes with. Offering every B
+    the palette turns to lets the assignment price that exactly (the best B to hold lies
+    between the B before and the B after, both palette values), where a single (0, 0) made
+    a turn from (22.5, -165) through A = 0 and back cost B's 165 deg twice.
+
+    Parameters
+    ----------
+    poses : sequence of Pose
+    b_values : sequence of float
+        B angles, deg.
+
+    Returns
+    -------
+    list of Pose
+        ``poses`` first, in their order.
+    """
+    out = list(poses)
+    have = {p.angles for p in poses}
+    for p in poses:
+        if p.angles is None or abs(p.angles[0]) > tol.angle_deg:
+            continue
+        for b in b_values:
+            if (p.angles[0], b) not in have:
+                out.append(Pose((p.angles[0], b), p.angle_to_normal))
+                have.add((p.angles[0], b))
     return out
 
 
@@ -214,6 +247,47 @@ def least_rotation(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, 
         out[:, j] = np.where(member[j][None, :], start, np.inf).min(axis=1)
     np.fill_diagonal(out, 0.0)
     return out
+
+
+def rotation_bound(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, float],
+                   config: PlanConfig) -> float:
+    """A lower bound on the rotation time of any tour from home and back through every MP
+    with candidates, each in any of them.
+
+    A starts and ends at home's, so it travels at least twice as far as the largest A some
+    MP cannot be measured below (and below home's, likewise); so does B when it may not
+    wrap, over the range from the largest of the MPs' least B to the smallest of their
+    greatest (an MP with an A = 0 candidate leaves B free). Each turn also pauses: at least
+    two when anything turns. (A pair-by-pair bound misses this: neighbours can always share
+    an orientation, but the head still has to reach the MPs at the ends of the ranges.)
+
+    Parameters
+    ----------
+    choices : sequence of sequences of Pose
+        Per MP its candidates (empty: inaccessible, left out).
+    home_angles : (A, B)
+    config : PlanConfig
+
+    Returns
+    -------
+    float
+        Seconds.
+    """
+    a0, b0 = home_angles
+    a_hi, a_lo, b_hi, b_lo = a0, a0, b0, b0
+    for c in choices:
+        angles = np.array([p.angles for p in c if p.angles is not None], dtype=np.float64)
+        if not len(angles):
+            continue
+        a_hi, a_lo = max(a_hi, float(angles[:, 0].min())), min(a_lo, float(angles[:, 0].max()))
+        if not (np.abs(angles[:, 0]) <= tol.angle_deg).any():
+            b_hi, b_lo = max(b_hi, float(angles[:, 1].min())), min(b_lo, float(angles[:, 1].max()))
+    travel = 2 * (a_hi - a_lo)
+    if not config.machine.b_wraps:
+        travel += 2 * (b_hi - b_lo)
+    if travel <= tol.angle_deg:
+        return 0.0
+    return travel / config.angular_speed + 2 * config.rotation_pause
 
 
 def touch_cost(pose: Pose, config: PlanConfig) -> float:
