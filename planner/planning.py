@@ -35,6 +35,7 @@ from planner.points import MPSet
 from planner.probe.orientations import (
     Candidates,
     assign_orientations,
+    direction_cost,
     least_rotation,
     move_runs,
     orientation_candidates,
@@ -254,14 +255,17 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     the two MPs' candidates, :func:`least_rotation`), so MPs that can share an orientation
     come together (:data:`JOINT_STARTS` such tours). Then, from each, for
     ``config.orientation_rounds`` rounds or until nothing gets cheaper: every MP's
-    orientation exactly for the current tour (:func:`assign_orientations`), and a new tour
-    on the matrix those give. The objective is the tour's time plus its touches'
-    :func:`touch_cost`; when nothing beats the fixed rule's tour ``seq``, that tour is kept.
+    orientation exactly for the current tour (:func:`assign_orientations`), a new tour on
+    the matrix those give, and runs then single MPs moved to better places and orientations
+    (:func:`move_runs`, :func:`reinsert`: moves the alternation cannot make), whose tour
+    starts the next round. The objective is the tour's time plus its touches'
+    :func:`touch_cost` and :func:`direction_cost`; when nothing beats the fixed rule's tour
+    ``seq``, that tour is kept.
 
     Parameters
     ----------
     seconds : float
-        The solver's budget for each tour.
+        The solver's budget for each tour (the plan gives each an eighth of its own).
 
     Returns
     -------
@@ -273,48 +277,53 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         The objective of the fixed tour and of each kept improvement, s.
     """
     def objective(m: TimeMatrix, tour: list[int]) -> float:
-        return tour_cost(tour, m.times) + sum(touch_cost(m.poses[v - 1], config)
-                                              for v in tour if v)
+        on_tour = [m.poses[v - 1] for v in tour if v]
+        return (tour_cost(tour, m.times) + sum(touch_cost(p, config) for p in on_tour)
+                + direction_cost(on_tour, config))
+
+    def polish(m: TimeMatrix, tour: list[int]) -> tuple[TimeMatrix, list[int]]:
+        """Runs, then single MPs, moved to better places and orientations."""
+        order, polished = move_runs(tour, list(m.poses), candidates.poses, tm.translation,
+                                    config.home_angles, config)
+        order, polished = reinsert(order, polished, candidates.poses, tm.translation,
+                                   config.home_angles, config)
+        return with_poses(m, polished, config), order
 
     history = [objective(tm, seq.tour)]
     best_tm, best = tm, seq
+
+    def keep(m: TimeMatrix, s: Sequencing, tour: list[int]) -> float:
+        """Record ``tour`` on ``m`` when it beats the best so far; its objective."""
+        nonlocal best_tm, best
+        value = objective(m, tour)
+        if value < history[-1] - tol.time:
+            best_tm = m
+            best = replace(s, tour=tour, result=replace(s.result, cost=tour_cost(tour, m.times)))
+            history.append(value)
+        return value
+
     rounds = config.orientation_rounds
     optimistic = tm.translation + least_rotation(candidates.poses, config.home_angles, config)
     for start in range(JOINT_STARTS):
         tour = sequence(replace(tm, times=optimistic), mps, solver, MaxRuntime(seconds),
                         seed + start, params, bound=False)
+        current = np.inf
         for r in range(rounds):
             poses = list(tm.poses)
             picks = assign_orientations(tour.tour, candidates.poses, config.home_angles, config)
             for v, k in zip([v for v in tour.tour if v != 0], picks, strict=True):
                 poses[v - 1] = candidates.poses[v - 1][k]
             moved = with_poses(tm, poses, config)
-            priced = objective(moved, tour.tour)
-            if priced < history[-1] - tol.time:
-                cost = tour_cost(tour.tour, moved.times)
-                best_tm, best = moved, replace(tour, result=replace(tour.result, cost=cost))
-                history.append(priced)
+            keep(moved, tour, tour.tour)
             again = sequence(moved, mps, solver, MaxRuntime(seconds), seed + start, params,
                              bound=False)
+            polished, order = polish(moved, again.tour)
+            value = keep(polished, again, order)
             if report is not None:
                 report((start * rounds + r + 1) / (JOINT_STARTS * rounds))
-            if objective(moved, again.tour) >= min(priced, history[-1]) - tol.time:
+            if not value < current - tol.time:
                 break
-            tour = again
-            if objective(moved, again.tour) < history[-1] - tol.time:
-                best_tm, best = moved, again
-                history.append(objective(moved, again.tour))
-    if best_tm is not tm:  # polish: move runs, then single MPs, to better places and orientations
-        order, polished = move_runs(best.tour, list(best_tm.poses), candidates.poses,
-                                    tm.translation, config.home_angles, config)
-        order, polished = reinsert(order, polished, candidates.poses, tm.translation,
-                                   config.home_angles, config)
-        moved = with_poses(best_tm, polished, config)
-        if objective(moved, order) < history[-1] - tol.time:
-            cost = tour_cost(order, moved.times)
-            best_tm = moved
-            best = replace(best, tour=order, result=replace(best.result, cost=cost))
-            history.append(objective(moved, order))
+            current, tour = value, replace(again, tour=order)
     return best_tm, best, history
 
 
@@ -438,6 +447,16 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
                    inaccessible={**seq.inaccessible, **dropped}), times, moved
 
 
+def _realised_translation(legs: LegPlanner) -> FloatArray:
+    """The tip-only translation with every leg realised so far in the present poses in its
+    place: its own time less the turn, A_inf when unsafe."""
+    here = legs.tm
+    translation = here.translation.copy()
+    for i, j, leg in legs.realised():
+        translation[i, j] = np.inf if leg is None else leg.time - here.rotation[i, j]
+    return translation
+
+
 POLISH_ROUNDS = 3
 """Rounds of :func:`polish_realised`: each searches on what the realised legs taught and
 realises the tour it finds."""
@@ -477,21 +496,23 @@ def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: C
         MPs the kept rounds' repairs moved.
     """
     def objective(m: TimeMatrix, s: Sequencing) -> float:
-        return s.result.cost + sum(touch_cost(m.poses[v - 1], config) for v in s.tour if v)
+        on_tour = [m.poses[v - 1] for v in s.tour if v]
+        return (s.result.cost + sum(touch_cost(p, config) for p in on_tour)
+                + direction_cost(on_tour, config))
 
     moved_total = 0
     for _ in range(POLISH_ROUNDS):
         here = legs.tm
-        translation = here.translation.copy()
-        for i, j, leg in legs.realised():
-            translation[i, j] = np.inf if leg is None else leg.time - here.rotation[i, j]
+        translation = _realised_translation(legs)
         order, poses = move_runs(seq.tour, list(here.poses), candidates.poses, translation,
                                  config.home_angles, config)
         order, poses = reinsert(order, poses, candidates.poses, translation,
                                 config.home_angles, config)
         trial_tm = with_poses(here, poses, config)
+        on_tour = [poses[v - 1] for v in order if v]
         estimate = (tour_cost(order, translation + trial_tm.rotation)
-                    + sum(touch_cost(poses[v - 1], config) for v in order if v))
+                    + sum(touch_cost(p, config) for p in on_tour)
+                    + direction_cost(on_tour, config))
         if not estimate < objective(here, seq) - tol.time:
             break
         legs.repose(trial_tm)
@@ -743,7 +764,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     if config.orientations == "joint":
         candidates = orientation_candidates(tm.points[1:], mps, tm.poses, config,
                                             checker.bvh, frame, workers)
-        seconds = stop.seconds / 4 if isinstance(stop, MaxRuntime) else 1.0
+        seconds = stop.seconds / 8 if isinstance(stop, MaxRuntime) else 1.0
         fixed_cost = seq.result.cost
         tm, seq, history = joint_sequence(tm, mps, seq, candidates, config, solver, seconds,
                                           seed, params, lambda f: report("orientations", f))

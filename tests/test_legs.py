@@ -123,3 +123,31 @@ def test_a_leg_is_realised_for_the_poses_it_joins_and_kept_when_a_pose_comes_bac
     assert next(leg for _, _, leg in legs.realised()) is straight
     legs.repose(tm)
     assert legs.leg(1, 2) is turning
+
+
+def test_a_turn_possible_nowhere_near_the_body_is_made_outside_its_envelope(
+        monkeypatch) -> None:
+    """Plate MP P (probe down) to an MP W on the face of a 200 mm wall (stylus +X), with
+    lifts of one 10 mm step only: the turn swings the tip through the wall at or above P,
+    and into the plate at or beside W, so without a turn outside the leg is unsafe. With
+    it, the probe goes up out of the body's envelope, turns above the wall, comes down to W,
+    and the verifier agrees."""
+    from planner.paths.assembly import assemble
+
+    body = plate_with_wall(200.0)
+    mps = MPSet([mp("P", (20, 0, 0), (0, 0, 1)), mp("W", (100, 0, 60), (-1, 0, 0))])
+    config = PlanConfig(home=(20.0, 0.0, 600.0), max_steps=1)
+    checker = CollisionChecker(body, config)
+    tm = build_time_matrix(checker, mps, config, workers=1)
+    frame = head_frame(config.machine, mps.normals)
+    assert frame.stylus(tm.angles[1])[2] < -0.99 and frame.stylus(tm.angles[2])[0] > 0.99
+    legs = LegPlanner(tm, checker, config, frame)
+    leg = legs.leg(1, 2)
+    assert leg is not None and leg.rotates
+    assert leg.lift[-1][2] > 200.0 + config.probe.stylus_length  # turned above the wall
+    plan = assemble(tm, mps, [0, 1, 2], config, {}, legs=legs.leg)
+    report = verify_plan(plan, mps, body, config)
+    assert report.ok, report.contacts
+
+    monkeypatch.setattr(LegPlanner, "_turn_outside", lambda self, i, j: None)
+    assert LegPlanner(tm, checker, config, frame).leg(1, 2) is None

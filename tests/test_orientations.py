@@ -243,3 +243,31 @@ def test_no_order_and_assignment_turns_the_head_in_less_than_the_rotation_bound(
         home = (0.0, 0.0)
         bound = rotation_bound(choices, home, CFG)
         assert 0.0 < bound <= _best_rotation(choices, home) + 1e-9
+
+
+def test_the_direction_weight_gives_up_a_direction_only_one_mp_uses() -> None:
+    """MPs 1-3 can only be measured at A45 B90; MP 4, last before home (A45 B97.5), at
+    home's orientation (no lean) or at A45 B90 (leaning 20 deg, 0.2 s of touch cost). Either
+    way the head turns 7.5 deg twice, so without a direction weight MP 4 keeps its own
+    direction (two in all); at 1 s per direction it joins the others (one)."""
+    from planner.probe.head import direction_of
+    from planner.probe.orientations import reinsert
+
+    x, own = Pose((45.0, 90.0), 0.0), Pose((45.0, 97.5), 0.0)
+    lean = Pose((45.0, 90.0), 20.0)
+    choices = [[x], [x], [x], [own, lean]]
+    home = (45.0, 97.5)
+    for weight, want in ((0.0, 2), (1.0, 1)):
+        config = CFG.model_copy(update={"direction_weight": weight})
+        tour, poses = reinsert([0, 1, 2, 3, 4], [x, x, x, own], choices, np.zeros((5, 5)),
+                               home, config)
+        assert len({direction_of(p.angles) for p in poses}) == want
+        assert sorted(tour) == [0, 1, 2, 3, 4]
+
+
+def test_a_zero_at_any_b_is_one_probe_direction() -> None:
+    """A0 B0 and A0 B-165 point the same way; A7.5 B0 and A7.5 B90 do not."""
+    from planner.probe.head import direction_of
+
+    assert direction_of((0.0, -165.0)) == direction_of((0.0, 0.0))
+    assert direction_of((7.5, 0.0)) != direction_of((7.5, 90.0))

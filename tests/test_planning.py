@@ -93,7 +93,11 @@ def test_summary_counts_rotations_dummies_and_directions(result) -> None:
     moves = result.plan.moves
     assert s.rotations == sum(m.kind == "rotate" for m in moves)
     assert s.dummy_points == sum(m.kind == "dummy" for m in moves)
-    assert s.probe_directions >= 3  # up, -x and +x
+    # the touches' head angles, A0 at any B one direction; the plate (up) and the wall's two
+    # faces (-x, +x) need at least two within the 45 deg touch limit
+    touched = {(a, 0.0) if a == 0 else (a, b) for m in moves if m.kind == "touch"
+               for a, b in [m.angles]}
+    assert s.probe_directions == len(touched) >= 2
     assert s.dummy_points >= 1  # the wall lies between A and B
 
 

@@ -151,11 +151,15 @@ class Part:
 def _frame_along(axis: FloatArray, hint: FloatArray) -> FloatArray:
     """A rotation whose third column is ``axis`` and first lies along ``hint`` where it can."""
     x = hint - (hint @ axis) * axis
-    if np.linalg.norm(x) < 1e-9:
+    if float(x @ x) < 1e-18:
         x = np.eye(3)[int(np.argmin(np.abs(axis)))]
         x = x - (x @ axis) * axis
-    x /= np.linalg.norm(x)
-    return np.column_stack([x, np.cross(axis, x), axis])
+    x /= float(np.sqrt(x @ x))
+    # the cross product written out: np.cross on one pair of 3-vectors costs more than all
+    # the rest of a placement, and the sweeps place parts hundreds of thousands of times
+    y = np.array([axis[1] * x[2] - axis[2] * x[1], axis[2] * x[0] - axis[0] * x[2],
+                  axis[0] * x[1] - axis[1] * x[0]])
+    return np.array([x, y, axis]).T
 
 
 def pivot(tip: FloatArray, stylus: FloatArray, config: PlanConfig) -> FloatArray:
@@ -189,7 +193,7 @@ def place_parts(tip: FloatArray, stylus: FloatArray, frame: HeadFrame,
     s = np.asarray(stylus, dtype=np.float64)
     r = frame.ram
     along_s = _frame_along(s, frame.axes[0])
-    along_r = np.column_stack([frame.axes[0], frame.axes[1], r])
+    along_r = np.array([frame.axes[0], frame.axes[1], r]).T
     p = pivot(t, s, config)
     # the stem's first mm lie inside the ball: it starts where it leaves the ball's surface
     covered = float(np.sqrt(max((probe.tip_diameter / 2) ** 2 - (probe.stylus_diameter / 2) ** 2,

@@ -129,7 +129,9 @@ class AssemblySweep:
         length = float(np.linalg.norm(travel))
 
         def shifted(part: Part) -> object:
-            return lambda u: replace(part, centre=part.centre + u * travel)
+            # a new Part directly: dataclasses.replace costs more than the shift itself
+            return lambda u: Part(part.name, part.shape, part.centre + u * travel,
+                                  part.rotation, part.radius, part.length, part.clearance)
 
         place = {n: shifted(start[n]) for n in names}
         return self._sweep(place, names, dict.fromkeys(names, length))

@@ -16,7 +16,7 @@ from planner.arrays import FloatArray
 from planner.config import PlanConfig
 from planner.paths.matrix import TimeMatrix
 from planner.points import MPSet
-from planner.probe.head import rotation_angle, rotation_time
+from planner.probe.head import direction_of, rotation_angle, rotation_time
 from planner.probe.touches import measuring_path
 from planner.tolerances import tol
 
@@ -169,7 +169,7 @@ class PathBuilder:
         self.moves: list[Move] = []
         self.position = np.asarray(start, dtype=np.float64)
         self.angles = angles
-        self.directions: set[tuple[float, float]] = set()
+        self.directions: set[tuple[float, float] | None] = set()
 
     def rotate_to(self, angles: tuple[float, float], mp: str | None,
                   tip_after: FloatArray | None = None) -> None:
@@ -194,9 +194,7 @@ class PathBuilder:
         """The measuring moves of MP ``index`` (the probe is at its approach point)."""
         mp = mps[index]
         path = measuring_path(mp, self.config)
-        # at A = 0 the stylus points the same way whatever B is: one probe direction
-        a, b = self.angles
-        self.directions.add((a, 0.0) if abs(a) <= tol.angle_deg else (a, b))
+        self.directions.add(direction_of(self.angles))  # A0 at any B: one direction
         for p, kind in zip(path.points[1:], path.kinds, strict=True):
             self.go(kind, p, mp.id)
 

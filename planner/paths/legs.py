@@ -184,7 +184,33 @@ class LegPlanner:
         # turning near Q_j instead: for the way home (turning at home costs one check), and
         # where no turn near Q_i is free (finding out that a leg is unsafe is costly, so not
         # where a turn was free but every route on from it was blocked)
-        return self._move_then_turn(i, j) if j == 0 or not turned else None
+        leg = self._move_then_turn(i, j) if j == 0 or not turned else None
+        return leg if leg is not None else self._turn_outside(i, j)
+
+    def _turn_outside(self, i: int, j: int) -> Leg | None:
+        """Out of the body's envelope (:meth:`_envelope_routes`: off n_i, back along the
+        ram beyond the body and the probe), turn there, and in again: the hand
+        programmer's move for a turn the assembly can make nowhere near the body (a B turn
+        with the stylus across the ram sweeps the probe round a disc as wide as it is
+        long)."""
+        tm = self.tm
+        q_i, q_j = tm.points[i], tm.points[j]
+        s_i, s_j = self.frame.stylus(tm.angles[i]), self.frame.stylus(tm.angles[j])
+        n_i = np.zeros(3) if i == 0 else tm.normals[i]
+        n_j = np.zeros(3) if j == 0 else tm.normals[j]
+        for route in self._envelope_routes(q_i, n_i, q_j, n_j):
+            out, tail = route[:3], route[3:]  # Q_i, off n_i, outside | outside, off n_j, Q_j
+            if not (self.checker.path_is_free(out) and self.sweep.path_is_free(out, s_i)):
+                continue
+            free, swung = self.sweep.rotation(out[-1], tm.angles[i], tm.angles[j])
+            if not free:
+                continue
+            back = np.vstack([swung, tail])
+            if self.checker.path_is_free(back) and self.sweep.path_is_free(back, s_j):
+                lift = out[1:]
+                return Leg(lift, True, swung, tail,
+                           self._time(lift, q_i, True, i, j, swung, tail))
+        return None
 
     def _move_then_turn(self, i: int, j: int) -> Leg | None:
         """Travel in the start orientation, turn where the end's orientation is free, go in:

@@ -69,6 +69,14 @@ def stylus_direction(angles: npt.ArrayLike) -> FloatArray:
     return HeadFrame(np.eye(3)).stylus(angles)
 
 
+def direction_of(angles: tuple[float, float] | None) -> tuple[float, float] | None:
+    """The probe direction of head angles (None: no pose): at A = 0 every B points the
+    same way."""
+    if angles is None or abs(angles[0]) > tol.angle_deg:
+        return angles
+    return (angles[0], 0.0)
+
+
 def rotation_angle(from_angles: npt.ArrayLike, to_angles: npt.ArrayLike,
                    b_wraps: bool = True) -> FloatArray:
     """|dA| + |dB| in degrees; B takes the short way round only when it may wrap.

@@ -16,6 +16,7 @@ index grid; neither is a packaged algorithm with this cost model.
 from __future__ import annotations
 
 import itertools
+from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -30,7 +31,7 @@ from planner.machine import HeadFrame
 from planner.machine.sweep import AssemblySweep
 from planner.parallel import map_in_workers
 from planner.points import MPSet
-from planner.probe.head import index_grid, rotation_time
+from planner.probe.head import direction_of, index_grid, rotation_time
 from planner.probe.pose import Pose, ProbeShape, in_travel, measuring_moves_free
 from planner.tolerances import tol
 
@@ -290,6 +291,15 @@ def rotation_bound(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, 
     return travel / config.angular_speed + 2 * config.rotation_pause
 
 
+def direction_cost(poses: Sequence[Pose], config: PlanConfig) -> float:
+    """What the probe directions of ``poses`` cost in the joint objective, s:
+    ``direction_weight`` per distinct direction."""
+    if not config.direction_weight:
+        return 0.0
+    used = {direction_of(p.angles) for p in poses if p.angles is not None}
+    return config.direction_weight * len(used)
+
+
 def touch_cost(pose: Pose, config: PlanConfig) -> float:
     """What a touch's lean costs in the joint objective, s: ``touch_angle_weight`` per degree
     beyond ``preferred_touch_angle``."""
@@ -336,6 +346,24 @@ def assign_orientations(tour: Sequence[int], choices: Sequence[Sequence[Pose]],
     return pick[::-1]
 
 
+class _Turns:
+    """Rotation times between the orientations of a set of candidates, tabled once: the
+    local searches look them up for every place of every MP (computing |dA| + |dB| there
+    took most of their time)."""
+
+    def __init__(self, choices: Sequence[Sequence[Pose]], extra: Sequence[tuple[float, float]],
+                 config: PlanConfig) -> None:
+        keys = sorted({p.angles for c in choices for p in c if p.angles is not None}
+                      | set(extra))
+        self.index = {a: k for k, a in enumerate(keys)}
+        table = np.array(keys, dtype=np.float64)
+        self.time = rotation_time(table[:, None, :], table[None, :, :], config)  # (P, P)
+
+    def of(self, angles: Sequence[tuple[float, float]]) -> IntArray:
+        """Table indices of ``angles``."""
+        return np.array([self.index[a] for a in angles], dtype=np.int64)
+
+
 def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
              choices: Sequence[Sequence[Pose]], translation: FloatArray,
              home_angles: tuple[float, float], config: PlanConfig,
@@ -371,30 +399,44 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
     """
     order = [int(v) for v in tour]
     poses = list(chosen)
-    angles = np.full((len(poses) + 1, 2), np.nan)
-    angles[0] = home_angles
+    turns = _Turns(choices, [home_angles, *(p.angles for p in poses if p.angles is not None)],
+                   config)
+    at = np.zeros(len(poses) + 1, dtype=np.int64)  # each node's orientation in the table
+    at[0] = turns.index[home_angles]
     for i, p in enumerate(poses):
         if p.angles is not None:
-            angles[i + 1] = p.angles
+            at[i + 1] = turns.index[p.angles]
+    rot = turns.time
+    weight = config.direction_weight
+    used = Counter(direction_of(poses[v - 1].angles) for v in order if v)
+    # per MP on the tour: its candidates' table indices (k,), touch costs (k,), directions
+    cands = {v: turns.of([c.angles for c in choices[v - 1] if c.angles is not None])
+             for v in order if v}
+    touches = {v: np.array([touch_cost(c, config) for c in choices[v - 1]])
+               for v in order if v}
+    directions = {v: [direction_of(c.angles) for c in choices[v - 1]] for v in order if v}
     for _ in range(passes):
         moved = False
         for v in [w for w in order if w != 0]:
             k = order.index(v)
             a, b = order[k - 1], order[(k + 1) % len(order)]
             pose = poses[v - 1]
+            mine = direction_of(pose.angles)
+            # the direction v alone uses goes with it; a direction no other MP uses comes
             here = (translation[a, v] + translation[v, b] - translation[a, b]
-                    + _turn(angles[a], angles[v], config) + _turn(angles[v], angles[b], config)
-                    - _turn(angles[a], angles[b], config) + touch_cost(pose, config))
+                    + rot[at[a], at[v]] + rot[at[v], at[b]] - rot[at[a], at[b]]
+                    + touch_cost(pose, config) + weight * (used[mine] == 1))
             rest = order[:k] + order[k + 1:]
             p_nodes, q_nodes = np.array(rest), np.roll(np.array(rest), -1)
-            cand = np.array([c.angles for c in choices[v - 1]], dtype=np.float64)  # (k, 2)
-            lean = np.array([touch_cost(c, config) for c in choices[v - 1]])
-            ap, aq = angles[p_nodes][:, None, :], angles[q_nodes][:, None, :]
+            cand, lean = cands[v], touches[v]
+            if weight:
+                lean = lean + weight * np.array([used[d] - (d == mine) == 0
+                                                 for d in directions[v]])
+            ap, aq = at[p_nodes], at[q_nodes]
             cost = ((translation[p_nodes, v] + translation[v, q_nodes]
-                     - translation[p_nodes, q_nodes])[:, None]
-                    + rotation_time(ap, cand[None], config)
-                    + rotation_time(cand[None], aq, config)
-                    - rotation_time(ap[:, 0], aq[:, 0], config)[:, None] + lean[None])
+                     - translation[p_nodes, q_nodes] - rot[ap, aq])[:, None]
+                    + rot[ap[:, None], cand[None, :]] + rot[cand[:, None], aq[None, :]].T
+                    + lean[None])
             with np.errstate(invalid="ignore"):
                 best = int(np.nanargmin(np.where(np.isfinite(cost), cost, np.inf)))
             gap, pick = divmod(best, len(cand))
@@ -402,16 +444,14 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
                 continue
             order = [*rest[:gap + 1], v, *rest[gap + 1:]]
             poses[v - 1] = choices[v - 1][pick]
-            angles[v] = cand[pick]
+            at[v] = cand[pick]
+            used[mine] -= 1
+            used[direction_of(poses[v - 1].angles)] += 1
             moved = True
         if not moved:
             break
     start = order.index(0)
     return order[start:] + order[:start], poses
-
-
-def _turn(a: FloatArray, b: FloatArray, config: PlanConfig) -> float:
-    return float(rotation_time(a, b, config))
 
 
 def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
@@ -439,9 +479,19 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
         assert angles is not None
         return angles
 
-    def turn(a: tuple[float, float], b: tuple[float, float]) -> float:
-        return float(rotation_time(np.asarray(a), np.asarray(b), config))
+    turns = _Turns(choices, [home_angles, *(p.angles for p in poses if p.angles is not None)],
+                   config)
+    rot = turns.time
 
+    def turn(a: tuple[float, float], b: tuple[float, float]) -> float:
+        return float(rot[turns.index[a], turns.index[b]])
+
+    weight = config.direction_weight
+    used = Counter(direction_of(angles_of(v)) for v in order if v)
+    # per MP on the tour: its candidates by angles, and their touch costs
+    by_angles = {v: {c.angles: c for c in choices[v - 1]} for v in order if v}
+    lean_at = {v: {c.angles: touch_cost(c, config) for c in choices[v - 1]}
+               for v in order if v}
     for _ in range(passes):
         moved = False
         start = 1
@@ -453,27 +503,30 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
             rest = order[:start] + order[end + 1:]
             a, b = order[start - 1], order[(end + 1) % len(order)]
             held = angles_of(run[0])
-            lean = sum(touch_cost(poses[v - 1], config) for v in run)
+            mine = direction_of(held)
+            lean = (sum(touch_cost(poses[v - 1], config) for v in run)
+                    + weight * (used[mine] == len(run)))
             inner = sum(translation[u, w] for u, w in itertools.pairwise(run))
             flipped = sum(translation[w, u] for u, w in itertools.pairwise(run)) - inner
             here = (translation[a, run[0]] + translation[run[-1], b] - translation[a, b]
                     + turn(angles_of(a), held) + turn(held, angles_of(b))
                     - turn(angles_of(a), angles_of(b)) + lean)
-            shared = set.intersection(*({c.angles for c in choices[v - 1]} for v in run))
+            shared = set.intersection(*(set(by_angles[v]) for v in run))
             best: tuple[float, int, tuple[float, float], bool] | None = None
             p_nodes, q_nodes = np.array(rest), np.roll(np.array(rest), -1)
-            ap = np.array([angles_of(v) for v in rest])
-            aq = np.roll(ap, -1, axis=0)
-            base = translation[p_nodes, q_nodes] + rotation_time(ap, aq, config)
+            ap = turns.of([angles_of(v) for v in rest])
+            aq = np.roll(ap, -1)
+            base = translation[p_nodes, q_nodes] + rot[ap, aq]
             for o in sorted(x for x in shared if x is not None):
-                lean_o = sum(touch_cost(next(c for c in choices[v - 1] if c.angles == o),
-                                        config) for v in run)
-                oo = np.asarray(o)[None]
+                lean_o = (sum(lean_at[v][o] for v in run)
+                          + weight * (used[direction_of(o)]
+                                      - len(run) * (direction_of(o) == mine) == 0))
+                oo = turns.index[o]
                 for flip in (False, True):
                     first, last = (run[-1], run[0]) if flip else (run[0], run[-1])
                     with np.errstate(invalid="ignore"):  # inf - inf: no local path
                         cost = (translation[p_nodes, first] + translation[last, q_nodes]
-                                + rotation_time(ap, oo, config) + rotation_time(oo, aq, config)
+                                + rot[ap, oo] + rot[oo, aq]
                                 - base + lean_o + (flipped if flip else 0.0))
                     cost = np.where(np.isfinite(cost), cost, np.inf)
                     k = int(np.argmin(cost))
@@ -486,7 +539,9 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
             piece = run[::-1] if flip else run
             order = [*rest[:k + 1], *piece, *rest[k + 1:]]
             for v in run:
-                poses[v - 1] = next(c for c in choices[v - 1] if c.angles == o)
+                poses[v - 1] = by_angles[v][o]
+            used[mine] -= len(run)
+            used[direction_of(o)] += len(run)
             moved = True
             start = 1  # the runs have changed: scan again from the start
         if not moved:
