@@ -7,8 +7,11 @@ MP's free orientations over the whole index grid (the pose checks the planner ma
 candidates: whole assembly at the approach point and on the measuring moves, pivot in
 travel), and the bound: the Held-Karp bound of the tip-only translation over the MPs the
 fixed plan measures (no orientation changes it) plus the A and B travel the head cannot avoid
-(:func:`planner.probe.orientations.rotation_bound`) plus the measuring moves' time. No plan
-of those MPs in this model, in any orientations, takes less. Run:
+(:func:`planner.probe.orientations.rotation_bound`) plus the measuring moves' time. No tour
+of those MPs on the model's matrix (tip-only translation entries, the head's rotation times),
+in any orientations, takes less; a realised leg can be a little shorter than its entry where a
+turn swings the tip along its way (at most the chord the tip swings, under 2% of the turn's
+time). Run:
 ``.venv/bin/python bench/bench_orientation_bound.py [--kinds bridge,horizontal_arm]``.
 """
 
@@ -67,7 +70,8 @@ def main() -> None:
         bound = translation + rotation + s.measuring_time
         print(f"example, {len(mps)} MPs, {kind}: fixed plan {s.total_time:.1f} s "
               f"({s.measured} MPs); {sum(cands.counts)} free orientations over the whole grid "
-              f"({checked:.1f} s); no plan of these MPs takes less than {bound:.1f} s "
+              f"({checked:.1f} s); no tour of these MPs on the model's matrix takes less than "
+              f"{bound:.1f} s "
               f"(translation {translation:.1f} + rotation {rotation:.1f} + measuring "
               f"{s.measuring_time:.1f}) = {bound / s.total_time:.3f}x the fixed plan",
               flush=True)

@@ -206,8 +206,8 @@ class PlanConfig(_Model):
         0.0, ge=0, lt=90, description="joint: touch lean from -n, deg, that costs nothing")
     direction_weight: float = Field(
         5.0, ge=0, description="joint: seconds charged per probe direction the program uses "
-                               "(each is one more tip angle to qualify; raise it for fewer "
-                               "directions at some time)")
+                               "(A0 at any B is one direction, though each (A, B) is its own "
+                               "SNSDEF; raise it for fewer directions at some time)")
     probe: ProbeConfig = ProbeConfig()
     machine: MachineConfig = MachineConfig()
 

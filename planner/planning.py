@@ -148,10 +148,13 @@ class PlanResult:
         line = (f"orientations chosen with the sequence: tour {joint:.1f} s on the matrix "
                 f"against {fixed:.1f} s with each MP's closest free orientation, same solver "
                 f"and budget ({joint / fixed:.2f}x)")
-        if "joint_lower_bound" in st:
-            bound = st["joint_lower_bound"]
-            line += (f"; no tour in any of the candidate orientations takes less than "
-                     f"{bound:.1f} s (gap {100 * (self.tour_cost - bound) / bound:.1f}%)")
+        if st.get("joint_lower_bound"):
+            # the bound is on the tip-only matrix: set it against the tour on that matrix
+            # (realised legs may be shorter where a turn swings the tip on its way)
+            bound, on_matrix = st["joint_lower_bound"], st["tour_cost_on_matrix"]
+            line += (f"; on the matrix no tour in any of the candidate orientations takes "
+                     f"less than {bound:.1f} s (this tour {on_matrix:.1f} s, gap "
+                     f"{100 * (on_matrix - bound) / bound:.1f}%)")
         return line
 
     def to_dict(self) -> dict[str, Any]:

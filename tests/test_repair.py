@@ -123,7 +123,7 @@ def _polish_scene(unsafe_into_x: bool):
     mps = MPSet([mp(f"M{k}", (20.0 * k, 0.0, 0.0), (0, 0, 1)) for k in range(1, 5)])
     config = PlanConfig(home=(50.0, 0.0, 300.0), home_angles=(7.5, 0.0))
     tm = build_time_matrix(CollisionChecker(sheet(), config), mps, config, workers=1)
-    given = with_poses(tm, [x, x, y, x], config)  # M3 in Y between MPs in X: four turns
+    given = with_poses(tm, [x, x, y, x], config)  # M3 in Y between MPs in X: two turns more
     unsafe = {(2, 3, (7.5, 0.0), (7.5, 0.0)), (3, 2, (7.5, 0.0), (7.5, 0.0)),
               (3, 4, (7.5, 0.0), (7.5, 0.0)), (4, 3, (7.5, 0.0), (7.5, 0.0)),
               (1, 3, (7.5, 0.0), (7.5, 0.0)), (3, 1, (7.5, 0.0), (7.5, 0.0)),

@@ -182,8 +182,9 @@ class LegPlanner:
                     return Leg(lift, True, swung, tail,
                                self._time(lift, q_i, True, i, j, swung, tail))
         # turning near Q_j instead: for the way home (turning at home costs one check), and
-        # where no turn near Q_i is free (finding out that a leg is unsafe is costly, so not
-        # where a turn was free but every route on from it was blocked)
+        # where no turn near Q_i is free (not where a turn was free but every route on from it
+        # was blocked); failing that, outside the envelope (a few checks more, made only for
+        # a leg that would otherwise be unsafe)
         leg = self._move_then_turn(i, j) if j == 0 or not turned else None
         return leg if leg is not None else self._turn_outside(i, j)
 
