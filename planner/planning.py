@@ -35,13 +35,11 @@ from planner.points import MPSet
 from planner.probe.orientations import (
     Candidates,
     assign_orientations,
-    direction_cost,
+    improve,
     least_rotation,
-    move_runs,
     orientation_candidates,
-    reinsert,
+    pose_cost,
     rotation_bound,
-    touch_cost,
 )
 from planner.probe.pose import Pose
 from planner.sequencing import (
@@ -280,16 +278,12 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         The objective of the fixed tour and of each kept improvement, s.
     """
     def objective(m: TimeMatrix, tour: list[int]) -> float:
-        on_tour = [m.poses[v - 1] for v in tour if v]
-        return (tour_cost(tour, m.times) + sum(touch_cost(p, config) for p in on_tour)
-                + direction_cost(on_tour, config))
+        return tour_cost(tour, m.times) + pose_cost([m.poses[v - 1] for v in tour if v],
+                                                    config)
 
     def polish(m: TimeMatrix, tour: list[int]) -> tuple[TimeMatrix, list[int]]:
-        """Runs, then single MPs, moved to better places and orientations."""
-        order, polished = move_runs(tour, list(m.poses), candidates.poses, tm.translation,
-                                    config.home_angles, config)
-        order, polished = reinsert(order, polished, candidates.poses, tm.translation,
-                                   config.home_angles, config)
+        order, polished = improve(tour, list(m.poses), candidates.poses, tm.translation,
+                                  config.home_angles, config)
         return with_poses(m, polished, config), order
 
     history = [objective(tm, seq.tour)]
@@ -499,23 +493,17 @@ def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: C
         MPs the kept rounds' repairs moved.
     """
     def objective(m: TimeMatrix, s: Sequencing) -> float:
-        on_tour = [m.poses[v - 1] for v in s.tour if v]
-        return (s.result.cost + sum(touch_cost(p, config) for p in on_tour)
-                + direction_cost(on_tour, config))
+        return s.result.cost + pose_cost([m.poses[v - 1] for v in s.tour if v], config)
 
     moved_total = 0
     for _ in range(POLISH_ROUNDS):
         here = legs.tm
         translation = _realised_translation(legs)
-        order, poses = move_runs(seq.tour, list(here.poses), candidates.poses, translation,
-                                 config.home_angles, config)
-        order, poses = reinsert(order, poses, candidates.poses, translation,
-                                config.home_angles, config)
+        order, poses = improve(seq.tour, list(here.poses), candidates.poses, translation,
+                               config.home_angles, config)
         trial_tm = with_poses(here, poses, config)
-        on_tour = [poses[v - 1] for v in order if v]
         estimate = (tour_cost(order, translation + trial_tm.rotation)
-                    + sum(touch_cost(p, config) for p in on_tour)
-                    + direction_cost(on_tour, config))
+                    + pose_cost([poses[v - 1] for v in order if v], config))
         if not estimate < objective(here, seq) - tol.time:
             break
         legs.repose(trial_tm)

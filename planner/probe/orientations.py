@@ -291,6 +291,21 @@ def rotation_bound(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, 
     return travel / config.angular_speed + 2 * config.rotation_pause
 
 
+def pose_cost(poses: Sequence[Pose], config: PlanConfig) -> float:
+    """What the poses of a tour's MPs add to the joint objective besides time, s: every
+    touch's :func:`touch_cost` and the :func:`direction_cost` of their directions."""
+    return sum(touch_cost(p, config) for p in poses) + direction_cost(poses, config)
+
+
+def improve(tour: Sequence[int], chosen: Sequence[Pose], choices: Sequence[Sequence[Pose]],
+            translation: FloatArray, home_angles: tuple[float, float],
+            config: PlanConfig) -> tuple[list[int], list[Pose]]:
+    """:func:`move_runs`, then :func:`reinsert`: runs, then single MPs, moved to better
+    places and orientations (parameters and returns as theirs)."""
+    order, poses = move_runs(tour, chosen, choices, translation, home_angles, config)
+    return reinsert(order, poses, choices, translation, home_angles, config)
+
+
 def direction_cost(poses: Sequence[Pose], config: PlanConfig) -> float:
     """What the probe directions of ``poses`` cost in the joint objective, s:
     ``direction_weight`` per distinct direction."""
