@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from planner.config import CollisionMode, PlanConfig
+from planner.cell import cell_report_html, machine_program, plan_cell
+from planner.config import CELL_PRESETS, CellConfig, CollisionMode, PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.example import write_example
 from planner.geometry.body import UNIT_SCALE, UP_AXES, Body, load_body
@@ -28,7 +29,14 @@ from planner.paths.matrix import build_time_matrix, prepare
 from planner.planning import plan, sequence
 from planner.points import MPSet
 from planner.report.html import report_html
-from planner.sequencing import SOLVERS, MaxRuntime, SolverName, TourProblem, tour_bound
+from planner.sequencing import (
+    SOLVERS,
+    MaxRuntime,
+    SolverName,
+    SolverParams,
+    TourProblem,
+    tour_bound,
+)
 
 Command = Callable[[argparse.Namespace], int]
 
@@ -65,6 +73,11 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction[
                     help="time budget of the lower bound, s (the plan says when it ran out)")
     pl.add_argument("--compare", type=float, metavar="S",
                     help="also run every solver for S seconds (Table 3 in the report)")
+    pl.add_argument("--cell", choices=list(CELL_PRESETS),
+                    help="plan a cell of two machines placed by this preset (two-arms: two "
+                    "horizontal arms facing each other across the XOZ plane); the config's "
+                    "cell settings (plane, split, standoff) apply. Writes <machine>.dms per "
+                    "machine instead of program.dms")
     pl.add_argument("-o", "--outdir", type=Path, required=True)
     pl.set_defaults(handler=_plan)
     mx = sub.add_parser("matrix", help="compute the inspection-time matrix of a body and MPs",
@@ -214,6 +227,12 @@ def _plan(args: argparse.Namespace) -> int:
     config, body, mps = _load(args)
     if args.orientations:
         config = config.model_copy(update={"orientations": args.orientations})
+    if args.cell:
+        cell = config.cell or CellConfig(preset=args.cell)
+        config = config.model_copy(update={"cell": cell.model_copy(
+            update={"preset": args.cell, "machines": None})})
+    if config.cell is not None:
+        return _plan_cell(args, config, body, mps, params)
     bar = _Bar()
     result = plan(body, mps, config, solver=args.solver, stop=MaxRuntime(args.time_limit),
                   seed=args.seed, workers=args.workers, progress=bar,
@@ -228,6 +247,30 @@ def _plan(args: argparse.Namespace) -> int:
     (args.outdir / "summary.txt").write_text(text + "\n", encoding="utf-8")
     print(text)
     print(f"wrote plan.json, program.dms, report.html and summary.txt to {args.outdir}")
+    return 0
+
+
+def _plan_cell(args: argparse.Namespace, config: PlanConfig, body: Body, mps: MPSet,
+               params: SolverParams | None) -> int:
+    bar = _Bar()
+    result = plan_cell(body, mps, config, solver=args.solver, stop=MaxRuntime(args.time_limit),
+                       seed=args.seed, workers=args.workers, progress=bar,
+                       params=params, bound_seconds=args.bound_time)
+    bar.close()
+    args.outdir.mkdir(parents=True, exist_ok=True)
+    result.save(args.outdir / "plan.json")
+    written = ["plan.json"]
+    for m in result.machines:
+        if m.result is not None:
+            (args.outdir / f"{m.name}.dms").write_text(machine_program(result, m.name, mps),
+                                                       encoding="utf-8")
+            written.append(f"{m.name}.dms")
+    (args.outdir / "report.html").write_text(cell_report_html(result, body, mps),
+                                             encoding="utf-8")
+    text = result.summary()
+    (args.outdir / "summary.txt").write_text(text + "\n", encoding="utf-8")
+    print(text)
+    print(f"wrote {', '.join(written)}, report.html and summary.txt to {args.outdir}")
     return 0
 
 

@@ -8,7 +8,14 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Literal, Self
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from planner.errors import InputError, first_error
 
@@ -125,6 +132,29 @@ class AxisRange(_Model):
         return self
 
 
+class KeepOut(_Model):
+    """A half-space no part of the machine may enter: the points x with
+    ``normal . x > offset`` (``normal`` need not be unit length; the offset is along the
+    unit normal). Each part keeps its clearance from the plane as from the body. A cell sets
+    one per machine: the other machine's side of the separating plane."""
+
+    normal: tuple[float, float, float]
+    offset: float = Field(0.0, description="the plane's distance from the origin along the "
+                          "unit normal, mm")
+
+    @model_validator(mode="after")
+    def _nonzero(self) -> Self:
+        if sum(c * c for c in self.normal) == 0:
+            raise ValueError("normal is zero")
+        return self
+
+    @property
+    def unit(self) -> tuple[float, float, float]:
+        """The unit normal."""
+        n = sum(c * c for c in self.normal) ** .5
+        return (self.normal[0] / n, self.normal[1] / n, self.normal[2] / n)
+
+
 class MachineConfig(_Model):
     """The machine that carries the head: its kind, ram, travel and clearances.
 
@@ -147,6 +177,8 @@ class MachineConfig(_Model):
     travel_y: AxisRange | None = None
     travel_z: AxisRange | None = None
     clearances: PartClearances = PartClearances()
+    keep_out: KeepOut | None = Field(None, description="a half-space no part may enter (in "
+                                     "a cell: the other machine's side of the plane)")
 
     @model_validator(mode="after")
     def _check_ram(self) -> Self:
@@ -160,6 +192,87 @@ class MachineConfig(_Model):
                     and abs(r[2]) > 1e-6 * sum(c * c for c in r) ** .5):
                 raise ValueError("a horizontal arm's ram_direction must be horizontal (z = 0)")
         return self
+
+
+MACHINE_NAME = r"^[A-Za-z0-9][A-Za-z0-9_-]{0,31}$"
+"""A cell machine's name: it names its DMIS program's file, so letters, digits, - and _."""
+
+
+class CellMachine(_Model):
+    """One machine of a cell: its name, the machine, and where it rests."""
+
+    name: str = Field(pattern=MACHINE_NAME)
+    machine: MachineConfig = MachineConfig(kind=MachineKind.HORIZONTAL_ARM)
+    home: tuple[float, float, float] = Field(description="home point, mm")
+    home_angles: tuple[float, float] = Field((0.0, 0.0), description="head (A, B) at home")
+
+    @model_validator(mode="after")
+    def _no_keep_out(self) -> Self:
+        if self.machine.keep_out is not None:
+            raise ValueError("machine.keep_out is set by the cell's separating plane")
+        return self
+
+
+class CellConfig(_Model):
+    """Two machines measuring one body at the same time, each on its own side of a
+    separating plane (the paper's cell: two horizontal arms, the XOZ plane between them).
+
+    The machines are given, or placed by a ``preset`` from the body's box (without
+    machines, ``two-arms``): ``two-arms`` puts two horizontal arms facing each other across the plane, their homes ``standoff``
+    out from the body's sides and 300 mm above its top.
+
+    The plane is the points x with ``plane_normal . x = plane_offset`` (unit normal); the
+    first machine works on the side the normal points away from, the second on the other.
+    No part of either comes within ``plane_gap / 2`` plus its clearance of the plane, so
+    the two machines' swept volumes never meet, whatever their timing.
+    """
+
+    preset: Literal["two-arms"] | None = Field(None, description="place the machines from "
+                                                "the body's box")
+    machines: tuple[CellMachine, CellMachine] | None = None
+    standoff: float = Field(800.0, gt=0, description="preset: homes this far out from the "
+                            "body's sides, mm")
+    travel_margin: float | None = Field(None, gt=0, description="preset: each arm's pivot "
+                                        "travel is the body's box grown by this, mm (None: "
+                                        "unlimited)")
+    plane_normal: tuple[float, float, float] = Field(
+        (0.0, 1.0, 0.0), description="from the first machine's side to the second's")
+    plane_offset: float = Field(0.0, description="the plane's offset along its unit normal, "
+                                "mm (the paper's split: 0, the XOZ plane)")
+    plane_gap: float = Field(20.0, ge=0, description="room kept free about the plane, mm")
+    split: Literal["balanced", "plane"] = Field(
+        "balanced", description="balanced: the plane moved so the longer program is as "
+        "short as it gets (the makespan); plane: the MPs split at plane_offset")
+    balance_rounds: int = Field(2, ge=0, le=10, description="balanced: plane moves tried")
+    balance_tolerance: float = Field(0.02, ge=0, lt=1, description="balanced: programs "
+                                     "within this share of the makespan count as balanced")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _default_preset(cls, data: object) -> object:
+        """Without machines, the cell is placed by the two-arms preset."""
+        if isinstance(data, dict) and data.get("machines") is None and not data.get("preset"):
+            return {**data, "preset": "two-arms"}
+        return data
+
+    @model_validator(mode="after")
+    def _check(self) -> Self:
+        if sum(c * c for c in self.plane_normal) == 0:
+            raise ValueError("plane_normal is zero")
+        if self.preset is not None and self.machines is not None:
+            raise ValueError("give machines or a preset, not both")
+        if self.machines and self.machines[0].name == self.machines[1].name:
+            raise ValueError(f"the machines' names must differ (both {self.machines[0].name!r})")
+        return self
+
+    @property
+    def unit_normal(self) -> tuple[float, float, float]:
+        """The plane's unit normal."""
+        return KeepOut(normal=self.plane_normal).unit
+
+
+CELL_PRESETS = ("two-arms",)
+"""Cells placed from the body's box (see :mod:`planner.cell`)."""
 
 
 class PlanConfig(_Model):
@@ -210,6 +323,22 @@ class PlanConfig(_Model):
                                "SNSDEF; raise it for fewer directions at some time)")
     probe: ProbeConfig = ProbeConfig()
     machine: MachineConfig = MachineConfig()
+    cell: CellConfig | None = Field(
+        None, description="two machines measuring together: their list or a preset, and "
+        "the separating plane (\"two-arms\" alone: two horizontal arms facing each other "
+        "across the body's XOZ plane, placed from its box); machine and home are then each "
+        "machine's own")
+
+    @field_validator("cell", mode="before")
+    @classmethod
+    def _known_preset(cls, value: object) -> object:
+        if isinstance(value, str):
+            if value not in CELL_PRESETS:
+                raise ValueError(f"unknown cell preset {value!r}: give a cell table "
+                                 f"(machines or preset, plane) or one of "
+                                 f"{', '.join(CELL_PRESETS)}")
+            return {"preset": value}
+        return value
 
     @property
     def max_local_length(self) -> float:

@@ -56,5 +56,8 @@ def first_error(errors: Sequence[Mapping[str, Any]], skip: Container[object] = (
     ('points.0.x', 'not finite')
     """
     err = errors[0]
-    field = ".".join(str(x) for x in err["loc"] if x not in skip)
+    # a union's member is named in the location ("function-after[_check(), CellConfig]",
+    # "literal['two-arms']"): the user wrote no such field
+    field = ".".join(str(x) for x in err["loc"]
+                     if x not in skip and not (isinstance(x, str) and "[" in x))
     return field, str(err["msg"]).removeprefix("Value error, ")

@@ -240,9 +240,16 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
     return Sequencing([int(nodes[k]) for k in result.tour], result, found, inaccessible)
 
 
-JOINT_STARTS = 2
+JOINT_STARTS = 4
 """Tours on the optimistic matrix the joint search starts from (the solver's runs differ,
-and the best of two varies less than one)."""
+and which local optimum a start ends in varies more than the tour of one solve)."""
+
+JOINT_SOLVE_SHARE = 1 / 32
+"""The share of the sequencing budget each of the joint search's solves gets. The solver
+reaches its tour on these matrices in a fraction of a second; starts are worth more than
+longer solves (measured on the example's horizontal arm, 8 runs each: 4 starts of 0.31 s
+solves gave tours of 1,579-1,626 s in 11.2 s, 2 starts of 1.25 s solves 1,578-1,631 s in
+12.6 s; bench/README.md). With 4 starts and 4 rounds the solves take 5/8 of the budget."""
 
 
 def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Candidates,
@@ -266,7 +273,8 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     Parameters
     ----------
     seconds : float
-        The solver's budget for each tour (the plan gives each an eighth of its own).
+        The solver's budget for each tour (the plan gives each :data:`JOINT_SOLVE_SHARE` of
+        its own).
 
     Returns
     -------
@@ -755,7 +763,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     if config.orientations == "joint":
         candidates = orientation_candidates(tm.points[1:], mps, tm.poses, config,
                                             checker.bvh, frame, workers)
-        seconds = stop.seconds / 8 if isinstance(stop, MaxRuntime) else 1.0
+        seconds = stop.seconds * JOINT_SOLVE_SHARE if isinstance(stop, MaxRuntime) else 1.0
         fixed_cost = seq.result.cost
         tm, seq, history = joint_sequence(tm, mps, seq, candidates, config, solver, seconds,
                                           seed, params, lambda f: report("orientations", f))

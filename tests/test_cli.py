@@ -107,3 +107,34 @@ def test_solver_parameters_from_the_file_reach_the_solver(tmp_path, monkeypatch)
     # the fixed rule's tour and every tour of the joint orientation search
     want = ("sa", SAParams(cooling=0.5, moves_per_temperature=3, t0_fraction=1.0))
     assert seen and all(call == want for call in seen)
+
+
+def test_plan_with_cell_two_arms_writes_one_program_per_arm(tmp_path, capsys) -> None:
+    """`probepath plan --cell two-arms`: each arm's DMIS program under its name, plan.json
+    with both machines and the makespan, and a report with both."""
+    box = trimesh.creation.box(extents=(400.0, 300.0, 200.0))
+    box.apply_translation((0.0, 0.0, 100.0))
+    mesh = tmp_path / "box.stl"
+    box.export(mesh)
+    csv = tmp_path / "mps.csv"
+    write_mps_csv(MPSet([mp("L1", (-50, -150, 100), (0, -1, 0)),
+                         mp("L2", (50, -150, 100), (0, -1, 0)),
+                         mp("R1", (0, 150, 100), (0, 1, 0))]), csv)
+    cfg = tmp_path / "cfg.toml"
+    cfg.write_text("[cell]\nstandoff = 300.0\nsplit = \"plane\"\n")
+    out = tmp_path / "out"
+    assert main(["plan", str(mesh), str(csv), "--config", str(cfg), "--workers", "1",
+                 "--time-limit", "0.5", "--cell", "two-arms", "-o", str(out)]) == 0
+    data = json.loads((out / "plan.json").read_text())
+    machines = {m["name"]: m for m in data["machines"]}
+    assert sorted(machines) == ["left", "right"]
+    assert sorted(machines["left"]["result"]["plan"]["sequence"]) == ["L1", "L2"]
+    assert machines["right"]["result"]["plan"]["sequence"] == ["R1"]
+    assert data["makespan"] == max(m["total_time"] for m in data["machines"]) > 0
+    left, right = (out / "left.dms").read_text(), (out / "right.dms").read_text()
+    assert left.startswith("DMISMN/") and right.startswith("DMISMN/")
+    assert "L1" in left and "R1" not in left and "R1" in right
+    assert not (out / "program.dms").exists()
+    report = (out / "report.html").read_text()
+    assert "Makespan" in report and ">left<" in report and ">right<" in report
+    assert "makespan" in capsys.readouterr().out

@@ -41,9 +41,14 @@ class BodyBVH:
     body : Body
     clearance : float
         Radius D0 of the swept capsule in mm.
+    keep_out : ((3,) float, float), optional
+        A unit normal n and offset c: the half-space n . x > c counts as solid (what a
+        machine may not enter, such as the other machine's side of a cell). Every query
+        then answers for the body and the half-space together.
     """
 
-    def __init__(self, body: Body, clearance: float) -> None:
+    def __init__(self, body: Body, clearance: float,
+                 keep_out: tuple[tuple[float, float, float], float] | None = None) -> None:
         model = fcl.BVHModel()
         model.beginModel(len(body.vertices), len(body.faces))
         model.addSubModel(np.ascontiguousarray(body.vertices, dtype=np.float64),
@@ -58,10 +63,16 @@ class BodyBVH:
         self._capsule_obj = fcl.CollisionObject(self._capsule, fcl.Transform())
         self._sphere_obj = fcl.CollisionObject(self._sphere, fcl.Transform())
         self._request = fcl.CollisionRequest()
+        self.keep_out = keep_out
+        # FCL's half-space is the solid n . x <= d: the keep-out n . x > c is its flip
+        self._beyond = None if keep_out is None else fcl.CollisionObject(
+            fcl.Halfspace(-np.asarray(keep_out[0], dtype=np.float64), -float(keep_out[1])),
+            fcl.Transform())
 
-    def __reduce__(self) -> tuple[type[BodyBVH], tuple[Body, float]]:
-        """Pickled as the body and D0 (FCL objects cannot be): rebuilt on loading."""
-        return BodyBVH, (self._source, self.clearance)
+    def __reduce__(self) -> tuple[type[BodyBVH], tuple[Body, float, object]]:
+        """Pickled as the body, D0 and the keep-out (FCL objects cannot be): rebuilt on
+        loading."""
+        return BodyBVH, (self._source, self.clearance, self.keep_out)
 
     def segment_is_free(self, a: FloatArray, b: FloatArray) -> bool:
         """True when no triangle comes within D0 of the segment ab.
@@ -93,6 +104,9 @@ class BodyBVH:
         return all(self.segment_is_free(points[i], points[i + 1]) for i in range(len(points) - 1))
 
     def _collides(self, obj: fcl.CollisionObject) -> bool:
+        if self._beyond is not None and fcl.collide(obj, self._beyond, self._request,
+                                                    fcl.CollisionResult()) > 0:
+            return True
         return bool(fcl.collide(obj, self._body, self._request, fcl.CollisionResult()) > 0)
 
     def any_collides(self, objects: Sequence[fcl.CollisionObject]) -> bool:

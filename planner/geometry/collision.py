@@ -82,7 +82,9 @@ class CollisionChecker:
             nodes = refine_nodes(body, config.node_spacing)
         self.dsv: NodeTest | None = (None if nodes is None or not need_dsv
                                      else NodeClearance(nodes, config.clearance))
-        self.bvh = BodyBVH(body, config.clearance)
+        keep = config.machine.keep_out
+        self.bvh = BodyBVH(body, config.clearance,
+                           None if keep is None else (keep.unit, keep.offset))
 
     @property
     def node_count(self) -> int:

@@ -379,6 +379,10 @@ class _Turns:
         return np.array([self.index[a] for a in angles], dtype=np.int64)
 
 
+NEAR_PLACES = 40
+"""Nodes an MP is tried next to in :func:`reinsert`: its nearest on the tour."""
+
+
 def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
              choices: Sequence[Sequence[Pose]], translation: FloatArray,
              home_angles: tuple[float, float], config: PlanConfig,
@@ -430,8 +434,17 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
     touches = {v: np.array([touch_cost(c, config) for c in choices[v - 1]])
                for v in order if v}
     directions = {v: [direction_of(c.angles) for c in choices[v - 1]] for v in order if v}
+    nodes = np.array(order)
+    # per MP, its NEAR_PLACES nearest nodes on the tour (both ways): it is tried next to
+    # those only (a place among far nodes costs more translation than any turn it saves)
+    both = translation[np.ix_(nodes, nodes)] + translation[np.ix_(nodes, nodes)].T
+    np.fill_diagonal(both, np.inf)
+    nearest = nodes[np.argsort(both, axis=1)[:, :NEAR_PLACES]]
+    near = {int(v): nearest[k] for k, v in enumerate(nodes) if v}
+    where = np.zeros(len(poses) + 1, dtype=np.int64)
     for _ in range(passes):
         moved = False
+        where[order] = np.arange(len(order))
         for v in [w for w in order if w != 0]:
             k = order.index(v)
             a, b = order[k - 1], order[(k + 1) % len(order)]
@@ -442,7 +455,11 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
                     + rot[at[a], at[v]] + rot[at[v], at[b]] - rot[at[a], at[b]]
                     + touch_cost(pose, config) + weight * (used[mine] == 1))
             rest = order[:k] + order[k + 1:]
-            p_nodes, q_nodes = np.array(rest), np.roll(np.array(rest), -1)
+            at_rest = where[near[v]]
+            at_rest -= at_rest > k  # their places in rest
+            gaps = np.unique(np.concatenate([at_rest, at_rest - 1]) % len(rest))
+            rest_nodes = np.array(rest)
+            p_nodes, q_nodes = rest_nodes[gaps], rest_nodes[(gaps + 1) % len(rest)]
             cand, lean = cands[v], touches[v]
             if weight:
                 lean = lean + weight * np.array([used[d] - (d == mine) == 0
@@ -454,10 +471,12 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
                     + lean[None])
             with np.errstate(invalid="ignore"):
                 best = int(np.nanargmin(np.where(np.isfinite(cost), cost, np.inf)))
-            gap, pick = divmod(best, len(cand))
-            if not cost[gap, pick] < here - tol.time:
+            row, pick = divmod(best, len(cand))
+            if not cost[row, pick] < here - tol.time:
                 continue
+            gap = int(gaps[row])
             order = [*rest[:gap + 1], v, *rest[gap + 1:]]
+            where[order] = np.arange(len(order))
             poses[v - 1] = choices[v - 1][pick]
             at[v] = cand[pick]
             used[mine] -= 1

@@ -14,7 +14,8 @@ from planner.report.pictures import VIEWS, View, render
 
 
 def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probepath plan",
-                views: tuple[str, ...] = ("side", "top", "iso")) -> str:
+                views: tuple[str, ...] = ("side", "top", "iso"),
+                path_colour: str = "#333333") -> str:
     """The report as one self-contained HTML page (pictures embedded as PNG).
 
     Parameters
@@ -25,6 +26,8 @@ def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probep
     title : str
     views : tuple of str
         Which of :data:`planner.report.pictures.VIEWS` to include.
+    path_colour : str
+        The path's colour in the pictures (a cell's machines have their own).
 
     Returns
     -------
@@ -38,10 +41,11 @@ def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probep
     left = result.plan.summary.inaccessible
     left_rows = "".join(f"<tr><td>{esc(k)}</td><td>{esc(v)}</td></tr>" for k, v in left.items())
     shown: list[View] = [v for v in VIEWS if v in views]
+    pngs = {v: render(body, mps, result.plan, v, (1200, 650), path_colour) for v in shown}
     pictures = "".join(
         f'<figure><img alt="{v} view" src="data:image/png;base64,'
-        f'{base64.b64encode(render(body, mps, result.plan, v, (1200, 650))).decode()}">'
-        f"<figcaption>{v} view</figcaption></figure>" for v in shown)
+        f'{base64.b64encode(png).decode()}"><figcaption>{v} view</figcaption></figure>'
+        for v, png in pngs.items())
     stages = ", ".join(f"{esc(k)} {v:.1f} s" for k, v in result.stage_seconds.items())
     solver_rows = "".join(
         f"<tr><td>{esc(r['solver'])}</td><td>{r['cost']:,.1f}</td><td>{r['runtime']:.1f}</td>"

@@ -37,7 +37,7 @@ def _axes(view: View) -> FloatArray:
 
 
 def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
-           size: tuple[int, int] = (1600, 900)) -> bytes:
+           size: tuple[int, int] = (1600, 900), path_colour: str = "#333333") -> bytes:
     """A PNG of the body (decimated when large), MPs coloured by type, the path with its
     dummy points and head rotations, and inaccessible MPs circled in red.
 
@@ -48,6 +48,8 @@ def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
     plan : Plan, optional
     view : {"side", "top", "front", "iso"}
     size : (width, height) in pixels
+    path_colour : str
+        A matplotlib colour for the path.
 
     Returns
     -------
@@ -86,7 +88,7 @@ def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
         pts = np.array([m.end for m in plan.moves if m.kind in ("transition", "dummy")])
         if len(pts):
             path = pts @ axes.T
-            ax.plot(path[:, 0], path[:, 1], lw=0.6, c="#333333", zorder=2, label="path")
+            ax.plot(path[:, 0], path[:, 1], lw=0.6, c=path_colour, zorder=2, label="path")
         dummies = np.array([m.end for m in plan.moves if m.kind == "dummy"]).reshape(-1, 3)
         if len(dummies):
             d = dummies @ axes.T

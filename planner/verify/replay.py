@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import itertools
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -64,6 +64,10 @@ class Contact:
         What it should keep, mm.
     tip : (x, y, z)
         Where the tip centre was.
+    against : {"body", "keep-out"}
+        What it came too close to: the body, or the plane of the machine's keep-out (in a
+        cell, the other machine's side); ``distance`` is then to that plane, negative when
+        the part reaches across it.
     """
 
     move: int
@@ -73,6 +77,7 @@ class Contact:
     distance: float
     clearance: float
     tip: tuple[float, float, float]
+    against: str = "body"
 
 
 @dataclass
@@ -90,6 +95,9 @@ class Verification:
     exempt : list of str
         What was not checked, in words.
     seconds : float
+    keep_out_distance : dict
+        Part name to the least distance it kept from the keep-out's plane on any move,
+        every part on every move (mm; empty without a keep-out).
     """
 
     moves: int = 0
@@ -97,6 +105,7 @@ class Verification:
     min_distance: dict[str, dict[str, float]] = field(default_factory=dict)
     exempt: list[str] = field(default_factory=list)
     seconds: float = 0.0
+    keep_out_distance: dict[str, float] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -108,7 +117,8 @@ class Verification:
         return {"moves": self.moves,
                 "contacts": [{**vars(c), "tip": list(c.tip)} for c in self.contacts],
                 "min_distance": self.min_distance, "exempt": self.exempt,
-                "seconds": self.seconds, "min_step": MIN_STEP}
+                "seconds": self.seconds, "min_step": MIN_STEP,
+                "keep_out_distance": self.keep_out_distance}
 
     def summary(self) -> str:
         """A few lines: contacts by move kind and part, least distance of each part."""
@@ -122,6 +132,8 @@ class Verification:
         for part, kinds in self.min_distance.items():
             least = min(kinds.values())
             lines.append(f"  {part:10s} least distance {least:8.2f} mm")
+        for part, d in self.keep_out_distance.items():
+            lines.append(f"  {part:10s} least distance from the keep-out plane {d:8.2f} mm")
         return "\n".join(lines)
 
 
@@ -139,6 +151,8 @@ class _Scene:
         self.solids: dict[str, fcl.CollisionObject] = {}
         self.config = config
         self._source = body
+        keep = config.machine.keep_out
+        self.plane = None if keep is None else (np.asarray(keep.unit), float(keep.offset))
 
     def __reduce__(self) -> tuple[type[_Scene], tuple[Body, PlanConfig]]:
         """Pickled as the body and configuration (FCL objects cannot be): rebuilt on
@@ -159,6 +173,28 @@ class _Scene:
         obj.setTransform(fcl.Transform(part.rotation, part.centre))
         d = fcl.distance(obj, self.body, fcl.DistanceRequest(), fcl.DistanceResult())
         return max(float(d), 0.0)
+
+    def plane_distance(self, part: Part) -> float:
+        """How far the part's farthest point along the keep-out's normal stays short of its
+        plane, mm (negative: the part reaches across); inf without a keep-out.
+
+        The farthest point of a solid along n, written out per shape (not the planner's FCL
+        half-space): the centre plus half the length along the axis's share of n, plus the
+        section's reach across it.
+        """
+        if self.plane is None:
+            return float("inf")
+        n, offset = self.plane
+        axis = part.rotation[:, 2]
+        along = abs(float(n @ axis))
+        if part.shape == "sphere":
+            reach = part.radius
+        elif part.shape == "cylinder":
+            reach = part.length / 2 * along + part.radius * float(np.sqrt(max(0.0, 1 - along ** 2)))
+        else:
+            across = abs(float(n @ part.rotation[:, 0])) + abs(float(n @ part.rotation[:, 1]))
+            reach = part.length / 2 * along + part.radius * across
+        return offset - float(n @ part.centre) - reach
 
 
 def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
@@ -201,6 +237,8 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
         for name, kinds in part.min_distance.items():
             for kind, d in kinds.items():
                 _record(report, name, kind, d)
+        for name, d in part.keep_out_distance.items():
+            report.keep_out_distance[name] = min(report.keep_out_distance.get(name, np.inf), d)
     report.seconds = time.perf_counter() - t0
     return report
 
@@ -277,11 +315,13 @@ def _record(report: Verification, part: str, kind: str, d: float) -> None:
 
 def _advance(scene: _Scene, report: Verification, k: int, move: Move,
              place: Callable[[float], list[Part]], bound: Callable[[str], float],
-             tip_at: Callable[[float], FloatArray]) -> None:
+             tip_at: Callable[[float], FloatArray],
+             against_body: Collection[str] = PART_NAMES) -> None:
     """Walk u from 0 to 1, re-measuring each part when its margin runs out.
 
     ``bound(part)`` is how far (mm) a point of the part moves at most per unit of u;
-    ``place(u)`` the parts to check at u.
+    ``place(u)`` every part at u. The parts in ``against_body`` are measured from the body;
+    every part from the keep-out's plane (no exemption: no part may reach across).
     """
     due: dict[str, float] = {}
     u = 0.0
@@ -290,17 +330,26 @@ def _advance(scene: _Scene, report: Verification, k: int, move: Move,
         for part in parts:
             if due.get(part.name, 0.0) > u and u < 1.0:  # the end pose is always measured
                 continue
-            d = scene.distance(part)
-            _record(report, part.name, move.kind, d)
-            margin = d - part.clearance
-            if margin < 0:
-                t = tip_at(u)
-                report.contacts.append(Contact(k, move.kind, move.mp, part.name, d,
-                                               part.clearance, (float(t[0]), float(t[1]),
-                                                                float(t[2]))))
-                return
+            margin = np.inf
+            for against, d in (("body", scene.distance(part) if part.name in against_body
+                                else np.inf), ("keep-out", scene.plane_distance(part))):
+                if not np.isfinite(d):
+                    continue
+                if against == "body":
+                    _record(report, part.name, move.kind, d)
+                else:
+                    report.keep_out_distance[part.name] = min(
+                        report.keep_out_distance.get(part.name, np.inf), d)
+                if d - part.clearance < 0:
+                    t = tip_at(u)
+                    report.contacts.append(Contact(
+                        k, move.kind, move.mp, part.name, d, part.clearance,
+                        (float(t[0]), float(t[1]), float(t[2])), against))
+                    return
+                margin = min(margin, d - part.clearance)
             per_u = bound(part.name)
-            due[part.name] = u + max(margin, MIN_STEP) / per_u if per_u > 0 else np.inf
+            due[part.name] = (u + max(margin, MIN_STEP) / per_u
+                              if per_u > 0 and np.isfinite(margin) else np.inf)
         if u >= 1.0:
             return
         u = min(1.0, min((due[p.name] for p in parts), default=1.0))
@@ -312,13 +361,15 @@ def _translate(scene: _Scene, report: Verification, k: int, move: Move, a: Float
     travel = float(np.linalg.norm(b - a))
     # a translation moves every part rigidly: place them once, then shift their centres
     start = [p if p.name not in lowered else replace(p, clearance=touch)
-             for p in place_parts(a, stylus, frame, scene.config) if p.name in active]
+             for p in place_parts(a, stylus, frame, scene.config)
+             if p.name in active or scene.plane is not None]
 
     def place(u: float) -> list[Part]:
         shift = u * (b - a)
         return [replace(p, centre=p.centre + shift) for p in start]
 
-    _advance(scene, report, k, move, place, lambda name: travel, lambda u: a + u * (b - a))
+    _advance(scene, report, k, move, place, lambda name: travel, lambda u: a + u * (b - a),
+             active)
 
 
 def _rotate(scene: _Scene, report: Verification, k: int, move: Move, tip: FloatArray,

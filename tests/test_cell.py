@@ -1,0 +1,224 @@
+"""A cell of two horizontal arms: the MPs split by the separating plane, each arm planned on
+its own side, the plane moved to balance the programs, and the verifier proving that no
+part of either arm reaches into the gap between them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from planner.cell import keep_out, next_offset, place_machines, plan_cell
+from planner.cell.plan import CellTrial, MachinePlan
+from planner.config import CellConfig, KeepOut, PlanConfig
+from planner.errors import InputError
+from planner.geometry.body import Body, body_from_arrays
+from planner.geometry.bvh import BodyBVH
+from planner.machine import head_frame, place_parts
+from planner.points import MPSet
+from planner.sequencing import MaxRuntime
+from planner.verify import verify_plan
+from planner.verify.replay import _Scene
+from tests.scenes import mp
+
+
+def _box() -> Body:
+    """A 400 x 300 x 200 mm box on z = 0, symmetric about the XOZ plane (y from -150 to
+    150)."""
+    box = trimesh.creation.box(extents=(400.0, 300.0, 200.0))
+    box.apply_translation((0.0, 0.0, 100.0))
+    return body_from_arrays(np.asarray(box.vertices), np.asarray(box.faces))
+
+
+BOX = _box()
+
+
+def _sides() -> list[dict[str, object]]:
+    """Eight MPs on each long face, each the mirror image of one on the other."""
+    records = []
+    for k, x in enumerate((-120, -40, 40, 120)):
+        for z in (60, 140):
+            records.append(mp(f"L{k}{z}", (x, -150, z), (0, -1, 0)))
+            records.append(mp(f"R{k}{z}", (x, 150, z), (0, 1, 0)))
+    return records
+
+
+def _config(**cell: object) -> PlanConfig:
+    return PlanConfig.from_dict({"cell": {"preset": "two-arms", "standoff": 300.0, **cell}})
+
+
+def _plan(mps: MPSet, **cell: object):  # type: ignore[no-untyped-def]
+    return plan_cell(BOX, mps, _config(**cell), stop=MaxRuntime(0.5), workers=1)
+
+
+def test_a_symmetric_body_gives_two_mirror_image_programs() -> None:
+    top = [mp(f"T{s}{k}", (x, sign * 60, 200), (0, 0, 1))
+           for s, sign in (("L", -1), ("R", 1)) for k, x in enumerate((-100, 0, 100))]
+    result = _plan(MPSet(_sides() + top))
+    left, right = result.machines
+    assert (left.name, right.name) == ("left", "right")
+    assert left.measured == right.measured == 11
+    assert left.total_time == pytest.approx(right.total_time, rel=1e-9)
+
+    def mirrored(name: str) -> str:
+        return name.replace("TL", "TR") if name.startswith("T") else "R" + name[1:]
+
+    seq_l = [mirrored(s) for s in left.result.plan.sequence]
+    seq_r = right.result.plan.sequence
+    assert seq_l in (seq_r, seq_r[::-1])
+    if seq_l == seq_r:  # then move by move, the right's is the left's mirrored in y
+        ends_l = np.array([m.end for m in left.result.plan.moves]) * (1, -1, 1)
+        ends_r = np.array([m.end for m in right.result.plan.moves])
+        assert np.allclose(ends_l, ends_r, atol=1e-6)
+    assert result.cell.machines is not None
+    home_l, home_r = (np.array(m.home) for m in result.cell.machines)
+    assert np.allclose(home_l * (1, -1, 1), home_r)
+
+
+def test_an_mp_only_the_left_arm_reaches_goes_to_the_left_program() -> None:
+    """A left face MP: the right arm would have to reach across the plane (and the body)
+    for it; it is the left's, and a set with nothing on the right leaves the right idle."""
+    only_left = [r for r in _sides() if str(r["id"]).startswith("L")]
+    result = _plan(MPSet(only_left))
+    left, right = result.machines
+    assert sorted(left.result.plan.sequence) == sorted(str(r["id"]) for r in only_left)
+    assert right.result is None and right.measured == 0 and right.total_time == 0.0
+    assert result.makespan == left.total_time
+
+
+def test_balancing_moves_shared_mps_to_the_less_loaded_arm() -> None:
+    """Nine MPs on the top, all on the left of the XOZ plane: the paper's split gives them
+    all to the left arm. Moving the plane hands the ones nearest it to the right arm, and
+    the makespan falls."""
+    top = [mp(f"T{k}{j}", (x, y, 200), (0, 0, 1)) for k, x in enumerate((-100, 0, 100))
+           for j, y in enumerate((-20, -60, -100))]
+    mps = MPSet(_sides() + top)
+    plane = _plan(mps, split="plane")
+    balanced = _plan(mps)
+    assert len(plane.trials) == 1 and plane.offset == 0.0
+    assert balanced.trials[0].makespan == pytest.approx(plane.makespan, rel=0.05)
+    assert balanced.makespan < plane.makespan
+    assert balanced.offset < 0.0
+    moved = [s for s in balanced.machine("right").result.plan.sequence if s.startswith("T")]
+    assert moved and all(s.endswith("0") or s.endswith("1") for s in moved)  # nearest first
+    measured = sum(m.measured for m in balanced.machines)
+    left_out = sum(len(m.inaccessible) for m in balanced.machines)
+    assert measured + left_out == len(mps) and measured >= 0.9 * len(mps)
+    for m in balanced.machines:
+        assert m.result.verification["contacts"] == []
+
+
+def test_the_verifier_finds_a_part_that_reaches_across_the_plane() -> None:
+    """The left program replayed with the plane moved 200 mm towards the left arm: its
+    parts now cross it, and the verifier says which and where."""
+    result = _plan(MPSet([r for r in _sides() if str(r["id"]).startswith("L")]))
+    left = result.machine("left")
+    assert left.result is not None
+    assert left.result.verification["contacts"] == []
+    moved = left.config.model_copy(update={"machine": left.config.machine.model_copy(
+        update={"keep_out": KeepOut(normal=(0.0, 1.0, 0.0), offset=-200.0)})})
+    report = verify_plan(left.result.plan, left.mps(MPSet(_sides())), BOX, moved)
+    assert report.contacts and {c.against for c in report.contacts} == {"keep-out"}
+    assert min(report.keep_out_distance.values()) < 0
+
+
+def test_the_planners_keep_out_blocks_a_probe_beyond_the_plane() -> None:
+    """BodyBVH with a keep-out: a sphere clear of the body but across the plane collides;
+    the same sphere short of the plane does not."""
+    import fcl
+    bvh = BodyBVH(BOX, 4.0, ((0.0, 1.0, 0.0), -160.0))
+    ball = fcl.CollisionObject(fcl.Sphere(5.0), fcl.Transform(np.array([0.0, -162.0, 100.0])))
+    clear = fcl.CollisionObject(fcl.Sphere(5.0), fcl.Transform(np.array([0.0, -170.0, 100.0])))
+    assert bvh.any_collides([ball]) and not bvh.any_collides([clear])
+    assert not BodyBVH(BOX, 4.0).any_collides([ball])
+
+
+def test_the_verifiers_plane_distance_is_the_farthest_corner_of_each_part() -> None:
+    """Each part's distance from the plane against brute force over points of its
+    surface (the box's corners, the cylinders' rims, the sphere's pole)."""
+    config = PlanConfig(machine={"kind": "horizontal_arm", "ram_direction": (0, -1, 0),
+                                 "keep_out": {"normal": (0.3, 1.0, 0.2), "offset": 50.0}})
+    frame = head_frame(config.machine)
+    scene = _Scene(BOX, config)
+    n = np.array(config.machine.keep_out.unit)  # type: ignore[union-attr]
+    stylus = frame.stylus([60.0, 30.0])
+    for part in place_parts(np.array([10.0, -40.0, 80.0]), stylus, frame, config):
+        t = np.linspace(0, 2 * np.pi, 3601)
+        if part.shape == "sphere":
+            points = part.centre + part.radius * n[None]
+        elif part.shape == "cylinder":
+            ring = np.stack([np.cos(t), np.sin(t), 0 * t], axis=1) * part.radius
+            points = np.vstack([part.centre + (ring + (0, 0, h)) @ part.rotation.T
+                                for h in (-part.length / 2, part.length / 2)])
+        else:
+            corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+            points = part.centre + (corners * (part.radius, part.radius, part.length / 2)
+                                    ) @ part.rotation.T
+        assert scene.plane_distance(part) == pytest.approx(50.0 - float((points @ n).max()),
+                                                           abs=1e-3)
+
+
+def test_the_preset_places_two_arms_facing_each_other_across_the_plane() -> None:
+    left, right = place_machines(CellConfig(preset="two-arms", standoff=300.0,
+                                            travel_margin=500.0), BOX.bounds)
+    assert left.home[1] == pytest.approx(-450.0) and right.home[1] == pytest.approx(450.0)
+    assert left.home[2] == right.home[2] == pytest.approx(500.0)
+    assert left.machine.ram_direction == pytest.approx((0.0, -1.0, 0.0))
+    assert right.machine.ram_direction == pytest.approx((0.0, 1.0, 0.0))
+    assert left.machine.travel_x is not None and left.machine.travel_x.min == pytest.approx(-700)
+    lim = keep_out(CellConfig(preset="two-arms", plane_gap=20.0), 0, 5.0)
+    assert lim.normal == (0.0, 1.0, 0.0) and lim.offset == pytest.approx(-5.0)
+    lim = keep_out(CellConfig(preset="two-arms", plane_gap=20.0), 1, 5.0)
+    assert lim.normal == (-0.0, -1.0, -0.0) and lim.offset == pytest.approx(-15.0)
+
+
+def test_next_offset_moves_mps_from_the_longer_program_towards_equal_times() -> None:
+    config = PlanConfig()
+    coordinate = np.arange(-95.0, 100.0, 10.0)  # 20 MPs, 10 each side of 0
+
+    def trial(offset: float, first: float, second: float) -> CellTrial:
+        def share(t: float, count: int) -> MachinePlan:
+            return MachinePlan("m", config, ["x"] * count, None, t, count)
+        k = int(np.searchsorted(coordinate, offset))
+        return CellTrial(offset, (share(first, k), share(second, 20 - k)))
+
+    # the first program 40 s longer at 10 s per MP: two of its MPs go over
+    assert next_offset([trial(0.0, 120.0, 80.0)], coordinate, 5.0) == pytest.approx(-20.0)
+    # interpolation between a split each side of equal
+    tried = [trial(0.0, 120.0, 80.0), trial(-40.0, 60.0, 140.0)]
+    assert next_offset(tried, coordinate, 5.0) == pytest.approx(-10.0)
+    # nothing left to try next to the target
+    near = [trial(x, 100.0 + x, 100.0 - x) for x in (-30.0, -20.0, -10.0, 0.0, 10.0, 20.0)]
+    assert next_offset(near, coordinate, 5.0) is None
+
+
+@pytest.mark.parametrize(("cell", "field", "reason"), [
+    ({"machines": [{"name": "a", "home": [0, 0, 0]}, {"name": "a", "home": [0, 0, 0]}]},
+     "config.cell", "names must differ"),
+    ({"preset": "two-arms", "machines": [{"name": "a", "home": [0, 0, 0]},
+                                         {"name": "b", "home": [0, 0, 0]}]},
+     "config.cell", "not both"),
+    ("three-arms", "config.cell", "unknown cell preset"),
+    ({"preset": "two-arms", "plane_normal": [0, 0, 1]}, None, None),
+])
+def test_a_bad_cell_names_the_field(cell: object, field: str | None, reason: str | None) -> None:
+    if field is None:
+        with pytest.raises(InputError, match="plane_normal"):
+            place_machines(PlanConfig.from_dict({"cell": cell}).cell, BOX.bounds)  # type: ignore[arg-type]
+        return
+    with pytest.raises(InputError) as err:
+        PlanConfig.from_dict({"cell": cell})
+    assert err.value.field == field and reason in str(err.value)
+
+
+def test_a_plan_json_of_a_cell_reads_back() -> None:
+    result = _plan(MPSet(_sides()))
+    from planner.cell import CellResult
+    back = CellResult.from_dict(result.to_dict())
+    assert back.makespan == pytest.approx(result.makespan)
+    assert [m.name for m in back.machines] == ["left", "right"]
+    assert back.machine("right").result is not None
+    with pytest.raises(KeyError, match="left, right"):
+        back.machine("middle")
+    assert "makespan" in back.summary()
+
