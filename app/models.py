@@ -11,6 +11,9 @@ from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 from sqlalchemy.types import TypeDecorator
 
 DEFAULT_TENANT = "default"
+
+STAGE_LENGTH = 32
+"""The longest stage name a job row holds (a cell's stages are cut to it)."""
 """The tenant of every row while no API keys are configured."""
 
 
@@ -93,7 +96,7 @@ class JobRow(Base):
     solver: Mapped[dict[str, Any]] = mapped_column(JSON)
     idempotency_key: Mapped[str | None] = mapped_column(String(200), unique=True, nullable=True)
     status: Mapped[str] = mapped_column(String(16), index=True, default="queued")
-    stage: Mapped[str] = mapped_column(String(32), default="queued")
+    stage: Mapped[str] = mapped_column(String(STAGE_LENGTH), default="queued")
     progress: Mapped[float] = mapped_column(Float, default=0.0)
     cancel_requested: Mapped[int] = mapped_column(Integer, default=0)
     attempts: Mapped[int] = mapped_column(Integer, default=0)

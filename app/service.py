@@ -22,6 +22,7 @@ from planner.io.mps import CSV_COLUMNS, OPTIONAL_COLUMNS, read_mp_file
 from planner.points import MPSet
 
 if TYPE_CHECKING:
+    from planner.cell import CellResult
     from planner.planning import PlanResult
 
 ACTIVE = ("queued", "running")
@@ -254,12 +255,21 @@ def list_jobs(session: Session, tenant: str, status: str | None, limit: int,
     return result
 
 
-def job_inputs(session: Session, store: MeshStore, tenant: str,
-               job_id: str) -> tuple[PlanResult, Body, MPSet]:
-    """A succeeded job's result with its body and MPs (404, or 409 while not succeeded)."""
+def load_result(data: dict[str, Any]) -> PlanResult | CellResult:
+    """A stored result: one machine's :class:`PlanResult`, or a cell's
+    :class:`CellResult` (``kind`` = ``"cell"``)."""
+    from planner.cell import CellResult
     from planner.planning import PlanResult
+    if data.get("kind") == "cell":
+        return CellResult.from_dict(data)
+    return PlanResult.from_dict(data)
+
+
+def job_inputs(session: Session, store: MeshStore, tenant: str,
+               job_id: str) -> tuple[PlanResult | CellResult, Body, MPSet]:
+    """A succeeded job's result with its body and MPs (404, or 409 while not succeeded)."""
     data = job_result(session, job_id, tenant)
     job = get_job(session, job_id, tenant)
     body = load_stored_body(get_body(session, job.body_id, tenant), store)
     mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
-    return PlanResult.from_dict(data), body, mps
+    return load_result(data), body, mps

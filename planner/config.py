@@ -218,8 +218,8 @@ class CellConfig(_Model):
     separating plane (the paper's cell: two horizontal arms, the XOZ plane between them).
 
     The machines are given, or placed by a ``preset`` from the body's box (without
-    machines, ``two-arms``): ``two-arms`` puts two horizontal arms facing each other across the plane, their homes ``standoff``
-    out from the body's sides and 300 mm above its top.
+    machines, ``two-arms``): ``two-arms`` puts two horizontal arms facing each other across
+    the plane, their homes ``standoff`` out from the body's sides and 300 mm above its top.
 
     The plane is the points x with ``plane_normal . x = plane_offset`` (unit normal); the
     first machine works on the side the normal points away from, the second on the other.

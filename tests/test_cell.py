@@ -148,7 +148,7 @@ def test_the_verifiers_plane_distance_is_the_farthest_corner_of_each_part() -> N
             points = part.centre + part.radius * n[None]
         elif part.shape == "cylinder":
             ring = np.stack([np.cos(t), np.sin(t), 0 * t], axis=1) * part.radius
-            points = np.vstack([part.centre + (ring + (0, 0, h)) @ part.rotation.T
+            points = np.vstack([part.centre + (ring + np.array([0.0, 0.0, h])) @ part.rotation.T
                                 for h in (-part.length / 2, part.length / 2)])
         else:
             corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])

@@ -14,16 +14,17 @@ from app import repository
 from app.db import Database
 from app.jobs.geometry import GeometryCache, geometry_key
 from app.jobs.queue import claim, finish, give_back, heartbeat
-from app.models import BodyRow, JobRow, MPSetRow
+from app.models import STAGE_LENGTH, BodyRow, JobRow, MPSetRow
 from app.service import load_stored_body
 from app.settings import Settings
 from app.storage import MeshStore
+from planner.cell import CellResult, plan_cell
 from planner.config import PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.collision import CollisionChecker
 from planner.paths.localpath import LocalPathSearch
 from planner.paths.matrix import ChunkRunner
-from planner.planning import plan
+from planner.planning import PlanResult, plan
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime
 
@@ -84,6 +85,7 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
     lock = threading.Lock()
 
     def report(stage: str, fraction: float) -> None:
+        stage = stage[:STAGE_LENGTH]  # a cell's stages carry the machine's name
         if state["stop"]:
             raise JobStopped(state["stop"])
         t = time.monotonic()
@@ -157,12 +159,19 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
         n = len(mps) + 1
         if share_chunks is not None and n * (n - 1) // 2 > settings.distribute_pairs:
             runner = share_chunks(body_row.id, config_data, checker, config)
-        result = plan(body, mps, config, solver=solver["name"],
-                      stop=MaxRuntime(solver["time_limit"]), seed=solver["seed"],
-                      progress=report, checker=checker, chunk_runner=runner,
-                      compare_seconds=solver.get("compare_seconds"),
-                      params=solver.get("params"),
-                      bound_seconds=solver.get("bound_seconds", 30.0))
+        result: PlanResult | CellResult
+        if config.cell is not None:  # each machine's matrix in this worker's own pool
+            result = plan_cell(body, mps, config, solver=solver["name"],
+                               stop=MaxRuntime(solver["time_limit"]), seed=solver["seed"],
+                               progress=report, checker=checker, params=solver.get("params"),
+                               bound_seconds=solver.get("bound_seconds", 30.0))
+        else:
+            result = plan(body, mps, config, solver=solver["name"],
+                          stop=MaxRuntime(solver["time_limit"]), seed=solver["seed"],
+                          progress=report, checker=checker, chunk_runner=runner,
+                          compare_seconds=solver.get("compare_seconds"),
+                          params=solver.get("params"),
+                          bound_seconds=solver.get("bound_seconds", 30.0))
         status = "succeeded"
         finish(db, job_id, worker, status, result=json.dumps(result.to_dict()))
     except JobStopped as stop:

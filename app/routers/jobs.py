@@ -18,9 +18,12 @@ from app.service import (
     get_mp_set,
     job_inputs,
     job_result,
+    load_result,
     submit_job,
 )
 from app.service import list_jobs as list_stored_jobs
+from planner.config import PlanConfig
+from planner.points import MPSet
 
 router = APIRouter(tags=["jobs"])
 
@@ -28,7 +31,8 @@ router = APIRouter(tags=["jobs"])
 @router.post("/jobs", status_code=202, response_model=JobRead, operation_id="create_job",
              responses={**responses(NotFound, Invalid),
                         **links(202, "job_id", "get_job", "cancel_job", "get_job_plan",
-                                "get_job_program", "get_job_report", "get_job_picture",
+                                "get_job_program", "get_job_programs", "get_job_report",
+                                "get_job_picture",
                                 "get_job_scene", "get_job_view", "get_job_summary")})
 def post_job(session: SessionDep, runner: RunnerDep, tenant: TenantDep, response: Response,
              request: JobCreate,
@@ -78,20 +82,68 @@ def read_plan(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, 
 @router.get("/jobs/{job_id}/program.dms", operation_id="get_job_program",
             response_class=PlainTextResponse, responses={
                 200: {"content": {"text/plain": {}}, "description": "the DMIS program"},
-                **responses(NotFound, Conflict)})
-def read_program(session: SessionDep, tenant: TenantDep, job_id: str) -> PlainTextResponse:
-    """The optimised plan as a DMIS 5.x program (``text/plain``, with a file name)."""
-    from planner.config import PlanConfig
+                **responses(NotFound, Conflict, Invalid)})
+def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
+                 machine: Annotated[str | None, Query(max_length=64)] = None
+                 ) -> PlainTextResponse:
+    """The optimised plan as a DMIS 5.x program (``text/plain``, with a file name). A
+    cell's job has one per machine: name it with ``machine`` (``programs.zip`` has all)."""
+    from planner.cell import CellResult, machine_program
     from planner.io.dmis import DmisOptions, write_dmis
-    from planner.planning import PlanResult
-    from planner.points import MPSet
     data = job_result(session, job_id, tenant)
     job = get_job(session, job_id, tenant)
     mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
-    text = write_dmis(PlanResult.from_dict(data).plan, mps, PlanConfig.from_dict(job.config),
-                      DmisOptions(program_name=f"JOB_{job_id[:12]}"))
+    result = load_result(data)
+    options = DmisOptions(program_name=f"JOB_{job_id[:12]}")
+    if isinstance(result, CellResult):
+        names = ", ".join(m.name for m in result.machines)
+        if machine is None:
+            raise Invalid(f"this job plans a cell of machines {names}: name one "
+                          f"(?machine=NAME), or get programs.zip", "machine")
+        try:
+            text = machine_program(result, machine, mps, options)
+        except KeyError as exc:
+            raise NotFound(str(exc.args[0]), "machine") from exc
+        except LookupError as exc:
+            raise Conflict(str(exc), "machine") from exc
+        filename = f"probepath-{job_id}-{machine}.dms"
+    else:
+        if machine is not None:
+            raise Invalid("this job plans one machine: leave machine out", "machine")
+        text = write_dmis(result.plan, mps, PlanConfig.from_dict(job.config), options)
+        filename = f"probepath-{job_id}.dms"
     return PlainTextResponse(text, headers={
-        "Content-Disposition": f'attachment; filename="probepath-{job_id}.dms"'})
+        "Content-Disposition": f'attachment; filename="{filename}"'})
+
+
+@router.get("/jobs/{job_id}/programs.zip", operation_id="get_job_programs",
+            response_class=Response, responses={
+                200: {"content": {"application/zip": {}},
+                      "description": "every machine's DMIS program"},
+                **responses(NotFound, Conflict)})
+def read_programs(session: SessionDep, tenant: TenantDep, job_id: str) -> Response:
+    """Every machine's DMIS program in one zip: ``<machine>.dms`` for a cell's job,
+    ``program.dms`` for one machine's."""
+    import io
+    import zipfile
+
+    from planner.cell import CellResult, programs_zip
+    from planner.io.dmis import DmisOptions, write_dmis
+    data = job_result(session, job_id, tenant)
+    job = get_job(session, job_id, tenant)
+    mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
+    result = load_result(data)
+    options = DmisOptions(program_name=f"JOB_{job_id[:12]}")
+    if isinstance(result, CellResult):
+        payload = programs_zip(result, mps, options)
+    else:
+        buf = io.BytesIO()
+        with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+            z.writestr("program.dms", write_dmis(result.plan, mps,
+                                                 PlanConfig.from_dict(job.config), options))
+        payload = buf.getvalue()
+    return Response(payload, media_type="application/zip", headers={
+        "Content-Disposition": f'attachment; filename="probepath-{job_id}.zip"'})
 
 
 @router.get("/jobs/{job_id}/report.html", operation_id="get_job_report",
@@ -101,11 +153,15 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str) -> PlainTe
 def read_report(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
                 tenant: TenantDep, job_id: str) -> HTMLResponse:
     """A one-page report: Table 4 against the baseline, gap, pictures, MPs left out."""
+    from planner.cell import CellResult, cell_report_html
     from planner.report.html import report_html
 
     def make() -> bytes:
         result, body, mps = job_inputs(session, store, tenant, job_id)
-        return report_html(result, body, mps, title=f"probepath job {job_id}").encode()
+        title = f"probepath job {job_id}"
+        if isinstance(result, CellResult):
+            return cell_report_html(result, body, mps, title=title).encode()
+        return report_html(result, body, mps, title=title).encode()
 
     job_result(session, job_id, tenant)  # 404 / 409 before anything is rendered or read
     return HTMLResponse(artifacts.get_or_make(job_id, "report.html", make))
@@ -119,10 +175,16 @@ def read_picture(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
                  tenant: TenantDep, job_id: str,
                  view: Literal["side", "top", "front", "iso"] = "side") -> Response:
     """The body, MPs and path from a standard view, as PNG."""
+    from planner.cell import COLOURS, CellResult
     from planner.report.pictures import render
 
     def make() -> bytes:
         result, body, mps = job_inputs(session, store, tenant, job_id)
+        if isinstance(result, CellResult):
+            paths = [(m.name, m.result.plan, c) for m, c in zip(result.machines, COLOURS,
+                                                               strict=False)
+                     if m.result is not None]
+            return render(body, mps, None, view, paths=paths)
         return render(body, mps, result.plan, view)
 
     job_result(session, job_id, tenant)
@@ -134,8 +196,13 @@ def read_picture(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
 def read_scene(session: SessionDep, store: StoreDep, tenant: TenantDep,
                job_id: str) -> dict[str, Any]:
     """What the 3D view draws: the body decimated for display, MPs, path legs, rotations."""
+    from planner.cell import COLOURS, CellResult
     from planner.report.scene import scene_data
     result, body, mps = job_inputs(session, store, tenant, job_id)
+    if isinstance(result, CellResult):
+        return scene_data(body, mps, None, paths=[
+            (m.name, m.result.plan, c) for m, c in zip(result.machines, COLOURS, strict=False)
+            if m.result is not None])
     return scene_data(body, mps, result.plan)
 
 
@@ -167,9 +234,22 @@ table { border-collapse: collapse; } td, th { border: 1px solid #ddd; padding: 2
             responses=responses(NotFound, Conflict))
 def read_summary(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, Any]:
     """Table-4 metrics of the plan and the baseline, improvement rates, gap, stage times."""
+    from planner.cell import CellResult
     data = job_result(session, job_id, tenant)
-    from planner.planning import PlanResult
-    result = PlanResult.from_dict(data)
+    result = load_result(data)
+    if isinstance(result, CellResult):
+        return {"makespan": result.makespan, "plane_split_makespan":
+                result.plane_split_makespan, "plane": data["plane"], "split": data["split"],
+                "trials": data["trials"],
+                "machines": [{"name": m.name, "total_time": m.total_time,
+                              "measured": m.measured, "inaccessible": m.inaccessible,
+                              "summary": d["summary"], "comparison": [
+                                  {"metric": k, "baseline": b, "optimised": o,
+                                   "change_percent": r}
+                                  for k, b, o, r in m.result.comparison()]
+                              if m.result is not None else []}
+                             for m, d in zip(result.machines, data["machines"], strict=True)],
+                "stage_seconds": result.stage_seconds}
     return {"plan": data["plan"]["summary"], "baseline": data["baseline"]["summary"],
             "comparison": [{"metric": m, "baseline": b, "optimised": o, "change_percent": r}
                            for m, b, o, r in result.comparison()],

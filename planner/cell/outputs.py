@@ -46,7 +46,7 @@ def programs_zip(result: CellResult, mps: MPSet, options: DmisOptions | None = N
     return buf.getvalue()
 
 
-COLOURS = ("#1f77b4", "#d62728")
+COLOURS = ("#1b4f72", "#b9770e")
 """Each machine's path colour, in the cell's order (pictures, report, 3D view)."""
 
 

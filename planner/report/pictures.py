@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+from collections.abc import Sequence
 from typing import Literal
 
 import numpy as np
@@ -37,7 +38,8 @@ def _axes(view: View) -> FloatArray:
 
 
 def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
-           size: tuple[int, int] = (1600, 900), path_colour: str = "#333333") -> bytes:
+           size: tuple[int, int] = (1600, 900), path_colour: str = "#333333",
+           paths: Sequence[tuple[str, Plan, str]] = ()) -> bytes:
     """A PNG of the body (decimated when large), MPs coloured by type, the path with its
     dummy points and head rotations, and inaccessible MPs circled in red.
 
@@ -50,6 +52,9 @@ def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
     size : (width, height) in pixels
     path_colour : str
         A matplotlib colour for the path.
+    paths : sequence of (name, Plan, colour)
+        More plans drawn the same way, each in its colour and named in the legend (a
+        cell's machines; ``plan`` is then usually None).
 
     Returns
     -------
@@ -74,7 +79,9 @@ def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
     ax = fig.add_axes((0.01, 0.01, 0.98, 0.94))
     ax.add_collection(PolyCollection(list(tri[order][:, :, :2]), facecolors="#c8ccd4",
                                      edgecolors="none", alpha=0.6))
-    left_out = set(plan.summary.inaccessible) if plan else set()
+    drawn = [("path", plan, path_colour)] if plan is not None else []
+    drawn += list(paths)
+    left_out = {k for _, p, _ in drawn for k in p.summary.inaccessible}
     pos = mps.positions @ axes.T
     for t, colour in TYPE_COLOURS.items():
         k = np.array([p.type == t for p in mps])
@@ -84,27 +91,29 @@ def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
     if bad.any():
         ax.scatter(pos[bad, 0], pos[bad, 1], s=80, facecolors="none", edgecolors="red",
                    linewidths=1.5, label="inaccessible", zorder=4)
-    if plan is not None:
-        pts = np.array([m.end for m in plan.moves if m.kind in ("transition", "dummy")])
+    for n_drawn, (name, drawn_plan, colour) in enumerate(drawn):
+        first = n_drawn == 0
+        pts = np.array([m.end for m in drawn_plan.moves if m.kind in ("transition", "dummy")])
         if len(pts):
             path = pts @ axes.T
-            ax.plot(path[:, 0], path[:, 1], lw=0.6, c=path_colour, zorder=2, label="path")
-        dummies = np.array([m.end for m in plan.moves if m.kind == "dummy"]).reshape(-1, 3)
+            ax.plot(path[:, 0], path[:, 1], lw=0.6, c=colour, zorder=2, label=name)
+        dummies = np.array([m.end for m in drawn_plan.moves if m.kind == "dummy"]).reshape(-1, 3)
         if len(dummies):
             d = dummies @ axes.T
             ax.scatter(d[:, 0], d[:, 1], marker="x", s=14, c="black", zorder=4,
-                       label="dummy points")
-        turns = np.array([m.end for m in plan.moves if m.kind == "rotate"]).reshape(-1, 3)
+                       label="dummy points" if first else None)
+        turns = np.array([m.end for m in drawn_plan.moves if m.kind == "rotate"]).reshape(-1, 3)
         if len(turns):
             r = turns @ axes.T
             ax.scatter(r[:, 0], r[:, 1], marker="^", s=22, c="#e377c2", zorder=4,
-                       label="head rotations")
+                       label="head rotations" if first else None)
     ax.set_aspect("equal")
     ax.autoscale_view()
     ax.axis("off")
     ax.legend(loc="upper right", fontsize=8, ncols=2, framealpha=0.8)
-    title = f"{view} view" + (f", {plan.summary.measured} MPs, "
-                              f"{plan.summary.total_time:.0f} s" if plan else "")
+    title = f"{view} view" + "".join(
+        f", {name + ' ' if paths else ''}{p.summary.measured} MPs, "
+        f"{p.summary.total_time:.0f} s" for name, p, _ in drawn)
     fig.suptitle(title, fontsize=11)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)

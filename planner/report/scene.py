@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -45,24 +46,37 @@ def decimate(body: Body, max_faces: int = 60000) -> tuple[FloatArray,
     return verts, g.astype(np.int64)
 
 
-def scene_data(body: Body, mps: MPSet, plan: Plan, max_faces: int = 60000) -> dict[str, Any]:
-    """Plain data for the 3D view (JSON)."""
+def scene_data(body: Body, mps: MPSet, plan: Plan | None, max_faces: int = 60000,
+               paths: Sequence[tuple[str, Plan, str]] = ()) -> dict[str, Any]:
+    """Plain data for the 3D view (JSON).
+
+    With ``paths`` (a cell's machines: name, plan, colour), every leg and rotation also
+    names its machine and colour, and ``machines`` lists them; the view draws each
+    machine's path in its colour.
+    """
     verts, faces = decimate(body, max_faces)
-    left = set(plan.summary.inaccessible)
+    drawn = [("", plan, "")] if plan is not None else []
+    drawn += list(paths)
+    left = {k for _, p, _ in drawn for k in p.summary.inaccessible}
     legs, rotations = [], []
-    pos = plan.moves[-1].end if plan.moves else None  # the path starts where it ends: home
-    for m in plan.moves:
-        if m.kind == "rotate":
-            rotations.append({"at": list(m.end), "from": m.from_angles, "to": m.angles})
-        elif pos is not None:
-            kind = m.kind if m.kind in ("transition", "dummy") else "approach"
-            legs.append({"from": list(pos), "to": list(m.end), "kind": kind})
-        pos = m.end
+    for name, p, colour in drawn:
+        tag = {"machine": name, "colour": colour} if name else {}
+        pos = p.moves[-1].end if p.moves else None  # the path starts where it ends: home
+        for m in p.moves:
+            if m.kind == "rotate":
+                rotations.append({"at": list(m.end), "from": m.from_angles, "to": m.angles,
+                                  **tag})
+            elif pos is not None:
+                kind = m.kind if m.kind in ("transition", "dummy") else "approach"
+                legs.append({"from": list(pos), "to": list(m.end), "kind": kind, **tag})
+            pos = m.end
     lo, hi = body.bounds
     return {
         "body": {"vertices": np.round(verts, 2).tolist(), "faces": faces.tolist()},
         "mps": [{"id": p.id, "type": p.type.value, "position": p.position.tolist(),
                  "normal": p.normal.tolist(), "inaccessible": p.id in left} for p in mps],
         "legs": legs, "rotations": rotations,
+        "machines": [{"name": name, "colour": colour, "measured": p.summary.measured,
+                      "total_time": p.summary.total_time} for name, p, colour in paths],
         "centre": ((lo + hi) / 2).tolist(), "size": float(np.max(hi - lo)),
     }

@@ -1,5 +1,5 @@
-// The 3D view of a finished job: body, MPs by type, the path by leg kind, rotations,
-// inaccessible MPs, and the Table 4 panel. Loads everything through the API.
+// The 3D view of a finished job: body, MPs by type, the path by leg kind (a cell: by machine),
+// rotations, inaccessible MPs, and the Table 4 panel. Loads everything through the API.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 
@@ -48,7 +48,9 @@ async function main() {
   for (const leg of scene.legs) {
     const g = new THREE.BufferGeometry().setFromPoints(
       [new THREE.Vector3(...leg.from), new THREE.Vector3(...leg.to)]);
-    world.add(new THREE.Line(g, new THREE.LineBasicMaterial({ color: LEGS[leg.kind] })));
+    // a cell's machines each draw their path in their own colour
+    const colour = leg.colour ? parseInt(leg.colour.slice(1), 16) : LEGS[leg.kind];
+    world.add(new THREE.Line(g, new THREE.LineBasicMaterial({ color: colour })));
     drawnLegs += 1;
   }
   const cone = new THREE.ConeGeometry(scene.size * 0.004, scene.size * 0.01, 8);
@@ -70,15 +72,26 @@ async function main() {
   const panel = document.getElementById("panel");
   // counts as integers ("51"), times to 0.1 s, as in the summary and the report
   const shown = (metric, v) => metric.startsWith("number of") ? String(Math.round(v)) : v.toFixed(1);
-  const rows = summary.comparison.map(r =>
+  const table = comparison => comparison.map(r =>
     `<tr><td>${r.metric}</td><td>${shown(r.metric, r.baseline)}</td>` +
     `<td>${shown(r.metric, r.optimised)}</td>` +
     `<td>${r.change_percent.toFixed(1)}%</td></tr>`).join("");
-  const left = Object.entries(summary.plan.inaccessible).map(([k, v]) =>
-    `<li><b>${k}</b>: ${v}</li>`).join("");
-  panel.innerHTML = `<h2>Table 4</h2><table><tr><th></th><th>baseline</th><th>optimised</th>` +
-    `<th>change</th></tr>${rows}</table><p>gap ${(100 * summary.gap).toFixed(2)}%</p>` +
-    `<h3>Inaccessible</h3><ul>${left || "<li>none</li>"}</ul>`;
+  const head = `<tr><th></th><th>baseline</th><th>optimised</th><th>change</th></tr>`;
+  const listed = inaccessible => Object.entries(inaccessible).map(([k, v]) =>
+    `<li><b>${k}</b>: ${v}</li>`).join("") || "<li>none</li>";
+  if (summary.machines) {  // a cell: the makespan, then each machine in its colour
+    const colours = Object.fromEntries(scene.machines.map(m => [m.name, m.colour]));
+    panel.innerHTML = `<h2>Cell: makespan ${summary.makespan.toFixed(1)} s</h2>` +
+      summary.machines.map(m =>
+        `<h3 style="border-left: 8px solid ${colours[m.name] || "#999"}; padding-left: 4px">` +
+        `${m.name}: ${m.total_time.toFixed(1)} s, ${m.measured} MPs</h3>` +
+        `<table>${head}${table(m.comparison)}</table>` +
+        `<h4>Inaccessible</h4><ul>${listed(m.inaccessible)}</ul>`).join("");
+  } else {
+    panel.innerHTML = `<h2>Table 4</h2><table>${head}${table(summary.comparison)}</table>` +
+      `<p>gap ${(100 * summary.gap).toFixed(2)}%</p>` +
+      `<h3>Inaccessible</h3><ul>${listed(summary.plan.inaccessible)}</ul>`;
+  }
 
   // the canvas fills its box and follows it when the window (or the panel) is resized
   function fit() {
