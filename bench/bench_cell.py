@@ -33,6 +33,7 @@ def main() -> None:
     ap.add_argument("--time-limit", type=float, default=10.0)
     ap.add_argument("--orientations", choices=["joint", "fixed"], default="joint")
     ap.add_argument("--split", choices=["balanced", "plane"], default="balanced")
+    ap.add_argument("--out", type=Path, help="also write plan.json and summary.txt here")
     args = ap.parse_args()
     if not DRIVAER.exists():
         raise SystemExit(f"{DRIVAER} is not here: the bench needs the shared data")
@@ -68,6 +69,10 @@ def main() -> None:
           f"{result.makespan / result.plane_split_makespan:.3f}x "
           f"({result.plane_split_makespan:.1f} s); {result.separation()}; wall {wall:.1f} s",
           flush=True)
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        result.save(args.out / "plan.json")
+        (args.out / "summary.txt").write_text(result.summary() + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":
