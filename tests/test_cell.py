@@ -222,3 +222,37 @@ def test_a_plan_json_of_a_cell_reads_back() -> None:
         back.machine("middle")
     assert "makespan" in back.summary()
 
+
+
+def test_the_plane_moves_only_where_no_mp_near_it_is_lost() -> None:
+    """Top MPs (facing up) can change arms; the faces' MPs (facing out) cannot: no place
+    for the plane hands a face to the far arm, and none sits where an MP beside it would
+    have no room on either side."""
+    from planner.cell.reach import movable_offsets
+    from planner.geometry.collision import CollisionChecker
+    top = [mp(f"T{k}{j}", (x, y, 200), (0, 0, 1)) for k, x in enumerate((-100, 0, 100))
+           for j, y in enumerate((-20, -60, -100))]
+    mps = MPSet(_sides() + top)
+    config = _config()
+    assert config.cell is not None
+    machines = place_machines(config.cell, BOX.bounds)
+    allowed = movable_offsets(CollisionChecker(BOX, config).bvh, mps, config,
+                              config.cell, machines, reach=400.0)
+    assert 0.0 in allowed and -40.0 in allowed and -80.0 in allowed
+    assert all(-150.0 < a < 150.0 for a in allowed)
+    coordinate = mps.positions[:, 1]
+    for a in allowed:  # never within the gap of an MP
+        assert np.min(np.abs(coordinate - a)) >= 10.0
+
+
+def test_next_offset_keeps_to_the_allowed_places() -> None:
+    config = PlanConfig()
+    coordinate = np.arange(-95.0, 100.0, 10.0)
+
+    def share(t: float, count: int) -> MachinePlan:
+        return MachinePlan("m", config, ["x"] * count, None, t, count)
+
+    first = CellTrial(0.0, (share(120.0, 10), share(80.0, 10)))
+    # two MPs should move; the plane may only go to -10 or +30
+    assert next_offset([first], coordinate, 5.0, [-10.0, 0.0, 30.0]) == -10.0
+    assert next_offset([first], coordinate, 5.0, [0.0]) is None

@@ -26,6 +26,7 @@ import numpy as np
 
 from planner.arrays import FloatArray
 from planner.cell.layout import keep_out, machine_config, place_machines, sides
+from planner.cell.reach import movable_offsets
 from planner.config import CellConfig, PlanConfig
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
@@ -147,12 +148,17 @@ class CellResult:
     kept : int
         Index of the kept trial: the least makespan among those measuring the most MPs.
     stage_seconds : dict
+        Wall time of each split planned, of finding the plane's range, and in all.
+    movable : list of float or None
+        Where the balancing could put the plane without losing an MP
+        (:func:`planner.cell.reach.movable_offsets`); None when it did not look.
     """
 
     cell: CellConfig
     trials: list[CellTrial]
     kept: int
     stage_seconds: dict[str, float]
+    movable: list[float] | None = None
 
     @property
     def machines(self) -> tuple[MachinePlan, MachinePlan]:
@@ -198,6 +204,7 @@ class CellResult:
                 "trials": [t.to_dict() for t in self.trials], "kept": self.kept,
                 "machines": [m.to_dict() for m in self.machines],
                 "cell": self.cell.model_dump(mode="json"),
+                "movable": list(self.movable) if self.movable is not None else None,
                 "stage_seconds": self.stage_seconds}
 
     @classmethod
@@ -208,7 +215,9 @@ class CellResult:
             data["machines"][1])
         trials = [CellTrial(float(t["offset"]), kept) if k == data["kept"] else
                   _figures_only(t, kept) for k, t in enumerate(data["trials"])]
-        return cls(cell, trials, int(data["kept"]), dict(data["stage_seconds"]))
+        movable = data.get("movable")
+        return cls(cell, trials, int(data["kept"]), dict(data["stage_seconds"]),
+                   [float(x) for x in movable] if movable is not None else None)
 
     def save(self, path: str | Path) -> None:
         """Write the result as JSON."""
@@ -224,6 +233,9 @@ class CellResult:
                  f"{self.offset:.1f} mm, gap {self.cell.plane_gap:.1f} mm; split "
                  f"{self.cell.split}: the paper's split at {self.trials[0].offset:.1f} mm "
                  f"gives {self.plane_split_makespan:.1f} s"]
+        if self.movable is not None:
+            lines.append(f"  {len(self.movable)} places for the plane leave no MP out, from "
+                         f"{min(self.movable):.1f} to {max(self.movable):.1f} mm")
         for t in self.trials:
             times = ", ".join(f"{m.name} {m.total_time:.1f} s ({m.measured} MPs)"
                               for m in t.machines)
@@ -324,20 +336,31 @@ def plan_cell(body: Body, mps: MPSet, config: PlanConfig, solver: str = "default
             shares.append(MachinePlan.of(machine.name, cfg, ids, result))
         return CellTrial(offset, (shares[0], shares[1]))
 
+    seconds: dict[str, float] = {}
+    t = time.perf_counter()
     trials = [split_at(cell.plane_offset)]
-    if cell.split == "balanced":
-        for _ in range(cell.balance_rounds):
+    seconds["split 0"] = time.perf_counter() - t
+    movable = None
+    if cell.split == "balanced" and cell.balance_rounds:
+        t = time.perf_counter()
+        report("reach", 0.0)
+        movable = movable_offsets(checker.bvh, mps, config, cell, machines)
+        seconds["reach"] = time.perf_counter() - t
+        for k in range(1, cell.balance_rounds + 1):
             last = trials[-1]
             if abs(last.difference) <= cell.balance_tolerance * last.makespan:
                 break
-            offset = next_offset(trials, coordinate, cell.plane_gap)
+            offset = next_offset(trials, coordinate, cell.plane_gap, movable)
             if offset is None:
                 break
+            t = time.perf_counter()
             trials.append(split_at(offset))
+            seconds[f"split {k}"] = time.perf_counter() - t
     # MPs measured first: a split that loses MPs is shorter, not better
     kept = min(range(len(trials)), key=lambda k: (-trials[k].measured, trials[k].makespan))
     report("done", 1.0)
-    return CellResult(cell, trials, kept, {"total": time.perf_counter() - started})
+    seconds["total"] = time.perf_counter() - started
+    return CellResult(cell, trials, kept, seconds, movable)
 
 
 def _named(report: Progress, name: str) -> Progress:
@@ -345,8 +368,8 @@ def _named(report: Progress, name: str) -> Progress:
     return lambda stage, f: report(f"{name} {stage}", f)
 
 
-def next_offset(trials: Sequence[CellTrial], coordinate: FloatArray,
-                gap: float) -> float | None:
+def next_offset(trials: Sequence[CellTrial], coordinate: FloatArray, gap: float,
+                allowed: Sequence[float] | None = None) -> float | None:
     """Where to put the plane next, towards equal programs; None when no untried split
     is left in that direction.
 
@@ -364,6 +387,9 @@ def next_offset(trials: Sequence[CellTrial], coordinate: FloatArray,
     coordinate : (n,) float
         The MPs' positions along the plane's normal.
     gap : float
+    allowed : sequence of float, optional
+        The offsets the plane may take (:func:`planner.cell.reach.movable_offsets`): the
+        one whose split is nearest the target, among those not tried.
 
     Returns
     -------
@@ -403,9 +429,17 @@ def next_offset(trials: Sequence[CellTrial], coordinate: FloatArray,
         hi = u[r] if r < n else np.inf
         return float(hi - lo)
 
+    def at(r: int) -> float:
+        if r == 0:
+            return float(u[0] - gap)
+        if r == n:
+            return float(u[-1] + gap)
+        return float((u[r - 1] + u[r]) / 2)
+
+    if allowed is not None:
+        inside = {rank(o): o for o in allowed if rank(o) not in done}
+        if not inside:
+            return None
+        return inside[min(inside, key=lambda r: (abs(r - target), -room(r)))]
     best = max(options, key=lambda r: (room(r), -abs(r - target)))
-    if best == 0:
-        return float(u[0] - gap)
-    if best == n:
-        return float(u[-1] + gap)
-    return float((u[best - 1] + u[best]) / 2)
+    return at(best)

@@ -7,6 +7,7 @@ between two sparse nodes), and does the probe in a given pose touch the body.
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Sequence
 
@@ -31,6 +32,15 @@ def quaternion_z_to(ux: float, uy: float, uz: float) -> FloatArray:
         return np.array([0.0, 1.0, 0.0, 0.0])
     s = math.sqrt(w * w + ux * ux + uy * uy)
     return np.array([w / s, -uy / s, ux / s, 0.0])
+
+
+def _half_space(keep_out: tuple[tuple[float, float, float], float] | None
+                ) -> fcl.CollisionObject | None:
+    """The keep-out n . x > c as an FCL solid (FCL's half-space is n . x <= d: its flip)."""
+    if keep_out is None:
+        return None
+    return fcl.CollisionObject(fcl.Halfspace(-np.asarray(keep_out[0], dtype=np.float64),
+                                             -float(keep_out[1])), fcl.Transform())
 
 
 class BodyBVH:
@@ -64,10 +74,15 @@ class BodyBVH:
         self._sphere_obj = fcl.CollisionObject(self._sphere, fcl.Transform())
         self._request = fcl.CollisionRequest()
         self.keep_out = keep_out
-        # FCL's half-space is the solid n . x <= d: the keep-out n . x > c is its flip
-        self._beyond = None if keep_out is None else fcl.CollisionObject(
-            fcl.Halfspace(-np.asarray(keep_out[0], dtype=np.float64), -float(keep_out[1])),
-            fcl.Transform())
+        self._beyond = _half_space(keep_out)
+
+    def with_keep_out(self, keep_out: tuple[tuple[float, float, float], float] | None
+                      ) -> BodyBVH:
+        """The same body (its BVH shared, not rebuilt) with another keep-out."""
+        other = copy.copy(self)
+        other.keep_out = keep_out
+        other._beyond = _half_space(keep_out)
+        return other
 
     def __reduce__(self) -> tuple[type[BodyBVH], tuple[Body, float, object]]:
         """Pickled as the body, D0 and the keep-out (FCL objects cannot be): rebuilt on
