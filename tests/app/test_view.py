@@ -30,20 +30,9 @@ def _free_port() -> int:
         return int(s.getsockname()[1])
 
 
-@pytest.mark.skipif(CHROMIUM is None, reason="no Chromium installed")
-@pytest.mark.skipif(not BUNDLE.is_file(), reason="the view bundle is not built (make web)")
-def test_view_draws_every_mp_and_path_leg_and_saves_a_screenshot(tmp_path) -> None:
-    """The page of a finished job loads its scene through the API; the numbers of drawn MPs
-    and path legs match the plan; a screenshot is saved and is not blank."""
-    s = Settings(data_dir=tmp_path / "data", workers=0, seed_example=False)
-    with TestClient(create_app(s)) as c:
-        body = upload_body(c)
-        mps = add_mps(c, body)
-        job = c.post("/api/v1/jobs", json={"body_id": body, "mp_set_id": mps,
-                                           "config": {"home": [100.0, 0.0, 300.0]},
-                                           "solver": {"time_limit": 1}}).json()["id"]
-        work_loop(s, "w", once=True)
-        scene = c.get(f"/api/v1/jobs/{job}/scene.json").json()
+def _view(tmp_path: Path, job: str) -> tuple[dict[str, str], Path, str]:
+    """The job's view page in headless Chromium: the body tag's data attributes, a
+    screenshot, and the page's DOM."""
     port = _free_port()
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path / "data"), "PROBEPATH_WORKERS": "0",
            "PROBEPATH_SEED_EXAMPLE": "0", "PROBEPATH_PORT": str(port)}
@@ -55,6 +44,7 @@ def test_view_draws_every_mp_and_path_leg_and_saves_a_screenshot(tmp_path) -> No
              "--disable-background-networking", "--disable-component-update", "--disable-sync",
              f"--user-data-dir={tmp_path / 'chrome'}", "--virtual-time-budget=20000",
              "--window-size=1280,800"]
+    assert CHROMIUM is not None
     try:
         for _ in range(100):
             try:
@@ -72,10 +62,28 @@ def test_view_draws_every_mp_and_path_leg_and_saves_a_screenshot(tmp_path) -> No
         server.wait(20)
     tag = re.search(r"<body[^>]*>", dom)
     assert tag is not None, dom[:500]
-    attrs = dict(re.findall(r'data-(\w+)="([^"]*)"', tag.group(0)))
+    return dict(re.findall(r'data-(\w+)="([^"]*)"', tag.group(0))), shot, dom
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="no Chromium installed")
+@pytest.mark.skipif(not BUNDLE.is_file(), reason="the view bundle is not built (make web)")
+def test_view_draws_every_mp_and_path_leg_and_saves_a_screenshot(tmp_path) -> None:
+    """The page of a finished job loads its scene through the API; the numbers of drawn MPs
+    and path legs match the plan; a screenshot is saved and is not blank."""
+    s = Settings(data_dir=tmp_path / "data", workers=0, seed_example=False)
+    with TestClient(create_app(s)) as c:
+        body = upload_body(c)
+        mps = add_mps(c, body)
+        job = c.post("/api/v1/jobs", json={"body_id": body, "mp_set_id": mps,
+                                           "config": {"home": [100.0, 0.0, 300.0]},
+                                           "solver": {"time_limit": 1}}).json()["id"]
+        work_loop(s, "w", once=True)
+        scene = c.get(f"/api/v1/jobs/{job}/scene.json").json()
+    attrs, shot, _ = _view(tmp_path, job)
     assert attrs.get("ready") == "1", attrs
     assert int(attrs["mps"]) == len(scene["mps"]) == 3
     assert int(attrs["legs"]) == len(scene["legs"]) > 0
+    assert attrs["machines"] == ""
     # the canvas fills the scene's box, which is the window less the 360 px panel
     win_w, win_h = (int(v) for v in attrs["window"].split("x"))
     assert attrs["canvas"] == attrs["box"] == f"{win_w - 360}x{win_h}", attrs
@@ -83,6 +91,33 @@ def test_view_draws_every_mp_and_path_leg_and_saves_a_screenshot(tmp_path) -> No
     from PIL import Image
     img = Image.open(shot).convert("L")
     assert max(img.getextrema()) - min(img.getextrema()) > 30
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="no Chromium installed")
+@pytest.mark.skipif(not BUNDLE.is_file(), reason="the view bundle is not built (make web)")
+def test_a_cells_view_draws_each_arms_path_in_its_colour(tmp_path) -> None:
+    """A two-arm job's page draws both arms' legs, each machine named with its colour, and
+    its panel shows the makespan."""
+    from tests.app.test_cell_jobs import MPS as CELL_MPS
+    from tests.app.test_cell_jobs import _box_stl
+    s = Settings(data_dir=tmp_path / "data", workers=0, seed_example=False)
+    with TestClient(create_app(s)) as c:
+        body = c.post("/api/v1/bodies", files={"file": ("box.stl", _box_stl())},
+                      data={"name": "box", "units": "mm"}).json()["id"]
+        mps = c.post(f"/api/v1/bodies/{body}/mp-sets",
+                     json={"name": "m", "points": CELL_MPS}).json()["id"]
+        job = c.post("/api/v1/jobs", json={
+            "body_id": body, "mp_set_id": mps, "solver": {"time_limit": 0.5},
+            "config": {"cell": {"standoff": 300.0, "split": "plane"}}}).json()["id"]
+        work_loop(s, "w", once=True)
+        scene = c.get(f"/api/v1/jobs/{job}/scene.json").json()
+    attrs, _, dom = _view(tmp_path, job)
+    assert attrs.get("ready") == "1", attrs
+    assert int(attrs["legs"]) == len(scene["legs"]) > 0
+    assert attrs["machines"] == ",".join(f"{m['name']}:{m['colour']}"
+                                         for m in scene["machines"])
+    assert attrs["machines"].startswith("left:#") and ",right:#" in attrs["machines"]
+    assert "Cell: makespan" in dom and "left:" in dom and "right:" in dom
 
 
 NPM = shutil.which("npm")

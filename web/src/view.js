@@ -112,6 +112,8 @@ async function main() {
   requestAnimationFrame(frame);
   document.body.dataset.mps = String(drawnMps);
   document.body.dataset.legs = String(drawnLegs);
+  // a cell: which machines' paths were drawn, and in which colours
+  document.body.dataset.machines = (scene.machines || []).map(m => `${m.name}:${m.colour}`).join(",");
   document.body.dataset.ready = "1";
 }
 
