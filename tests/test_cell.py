@@ -130,7 +130,13 @@ def test_the_planners_keep_out_blocks_a_probe_beyond_the_plane() -> None:
     ball = fcl.CollisionObject(fcl.Sphere(5.0), fcl.Transform(np.array([0.0, -162.0, 100.0])))
     clear = fcl.CollisionObject(fcl.Sphere(5.0), fcl.Transform(np.array([0.0, -170.0, 100.0])))
     assert bvh.any_collides([ball]) and not bvh.any_collides([clear])
-    assert not BodyBVH(BOX, 4.0).any_collides([ball])
+    plain = BodyBVH(BOX, 4.0)
+    assert not plain.any_collides([ball])
+    moved = plain.with_keep_out(((0.0, 1.0, 0.0), -160.0))  # the same BVH, a keep-out added
+    assert moved.any_collides([ball]) and not plain.any_collides([ball])
+    assert moved.segment_is_free(np.array([0.0, -180.0, 100.0]), np.array([50.0, -180.0, 100.0]))
+    assert not moved.segment_is_free(np.array([0.0, -180.0, 100.0]),
+                                     np.array([0.0, -158.0, 100.0]))
 
 
 def test_the_verifiers_plane_distance_is_the_farthest_corner_of_each_part() -> None:

@@ -8,8 +8,10 @@ plane and the first one can still be measured by the machine it goes to, and eve
 giving machine keeps near the moved plane by that machine, each judged by its closest free
 orientation with the keep-out at the moved plane (the fixed rule's pose check). The offsets
 where that holds are not one interval (an MP just beside the moved plane is lost; one plane
-further on, it has room on the other side), so each candidate is checked. The balancing then
-puts the plane only at those.
+further on, it has room on the other side), so each candidate is checked, out from the first
+plane, until an MP the receiver cannot measure lies farther from the moved plane than any part
+reaches (then every farther plane hands it over too). The balancing puts the plane only at
+those.
 """
 
 from __future__ import annotations
@@ -85,14 +87,20 @@ def movable_offsets(bvh: BodyBVH, mps: MPSet, config: PlanConfig, cell: CellConf
     values = np.unique(u)
     middles = (values[1:] + values[:-1]) / 2
     allowed = [base]
-    for offset in middles[(np.abs(middles - base) <= reach) & (middles != base)]:
-        lo, hi = min(base, offset), max(base, offset)
-        moved = np.flatnonzero((u >= lo) & (u < hi))
-        receiver = 1 if offset < base else 0  # lowering the plane gives to the second
-        kept = np.flatnonzero((own_side(offset) == 1 - receiver)
-                              & (np.abs(u - offset) < KEPT_WINDOW))
-        lost = (at_base[moved] & ~served(receiver, offset, moved)).any() or (
-            at_base[kept] & ~served(1 - receiver, offset, kept)).any()
-        if not lost:
-            allowed.append(float(offset))
+    for direction in (-1.0, 1.0):
+        ahead = middles[(direction * (middles - base) > 0) & (np.abs(middles - base) <= reach)]
+        for offset in sorted(ahead, key=lambda o: abs(o - base)):
+            lo, hi = min(base, offset), max(base, offset)
+            moved = np.flatnonzero((u >= lo) & (u < hi))
+            receiver = 1 if direction < 0 else 0  # lowering the plane gives to the second
+            kept = np.flatnonzero((own_side(offset) == 1 - receiver)
+                                  & (np.abs(u - offset) < KEPT_WINDOW))
+            refused = moved[at_base[moved] & ~served(receiver, offset, moved)]
+            if len(refused) and (np.abs(u[refused] - offset) >= KEPT_WINDOW).any():
+                # an MP the plane has left far behind that the receiver cannot measure:
+                # more room will not change that, and every farther plane hands it over
+                break
+            if not len(refused) and not (at_base[kept] & ~served(1 - receiver, offset,
+                                                                 kept)).any():
+                allowed.append(float(offset))
     return sorted(allowed)

@@ -7,7 +7,6 @@ between two sparse nodes), and does the probe in a given pose touch the body.
 
 from __future__ import annotations
 
-import copy
 import math
 from collections.abc import Sequence
 
@@ -79,7 +78,8 @@ class BodyBVH:
     def with_keep_out(self, keep_out: tuple[tuple[float, float, float], float] | None
                       ) -> BodyBVH:
         """The same body (its BVH shared, not rebuilt) with another keep-out."""
-        other = copy.copy(self)
+        other = object.__new__(BodyBVH)  # not copy.copy: that pickles, and rebuilds the BVH
+        other.__dict__.update(self.__dict__)
         other.keep_out = keep_out
         other._beyond = _half_space(keep_out)
         return other
