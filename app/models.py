@@ -11,10 +11,10 @@ from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 from sqlalchemy.types import TypeDecorator
 
 DEFAULT_TENANT = "default"
+"""The tenant of every row while no API keys are configured."""
 
 STAGE_LENGTH = 32
 """The longest stage name a job row holds (a cell's stages are cut to it)."""
-"""The tenant of every row while no API keys are configured."""
 
 
 def new_id() -> str:

@@ -218,15 +218,28 @@ def test_a_bad_cell_names_the_field(cell: object, field: str | None, reason: str
 
 
 def test_a_plan_json_of_a_cell_reads_back() -> None:
-    result = _plan(MPSet(_sides()))
+    top = [mp(f"T{k}{j}", (x, y, 200), (0, 0, 1)) for k, x in enumerate((-100, 0, 100))
+           for j, y in enumerate((-20, -60, -100))]
+    result = _plan(MPSet(_sides() + top))
+    assert len(result.trials) > 1  # the balancing tried more than the first split
+    import json
+
     from planner.cell import CellResult
-    back = CellResult.from_dict(result.to_dict())
-    assert back.makespan == pytest.approx(result.makespan)
-    assert [m.name for m in back.machines] == ["left", "right"]
-    assert back.machine("right").result is not None
+    back = CellResult.from_dict(json.loads(json.dumps(result.to_dict())))
+    assert back.kept == result.kept and back.offset == result.offset
+    assert back.movable == result.movable and back.notes == result.notes
+    for a, b in zip(back.trials, result.trials, strict=True):
+        assert a.offset == b.offset
+        assert [(m.name, m.total_time, m.measured) for m in a.machines] == [
+            (m.name, m.total_time, m.measured) for m in b.machines]
+    for a, b in zip(back.machines, result.machines, strict=True):
+        assert a.mp_ids == b.mp_ids and a.config == b.config
+        assert a.config.machine.keep_out == b.config.machine.keep_out is not None
+        assert a.result is not None and b.result is not None
+        assert a.result.plan == b.result.plan
     with pytest.raises(KeyError, match="left, right"):
         back.machine("middle")
-    assert "makespan" in back.summary()
+    assert back.summary() == result.summary()
 
 
 
@@ -244,7 +257,7 @@ def test_the_plane_moves_only_where_no_mp_near_it_is_lost() -> None:
     machines = place_machines(config.cell, BOX.bounds)
     allowed = movable_offsets(CollisionChecker(BOX, config).bvh, mps, config,
                               config.cell, machines, reach=400.0)
-    assert 0.0 in allowed and -40.0 in allowed and -80.0 in allowed
+    assert -40.0 in allowed and -80.0 in allowed  # between the rows of top MPs
     assert all(-150.0 < a < 150.0 for a in allowed)
     coordinate = mps.positions[:, 1]
     for a in allowed:  # never within the gap of an MP
@@ -262,3 +275,69 @@ def test_next_offset_keeps_to_the_allowed_places() -> None:
     # two MPs should move; the plane may only go to -10 or +30
     assert next_offset([first], coordinate, 5.0, [-10.0, 0.0, 30.0]) == -10.0
     assert next_offset([first], coordinate, 5.0, [0.0]) is None
+
+
+def test_the_node_test_alone_keeps_the_tip_off_the_keep_out() -> None:
+    """In collision mode dsv the capsule test (which holds the keep-out) does not run: the
+    checker and the sweeps still refuse a tip move across the plane."""
+    from planner.geometry.collision import CollisionChecker
+    from planner.machine.sweep import AssemblySweep
+    config = PlanConfig(collision_mode="dsv", machine={
+        "kind": "horizontal_arm", "ram_direction": (0, -1, 0),
+        "keep_out": {"normal": (0.0, 1.0, 0.0), "offset": -170.0}})
+    checker = CollisionChecker(BOX, config)
+    a, b = np.array([0.0, -250.0, 100.0]), np.array([0.0, -200.0, 100.0])
+    across = np.array([0.0, -168.0, 100.0])
+    assert checker.segment_is_free(a, b) and checker.path_is_free(np.array([a, b]))
+    assert not checker.segment_is_free(a, across)
+    assert not checker.path_is_free(np.array([a, b, across]))
+    sweep = AssemblySweep(checker.bvh, config, head_frame(config.machine))
+    stylus = np.array([0.0, 1.0, 0.0])  # along +Y, towards the plane
+    assert sweep.translation_is_free(a - (0, 100, 0), b - (0, 100, 0), stylus)
+    assert not sweep.translation_is_free(a, np.array([0.0, -171.0, 100.0]), stylus)
+
+
+def test_a_home_across_the_plane_is_refused_naming_it() -> None:
+    config = PlanConfig.from_dict({"cell": {"machines": [
+        {"name": "a", "home": [0, 100, 300], "machine": {"kind": "horizontal_arm",
+                                                         "ram_direction": [0, -1, 0]}},
+        {"name": "b", "home": [0, 450, 500], "machine": {"kind": "horizontal_arm",
+                                                         "ram_direction": [0, 1, 0]}}]}})
+    with pytest.raises(InputError) as err:
+        plan_cell(BOX, MPSet(_sides()), config, stop=MaxRuntime(0.5), workers=1)
+    assert err.value.field == "config.cell.machines.0.home" and "across" in str(err.value)
+
+
+def test_a_split_that_cannot_be_planned_stops_the_balancing_and_keeps_the_first(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import planner.cell.plan as cell_plan
+    from planner.errors import PlanningError
+    calls = []
+    real = cell_plan.plan
+
+    def failing(*args, **kwargs):  # type: ignore[no-untyped-def]
+        calls.append(1)
+        if len(calls) > 2:  # both arms of the first split plan; the next split fails
+            raise PlanningError("the verifier still finds 1 contact")
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(cell_plan, "plan", failing)
+    top = [mp(f"T{k}{j}", (x, y, 200), (0, 0, 1)) for k, x in enumerate((-100, 0, 100))
+           for j, y in enumerate((-20, -60, -100))]
+    result = _plan(MPSet(_sides() + top))
+    assert len(result.trials) == 1 and result.kept == 0
+    assert result.notes and "could not be planned" in result.notes[0]
+    assert "balancing stopped" in result.summary()
+
+
+def test_next_offset_stays_between_the_splits_either_side_of_equal() -> None:
+    config = PlanConfig()
+    coordinate = np.arange(-95.0, 100.0, 10.0)
+
+    def share(t: float, count: int) -> MachinePlan:
+        return MachinePlan("m", config, ["x"] * count, None, t, count)
+
+    first = CellTrial(0.0, (share(120.0, 10), share(80.0, 10)))  # the first is longer
+    # the only allowed place gives the first arm more MPs: not worth planning
+    assert next_offset([first], coordinate, 5.0, [0.0, 30.0]) is None
+    assert next_offset([first], coordinate, 5.0, [-30.0, 0.0, 30.0]) == -30.0

@@ -23,8 +23,10 @@ merged on loading), so nodes cached on disk by an earlier version are not reused
 
 def geometry_key(sha256: str, units: str, transform: object, config: PlanConfig) -> str:
     """What the prepared geometry depends on, as one digest."""
-    parts = [GEOMETRY_VERSION, sha256, units, transform, config.node_spacing, config.clearance,
-             config.collision_mode.value]
+    parts: list[object] = [GEOMETRY_VERSION, sha256, units, transform, config.node_spacing,
+                           config.clearance, config.collision_mode.value]
+    if config.machine.keep_out is not None:  # the checker's BVH holds it
+        parts.append(config.machine.keep_out.model_dump(mode="json"))
     return hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()[:32]
 
 

@@ -89,6 +89,7 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
     """The optimised plan as a DMIS 5.x program (``text/plain``, with a file name). A
     cell's job has one per machine: name it with ``machine`` (``programs.zip`` has all)."""
     from planner.cell import CellResult, machine_program
+    from planner.cell.outputs import IdleMachineError
     from planner.io.dmis import DmisOptions, write_dmis
     data = job_result(session, job_id, tenant)
     job = get_job(session, job_id, tenant)
@@ -101,10 +102,12 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
             raise Invalid(f"this job plans a cell of machines {names}: name one "
                           f"(?machine=NAME), or get programs.zip", "machine")
         try:
-            text = machine_program(result, machine, mps, options)
+            result.machine(machine)
         except KeyError as exc:
             raise NotFound(str(exc.args[0]), "machine") from exc
-        except LookupError as exc:
+        try:
+            text = machine_program(result, machine, mps, options)
+        except IdleMachineError as exc:
             raise Conflict(str(exc), "machine") from exc
         filename = f"probepath-{job_id}-{machine}.dms"
     else:

@@ -23,6 +23,7 @@ from planner.config import (
     PlanConfig,
 )
 from planner.errors import InputError
+from planner.machine.model import farthest_along, head_frame, place_parts
 
 HOME_ABOVE = 300.0
 """mm: how far above the body's top the preset's homes are."""
@@ -106,3 +107,14 @@ def sides(positions: FloatArray, cell: CellConfig, offset: float) -> FloatArray:
     n = np.asarray(cell.unit_normal, dtype=np.float64)
     result: FloatArray = np.asarray(positions, dtype=np.float64) @ n - offset
     return result
+
+
+def home_keeps_out(config: PlanConfig, machine: CellMachine, limit: KeepOut) -> bool:
+    """True when the machine's whole assembly at its home (tip at ``home``, head at
+    ``home_angles``) keeps every part's clearance from the keep-out's plane."""
+    cfg = machine_config(config, machine, limit)
+    frame = head_frame(cfg.machine)
+    n = np.asarray(limit.unit, dtype=np.float64)
+    tip = np.asarray(machine.home, dtype=np.float64)
+    parts = place_parts(tip, frame.stylus(np.asarray(machine.home_angles)), frame, cfg)
+    return all(farthest_along(p, n) + p.clearance <= limit.offset for p in parts)

@@ -14,6 +14,10 @@ from planner.points import MPSet
 from planner.report.html import report_html
 
 
+class IdleMachineError(LookupError):
+    """A cell's machine has no program: no MP lies on its side of the plane."""
+
+
 def machine_program(result: CellResult, name: str, mps: MPSet,
                     options: DmisOptions | None = None) -> str:
     """The DMIS program of the cell's machine ``name`` (its own home, head and MPs).
@@ -22,14 +26,14 @@ def machine_program(result: CellResult, name: str, mps: MPSet,
     ------
     KeyError
         When the cell has no such machine, naming those it has.
-    LookupError
+    IdleMachineError
         When the machine measures nothing (no MP on its side).
     """
     m = result.machine(name)
     own = m.mps(mps)
     if m.result is None or own is None:
-        raise LookupError(f"machine {name!r} has no program: no MP is on its side of the "
-                          f"plane")
+        raise IdleMachineError(f"machine {name!r} has no program: no MP is on its side of "
+                               f"the plane")
     base = options or DmisOptions()
     named = DmisOptions(**{**vars(base), "program_name": f"{base.program_name}_{name}"})
     return write_dmis(m.result.plan, own, m.config, named)

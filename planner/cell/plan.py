@@ -8,7 +8,8 @@ ones by interpolating the time difference over the MPs moved (a secant on the MP
 order along the plane's normal). Every split tried is planned in full, and of those that
 measure the most MPs the one with the least makespan is kept (a split that hands an arm
 MPs it cannot reach is shorter, not better); the paper's split at ``plane_offset`` is the
-first tried, so the kept split never measures fewer MPs or takes longer than it.
+first tried, so the kept split never measures fewer MPs than it, and takes no longer unless
+it measures more.
 
 Written here, not taken from a library: the search is one-dimensional over this
 project's whole planner, which no packaged optimiser calls.
@@ -18,16 +19,17 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from planner.arrays import FloatArray
-from planner.cell.layout import keep_out, machine_config, place_machines, sides
+from planner.cell.layout import home_keeps_out, keep_out, machine_config, place_machines, sides
 from planner.cell.reach import movable_offsets
 from planner.config import CellConfig, PlanConfig
+from planner.errors import InputError, PlanningError
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
 from planner.geometry.dsv import NodeClearance
@@ -152,6 +154,8 @@ class CellResult:
     movable : list of float or None
         Where the balancing could put the plane without losing an MP
         (:func:`planner.cell.reach.movable_offsets`); None when it did not look.
+    notes : list of str
+        What stopped the balancing early, if anything did.
     """
 
     cell: CellConfig
@@ -159,6 +163,7 @@ class CellResult:
     kept: int
     stage_seconds: dict[str, float]
     movable: list[float] | None = None
+    notes: list[str] = field(default_factory=list)
 
     @property
     def machines(self) -> tuple[MachinePlan, MachinePlan]:
@@ -205,6 +210,7 @@ class CellResult:
                 "machines": [m.to_dict() for m in self.machines],
                 "cell": self.cell.model_dump(mode="json"),
                 "movable": list(self.movable) if self.movable is not None else None,
+                "notes": self.notes,
                 "stage_seconds": self.stage_seconds}
 
     @classmethod
@@ -217,7 +223,8 @@ class CellResult:
                   _figures_only(t, kept) for k, t in enumerate(data["trials"])]
         movable = data.get("movable")
         return cls(cell, trials, int(data["kept"]), dict(data["stage_seconds"]),
-                   [float(x) for x in movable] if movable is not None else None)
+                   [float(x) for x in movable] if movable is not None else None,
+                   list(data.get("notes", [])))
 
     def save(self, path: str | Path) -> None:
         """Write the result as JSON."""
@@ -241,6 +248,7 @@ class CellResult:
                               for m in t.machines)
             lines.append(f"  plane at {t.offset:8.1f} mm: {times}; makespan "
                          f"{t.makespan:.1f} s")
+        lines.extend(f"  {note}" for note in self.notes)
         lines.append(self.separation())
         for m in self.machines:
             lines.append("")
@@ -311,6 +319,14 @@ def plan_cell(body: Body, mps: MPSet, config: PlanConfig, solver: str = "default
     report = progress or (lambda stage, f: None)
     machines = place_machines(config.cell, body.bounds)
     cell = config.cell.model_copy(update={"machines": machines, "preset": None})
+    for side, machine in enumerate(machines):
+        if not home_keeps_out(config, machine, keep_out(cell, side, cell.plane_offset)):
+            where = (f"config.cell.machines.{side}.home" if config.cell.machines is not None
+                     else "config.cell")
+            raise InputError(where, f"machine {machine.name!r} rests at its home "
+                             f"{machine.home} across the separating plane or within its gap "
+                             f"(its side is the one the plane's normal points "
+                             f"{'away from' if side == 0 else 'to'})")
     report("prepare", 0.0)
     checker = checker or prepare(body, config)
     nodes = checker.dsv.nodes if isinstance(checker.dsv, NodeClearance) else None
@@ -337,6 +353,7 @@ def plan_cell(body: Body, mps: MPSet, config: PlanConfig, solver: str = "default
         return CellTrial(offset, (shares[0], shares[1]))
 
     seconds: dict[str, float] = {}
+    notes: list[str] = []
     t = time.perf_counter()
     trials = [split_at(cell.plane_offset)]
     seconds["split 0"] = time.perf_counter() - t
@@ -354,13 +371,19 @@ def plan_cell(body: Body, mps: MPSet, config: PlanConfig, solver: str = "default
             if offset is None:
                 break
             t = time.perf_counter()
-            trials.append(split_at(offset))
-            seconds[f"split {k}"] = time.perf_counter() - t
+            try:
+                trials.append(split_at(offset))
+            except PlanningError as exc:  # the splits planned stand; balancing stops here
+                notes.append(f"the split at {offset:.1f} mm could not be planned ({exc}); "
+                             f"balancing stopped there")
+                break
+            finally:
+                seconds[f"split {k}"] = time.perf_counter() - t
     # MPs measured first: a split that loses MPs is shorter, not better
     kept = min(range(len(trials)), key=lambda k: (-trials[k].measured, trials[k].makespan))
     report("done", 1.0)
     seconds["total"] = time.perf_counter() - started
-    return CellResult(cell, trials, kept, seconds, movable)
+    return CellResult(cell, trials, kept, seconds, movable, notes)
 
 
 def _named(report: Progress, name: str) -> Progress:
@@ -377,9 +400,10 @@ def next_offset(trials: Sequence[CellTrial], coordinate: FloatArray, gap: float,
     trial, the MPs to move are the difference over the two programs' mean time per MP;
     from more, the rank where the difference crosses zero by linear interpolation between
     the two nearest trials on either side of it (or the last two, when all lie on one
-    side). Among the ranks within two of the target, the plane goes into the widest space
-    between two neighbouring MPs, at its middle (MPs closer than ``gap`` to the plane are
-    left out by both machines).
+    side). Only ranks between the trials either side of the crossing are taken. Among the
+    ranks within two of the target, the plane goes into the widest space between two
+    neighbouring MPs, at its middle (MPs closer than ``gap`` to the plane are left out by
+    both machines); with ``allowed`` offsets, the allowed one nearest the target.
 
     Parameters
     ----------
@@ -419,10 +443,12 @@ def next_offset(trials: Sequence[CellTrial], coordinate: FloatArray, gap: float,
             # all on one side: extrapolate from the two trials nearest the crossing
             (r0, d0), (r1, d1) = points[:2] if not below else points[-2:]
         target = r0 - d0 * (r1 - r0) / (d1 - d0) if d1 != d0 else r0
-    centre = round(min(max(target, 0.0), float(n)))
-    options = [r for r in range(centre - 2, centre + 3) if 0 <= r <= n and r not in done]
-    if not options:
-        return None
+    # the crossing lies between the last split with the first program shorter and the
+    # first with it longer (more MPs on the first side make it longer)
+    shorter = [r for r, d in points if d < 0]
+    longer = [r for r, d in points if d > 0]
+    low = max(shorter) if shorter else -1
+    high = min(longer) if longer else n + 1
 
     def room(r: int) -> float:
         lo = u[r - 1] if r > 0 else -np.inf
@@ -437,9 +463,14 @@ def next_offset(trials: Sequence[CellTrial], coordinate: FloatArray, gap: float,
         return float((u[r - 1] + u[r]) / 2)
 
     if allowed is not None:
-        inside = {rank(o): o for o in allowed if rank(o) not in done}
+        inside = {rank(o): o for o in allowed if low < rank(o) < high and rank(o) not in done}
         if not inside:
             return None
         return inside[min(inside, key=lambda r: (abs(r - target), -room(r)))]
+    centre = round(min(max(target, 0.0), float(n)))
+    options = [r for r in range(centre - 2, centre + 3)
+               if 0 <= r <= n and low < r < high and r not in done]
+    if not options:
+        return None
     best = max(options, key=lambda r: (room(r), -abs(r - target)))
     return at(best)

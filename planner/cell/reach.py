@@ -20,7 +20,7 @@ import numpy as np
 import numpy.typing as npt
 
 from planner.arrays import BoolArray
-from planner.cell.layout import keep_out, machine_config, sides
+from planner.cell.layout import home_keeps_out, keep_out, machine_config, sides
 from planner.config import CellConfig, CellMachine, PlanConfig
 from planner.geometry.bvh import BodyBVH
 from planner.machine import head_frame
@@ -31,8 +31,17 @@ from planner.probe.pose import choose_poses
 REACH = 500.0
 """mm: the farthest the range reaches either way."""
 
-KEPT_WINDOW = 150.0
-"""mm: the giving machine's MPs this near the moved plane are checked with it there."""
+def part_reach(config: PlanConfig) -> float:
+    """mm: the farthest any part can be from an MP it measures (the approach distance and
+    the touch depth, the pivot's distance from the tip, the widest of the head and the ram's
+    diagonal, the largest clearance): MPs farther from the plane than this are measured
+    alike wherever it is beyond them."""
+    probe, machine = config.probe, config.machine
+    widest = max(probe.head_diameter / 2, machine.ram_width / 2 * 2 ** .5,
+                 probe.body_diameter / 2)
+    clearance = float(max(vars(machine.clearances).values()))
+    return float(config.safety_distance + config.touch_depth + probe.stylus_length
+            + probe.body_length + widest + clearance)
 
 
 def movable_offsets(bvh: BodyBVH, mps: MPSet, config: PlanConfig, cell: CellConfig,
@@ -62,6 +71,11 @@ def movable_offsets(bvh: BodyBVH, mps: MPSet, config: PlanConfig, cell: CellConf
     u = sides(mps.positions, cell, 0.0)
     base = cell.plane_offset
     approach = approach_points(mps, config)
+    window = max(part_reach(machine_config(config, m, keep_out(cell, 0, base)))
+                 for m in machines)
+
+    def own_side(offset: float) -> npt.NDArray[np.int64]:
+        return np.where(u < offset, 0, 1)
 
     def served(side: int, offset: float, which: npt.NDArray[np.int64]) -> BoolArray:
         """(k,) bool: machine ``side`` finds a free pose for the MPs ``which`` with the
@@ -71,18 +85,20 @@ def movable_offsets(bvh: BodyBVH, mps: MPSet, config: PlanConfig, cell: CellConf
         limit = keep_out(cell, side, offset)
         cfg = machine_config(config, machines[side], limit)
         own = MPSet([mps[int(i)] for i in which])
+        # the frame the machine's plan has: from the normals of its whole share
+        frame = head_frame(cfg.machine, mps.normals[own_side(offset) == side])
         poses = choose_poses(approach[which], mps.normals[which], cfg,
-                             bvh.with_keep_out((limit.unit, limit.offset)),
-                             head_frame(cfg.machine, mps.normals[which]), own)
+                             bvh.with_keep_out((limit.unit, limit.offset)), frame, own)
         return np.array([p.accessible for p in poses], dtype=bool)
 
-    def own_side(offset: float) -> npt.NDArray[np.int64]:
-        return np.where(u < offset, 0, 1)
+    def homes_clear(offset: float) -> bool:
+        return all(home_keeps_out(config, machines[s], keep_out(cell, s, offset))
+                   for s in (0, 1))
 
     # which MPs near the plane are measured with it where it is (only those can be lost)
     at_base = np.zeros(len(mps), dtype=bool)
     for s in (0, 1):
-        near = np.flatnonzero((own_side(base) == s) & (np.abs(u - base) < reach + KEPT_WINDOW))
+        near = np.flatnonzero((own_side(base) == s) & (np.abs(u - base) < reach + window))
         at_base[near] = served(s, base, near)
     values = np.unique(u)
     middles = (values[1:] + values[:-1]) / 2
@@ -94,13 +110,14 @@ def movable_offsets(bvh: BodyBVH, mps: MPSet, config: PlanConfig, cell: CellConf
             moved = np.flatnonzero((u >= lo) & (u < hi))
             receiver = 1 if direction < 0 else 0  # lowering the plane gives to the second
             kept = np.flatnonzero((own_side(offset) == 1 - receiver)
-                                  & (np.abs(u - offset) < KEPT_WINDOW))
+                                  & (np.abs(u - offset) < window))
             refused = moved[at_base[moved] & ~served(receiver, offset, moved)]
-            if len(refused) and (np.abs(u[refused] - offset) >= KEPT_WINDOW).any():
+            if len(refused) and (np.abs(u[refused] - offset) >= window).any():
                 # an MP the plane has left far behind that the receiver cannot measure:
                 # more room will not change that, and every farther plane hands it over
                 break
             if not len(refused) and not (at_base[kept] & ~served(1 - receiver, offset,
-                                                                 kept)).any():
+                                                                 kept)).any() and homes_clear(
+                    offset):
                 allowed.append(float(offset))
     return sorted(allowed)

@@ -116,7 +116,9 @@ class CollisionChecker:
         """
         if self.dsv is not None and not self.dsv.segment_is_free(a, b):
             return False
-        return self.mode == CollisionMode.DSV or self.bvh.segment_is_free(a, b)
+        if self.mode == CollisionMode.DSV:
+            return self._short_of_keep_out(np.array([a, b]))
+        return self.bvh.segment_is_free(a, b)
 
     def path_is_free(self, points: FloatArray) -> bool:
         """True when every leg of the polyline ``points`` is free.
@@ -126,4 +128,16 @@ class CollisionChecker:
         """
         if self.dsv is not None and not self.dsv.path_is_free(points):
             return False
-        return self.mode == CollisionMode.DSV or self.bvh.path_is_free(points)
+        if self.mode == CollisionMode.DSV:
+            return self._short_of_keep_out(points)
+        return self.bvh.path_is_free(points)
+
+    def _short_of_keep_out(self, points: FloatArray) -> bool:
+        """True when every point keeps D0 from the keep-out's plane (a polyline does where
+        its corners do: the half-space is convex). The capsule test includes the keep-out;
+        the node test alone does not."""
+        keep = self.bvh.keep_out
+        if keep is None:
+            return True
+        n, c = np.asarray(keep[0], dtype=np.float64), float(keep[1])
+        return bool((np.asarray(points) @ n <= c - self.clearance).all())

@@ -216,6 +216,21 @@ def place_parts(tip: FloatArray, stylus: FloatArray, frame: HeadFrame,
     return parts
 
 
+def farthest_along(part: Part, n: FloatArray) -> float:
+    """The largest ``n . x`` over the part's surface (n a unit vector), mm; its clearance
+    not included."""
+    axis = part.rotation[:, 2]
+    along = abs(float(n @ axis))
+    if part.shape == "sphere":
+        reach = part.radius
+    elif part.shape == "cylinder":
+        reach = part.length / 2 * along + part.radius * float(np.sqrt(max(0.0, 1 - along ** 2)))
+    else:
+        reach = part.length / 2 * along + part.radius * (abs(float(n @ part.rotation[:, 0]))
+                                                         + abs(float(n @ part.rotation[:, 1])))
+    return float(n @ part.centre) + reach
+
+
 def reach_from_pivot(part: str, config: PlanConfig) -> float:
     """The farthest a point of a part that turns with the stylus lies from the pivot, mm.
 

@@ -121,6 +121,12 @@ class AssemblySweep:
         """
         # a translation moves every part rigidly: place once, then shift the centres
         start = {p.name: p for p in place_parts(a, stylus, self.frame, self.config)}
+        keep = self.bvh.keep_out
+        if keep is not None:  # the tip too keeps off the keep-out (the node test ignores it)
+            tip = start["tip"]
+            n, c = np.asarray(keep[0], dtype=np.float64), float(keep[1])
+            if max(float(a @ n), float(b @ n)) + tip.radius + tip.clearance > c:
+                return False
         for name, c in (clearances or {}).items():
             if name in start:
                 start[name] = replace(start[name], clearance=c)

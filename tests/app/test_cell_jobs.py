@@ -45,14 +45,18 @@ def test_a_cell_job_serves_both_arms_programs(client: TestClient, settings: Sett
     plan = client.get(f"/api/v1/jobs/{job}/plan").json()
     machines = {m["name"]: m for m in plan["machines"]}
     assert sorted(machines) == ["left", "right"]
-    assert plan["makespan"] == max(m["total_time"] for m in plan["machines"])
+    # the longer of the two programs, as each program's own summary gives its time
+    assert plan["makespan"] == max(m["result"]["plan"]["summary"]["total_time"]
+                                   for m in plan["machines"]) > 0
 
     left = client.get(f"/api/v1/jobs/{job}/program.dms", params={"machine": "left"})
     right = client.get(f"/api/v1/jobs/{job}/program.dms", params={"machine": "right"})
     assert left.status_code == right.status_code == 200
     assert "L1" in left.text and "L2" in left.text and "R1" not in left.text
     assert "R1" in right.text and "L1" not in right.text
-    assert "left.dms" in left.headers["content-disposition"].replace("-left", "left")
+    assert left.headers["content-disposition"].endswith(f'filename="probepath-{job}-left.dms"')
+    idle = client.get(f"/api/v1/jobs/{job}/program.dms", params={"machine": "right"})
+    assert idle.status_code == 200  # both arms have MPs here; an idle arm's is a 409
     unnamed = client.get(f"/api/v1/jobs/{job}/program.dms")
     assert unnamed.status_code == 422 and unnamed.headers["content-type"] == PROBLEM
     assert "left, right" in unnamed.json()["detail"]
