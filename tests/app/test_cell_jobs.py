@@ -108,3 +108,41 @@ def test_a_bad_cell_in_a_job_is_refused_naming_the_field(client: TestClient) -> 
     r = client.post("/api/v1/jobs", json={"body_id": body, "mp_set_id": add_mps(client, body),
                                           "config": {"cell": "three-arms"}})
     assert r.status_code == 422 and "config.cell" in r.text and "unknown cell preset" in r.text
+
+
+def test_a_cell_job_runs_on_a_celery_worker(tmp_path) -> None:
+    """The same cell job through Redis and a real Celery worker process."""
+    import os
+    import subprocess
+    import sys
+
+    import pytest
+
+    from app.main import create_app
+    from tests.app.test_workers import _redis_up, _wait
+    if not _redis_up():
+        pytest.skip("Redis is not reachable")
+    broker = "redis://127.0.0.1:6379/12"
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
+           "PROBEPATH_BROKER_URL": broker, "PROBEPATH_SEED_EXAMPLE": "0"}
+    s = Settings(data_dir=tmp_path, runner="celery", broker_url=broker, seed_example=False)
+    with TestClient(create_app(s)) as client:
+        body = client.post("/api/v1/bodies", files={"file": ("box.stl", _box_stl())},
+                           data={"name": "box", "units": "mm"}).json()["id"]
+        mps = client.post(f"/api/v1/bodies/{body}/mp-sets",
+                          json={"name": "m", "points": MPS}).json()["id"]
+        job = client.post("/api/v1/jobs", json={
+            "body_id": body, "mp_set_id": mps, "solver": {"time_limit": 0.5},
+            "config": {"cell": {"standoff": 300.0, "split": "plane"}}}).json()["id"]
+        worker = subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo",
+                                   "--hostname=cell@%h"], env=env, stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL)
+        try:
+            got = _wait(client, job, {"succeeded", "failed"}, seconds=120)
+        finally:
+            worker.terminate()
+            worker.wait(20)
+        assert got["status"] == "succeeded", got
+        z = client.get(f"/api/v1/jobs/{job}/programs.zip")
+        with zipfile.ZipFile(io.BytesIO(z.content)) as archive:
+            assert sorted(archive.namelist()) == ["left.dms", "right.dms"]
