@@ -14,6 +14,7 @@ import sys
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TextIO
 
 import numpy as np
 from tqdm import tqdm
@@ -176,12 +177,10 @@ def _matrix(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     checker = prepare(body, config)
     t1 = time.perf_counter()
-    with tqdm(total=1.0, unit="", bar_format="{l_bar}{bar}| {elapsed}<{remaining}",
-              desc="local paths", file=sys.stderr) as bar:
-        def progress(fraction: float) -> None:
-            bar.n = fraction
-            bar.refresh()
-        tm = build_time_matrix(checker, mps, config, workers=args.workers, progress=progress)
+    bar = _Bar()
+    tm = build_time_matrix(checker, mps, config, workers=args.workers,
+                           progress=lambda f: bar("local paths", f))
+    bar.close()
     t2 = time.perf_counter()
     summary = {
         "mps": len(mps), "nodes": checker.node_count, "triangles": len(body.faces),
@@ -198,26 +197,36 @@ def _matrix(args: argparse.Namespace) -> int:
 
 
 class _Bar:
-    """A progress bar per stage on standard error."""
+    """Progress on standard error: a bar per stage on a terminal; otherwise (a log file, a
+    pipe) one line when a stage starts and one when it ends, not a redraw per report."""
 
-    def __init__(self) -> None:
+    def __init__(self, stream: TextIO | None = None) -> None:
+        self.stream = stream or sys.stderr
+        self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self.stage = ""
+        self.started = 0.0
         self.bar: tqdm[None] | None = None
 
     def __call__(self, stage: str, fraction: float) -> None:
         if stage != self.stage:
             self.close()
-            self.stage = stage
-            self.bar = tqdm(total=1.0, desc=stage, file=sys.stderr,
-                            bar_format="{l_bar}{bar}| {elapsed}")
-        assert self.bar is not None
-        self.bar.n = fraction
-        self.bar.refresh()
+            self.stage, self.started = stage, time.perf_counter()
+            if self.tty:
+                self.bar = tqdm(total=1.0, desc=stage, file=self.stream, mininterval=0.2,
+                                bar_format="{l_bar}{bar}| {elapsed}")
+            else:
+                print(f"{stage} ...", file=self.stream, flush=True)
+        if self.bar is not None:
+            self.bar.update(fraction - self.bar.n)  # redrawn at most every mininterval
 
     def close(self) -> None:
         if self.bar is not None:
             self.bar.close()
             self.bar = None
+        elif self.stage and not self.tty:
+            print(f"{self.stage} done in {time.perf_counter() - self.started:.1f} s",
+                  file=self.stream, flush=True)
+        self.stage = ""
 
 
 def _plan(args: argparse.Namespace) -> int:

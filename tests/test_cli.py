@@ -138,3 +138,33 @@ def test_plan_with_cell_two_arms_writes_one_program_per_arm(tmp_path, capsys) ->
     report = (out / "report.html").read_text()
     assert "Makespan" in report and ">left<" in report and ">right<" in report
     assert "makespan" in capsys.readouterr().out
+
+
+def test_progress_into_a_log_is_a_line_per_stage_not_a_redraw_per_report() -> None:
+    """Into a file or a pipe the progress writes where each stage starts and ends; on a
+    terminal it draws bars."""
+    import io
+
+    from planner.cli import _Bar
+
+    log = io.StringIO()
+    bar = _Bar(log)
+    for stage in ("matrix", "sequence"):
+        for k in range(1000):
+            bar(stage, k / 1000)
+    bar.close()
+    lines = log.getvalue().splitlines()
+    assert len(lines) == 4 and lines[0] == "matrix ..." and lines[2] == "sequence ..."
+    assert lines[1].startswith("matrix done in ") and lines[3].startswith("sequence done in ")
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    tty = Terminal()
+    bar = _Bar(tty)
+    for k in range(1000):
+        bar("matrix", k / 1000)
+    bar.close()
+    assert "matrix" in tty.getvalue() and "|" in tty.getvalue()
+    assert len(tty.getvalue()) < 20_000  # redrawn at most every 0.2 s, not 1000 times
