@@ -816,7 +816,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
             break
         t = time.perf_counter()
         report("verify", 0.0)
-        check = verify_plan(optimised, mps, body, config, workers)
+        check = verify_plan(optimised, mps, body, config, workers,
+                            progress=lambda f: report("verify", f))
         times["verify"] += time.perf_counter() - t
         if not check.contacts:
             verification = {**check.to_dict(), "repairs": repairs}

@@ -97,3 +97,14 @@ def test_a_touch_stops_where_the_ball_meets_the_material() -> None:
     assert report.min_distance["stem"]["touch"] == pytest.approx(2.0 + (4 - 1.25**2) ** 0.5,
                                                                 abs=1e-6)
     assert "tip" not in report.min_distance
+
+
+def test_the_verifier_reports_its_progress_stretch_by_stretch() -> None:
+    """Replaying in stretches, the share of moves done rises to 1 (the verify stage of a
+    job moves while it runs)."""
+    config = _config((-100.0, 0.0, 200.0), AWAY_FROM_WALL)
+    moves = [Move("transition", (-100.0 + 10 * k, 0.0, 200.0), 10.0, 0.1, "A", AWAY_FROM_WALL)
+             for k in range(1, 9)]
+    seen: list[float] = []
+    report = verify_plan(_plan(*moves), MPS, LOW_WALL, config, workers=2, progress=seen.append)
+    assert report.moves == 8 and seen == sorted(seen) and seen[-1] == 1.0 and len(seen) > 1

@@ -198,7 +198,8 @@ class _Scene:
 
 
 def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
-                workers: int = 1) -> Verification:
+                workers: int = 1,
+                progress: Callable[[float], None] | None = None) -> Verification:
     """Replay every move of ``plan`` with the whole assembly and report each contact.
 
     Parameters
@@ -214,6 +215,8 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
     workers : int
         Processes replaying stretches of moves side by side (each starts where the CMM is
         after the moves before it).
+    progress : callable, optional
+        Called with the share of the moves replayed as each stretch is done.
 
     Returns
     -------
@@ -233,6 +236,8 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
     stretches = [(int(a), int(b)) for a, b in itertools.pairwise(bounds) if b > a]
     for part in map_in_workers(_replay, stretches, state, workers):
         report.moves += part.moves
+        if progress is not None:
+            progress(report.moves / max(n, 1))
         report.contacts += part.contacts
         for name, kinds in part.min_distance.items():
             for kind, d in kinds.items():
