@@ -344,7 +344,8 @@ MOVES_PER_MP = 5
 
 
 def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
-                  workers: int = 1, fallback: Sequence[Pose] | None = None
+                  workers: int = 1, fallback: Sequence[Pose] | None = None,
+                  progress: Callable[[float], None] | None = None
                   ) -> tuple[Sequencing, FloatArray, int]:
     """Realise every leg of the tour with the whole assembly and move MPs off unsafe ones.
 
@@ -356,7 +357,8 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
 
     With ``fallback`` poses (the fixed rule's, when the orientations were chosen with the
     sequence), an MP about to be left out is first given its fallback pose and tried again;
-    the matrix with it is then ``legs.tm``.
+    the matrix with it is then ``legs.tm``. ``progress`` gets the share of the tour's legs
+    realised.
 
     Returns
     -------
@@ -370,7 +372,7 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
     """
     times = tm.times.copy()
     tour = list(seq.tour)
-    legs.prefetch(itertools.pairwise([*tour, 0]), workers)
+    legs.prefetch(itertools.pairwise([*tour, 0]), workers, progress)
 
     def can_repose(node: int) -> bool:
         """``node`` has a ``fallback`` pose other than the one it has."""
@@ -779,7 +781,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     report("legs", 0.0)
     seq = run_direction(seq, legs, workers)
     fallback = fixed_tm.poses if tm is not fixed_tm else None
-    seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback)
+    seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback,
+                                   progress=lambda f: report("legs", 0.9 * f))
     if config.orientations == "joint":
         seq, moved = polish_realised(mps, legs, seq, candidates, config, workers, fallback)
         rounds += moved

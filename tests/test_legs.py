@@ -151,3 +151,20 @@ def test_a_turn_possible_nowhere_near_the_body_is_made_outside_its_envelope(
 
     monkeypatch.setattr(LegPlanner, "_turn_outside", lambda self, i, j: None)
     assert LegPlanner(tm, checker, config, frame).leg(1, 2) is None
+
+
+def test_prefetch_reports_the_share_of_legs_realised() -> None:
+    """The legs stage of a job moves while the tour's legs are realised."""
+    body = plate_with_wall(30.0)
+    config = PlanConfig(home=(100.0, 0.0, 300.0))
+    mps = MPSet([mp(f"P{k}", (20.0 + 15 * k, 0.0, 0.0), (0, 0, 1)) for k in range(5)])
+    checker = CollisionChecker(body, config)
+    tm = build_time_matrix(checker, mps, config, workers=1)
+    legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
+    seen: list[float] = []
+    pairs = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 5), (5, 0)]
+    legs.prefetch(pairs, 1, seen.append)
+    assert np.allclose(seen, [k / 6 for k in range(1, 7)])
+    seen.clear()
+    legs.prefetch(pairs, 1, seen.append)  # all cached: nothing to report
+    assert seen == []

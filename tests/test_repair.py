@@ -98,7 +98,7 @@ class _MatrixLegs:
                 float(self.tm.times[i, j]))
         return self.cache[key]
 
-    def prefetch(self, pairs, workers: int) -> None:
+    def prefetch(self, pairs, workers: int, progress=None) -> None:
         for i, j in pairs:
             self.leg(i, j)
 

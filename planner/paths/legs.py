@@ -14,7 +14,7 @@ safe is A_inf.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
@@ -100,20 +100,28 @@ class LegPlanner:
             self._cache[key] = self._realise(i, j)
         return self._cache[key]
 
-    def prefetch(self, pairs: Iterable[tuple[int, int]], workers: int) -> None:
-        """Realise the legs of ``pairs`` not cached yet, in ``workers`` processes."""
+    def prefetch(self, pairs: Iterable[tuple[int, int]], workers: int,
+                 progress: Callable[[float], None] | None = None) -> None:
+        """Realise the legs of ``pairs`` not cached yet, in ``workers`` processes;
+        ``progress`` gets the share of them done as they come in."""
         todo = [p for p in dict.fromkeys(pairs) if self._key(*p) not in self._cache]
         if not todo:
             return
         if workers <= 1 or len(todo) < POOL_MIN_LEGS:
-            for i, j in todo:
+            for k, (i, j) in enumerate(todo):
                 self.leg(i, j)
+                if progress is not None:
+                    progress((k + 1) / len(todo))
             return
         pieces = min(len(todo), 8 * workers) if workers > 1 else 1
         chunks = [todo[k::pieces] for k in range(pieces)]  # interleaved: mixes hard and easy
+        done = 0
         for chunk, legs in zip(chunks, map_in_workers(_realise_chunk, chunks, {"planner": self},
                                                       workers), strict=True):
             self._cache.update(zip([self._key(*p) for p in chunk], legs, strict=True))
+            done += len(chunk)
+            if progress is not None:
+                progress(done / len(todo))
 
     def repose(self, tm: TimeMatrix) -> None:
         """Use ``tm`` from now on (the same nodes, some in other poses): legs are realised
