@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from fastapi import APIRouter, Header, Query, Response
 from fastapi.responses import HTMLResponse, PlainTextResponse
@@ -24,6 +24,11 @@ from app.service import (
 from app.service import list_jobs as list_stored_jobs
 from planner.config import PlanConfig
 from planner.points import MPSet
+
+if TYPE_CHECKING:
+    from planner.cell import CellResult
+    from planner.io.dmis import DmisOptions
+    from planner.planning import PlanResult
 
 router = APIRouter(tags=["jobs"])
 
@@ -79,6 +84,18 @@ def read_plan(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, 
     return job_result(session, job_id, tenant)
 
 
+def _program_inputs(session: SessionDep, tenant: str, job_id: str
+                    ) -> tuple[PlanResult | CellResult, MPSet, PlanConfig, DmisOptions]:
+    """What a job's DMIS programs are written from: its result, MPs, configuration, and
+    the options naming the program after the job (404, or 409 while not succeeded)."""
+    from planner.io.dmis import DmisOptions
+    data = job_result(session, job_id, tenant)
+    job = get_job(session, job_id, tenant)
+    mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
+    return (load_result(data), mps, PlanConfig.from_dict(job.config),
+            DmisOptions(program_name=f"JOB_{job_id[:12]}"))
+
+
 @router.get("/jobs/{job_id}/program.dms", operation_id="get_job_program",
             response_class=PlainTextResponse, responses={
                 200: {"content": {"text/plain": {}}, "description": "the DMIS program"},
@@ -90,12 +107,8 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
     cell's job has one per machine: name it with ``machine`` (``programs.zip`` has all)."""
     from planner.cell import CellResult, machine_program
     from planner.cell.outputs import IdleMachineError
-    from planner.io.dmis import DmisOptions, write_dmis
-    data = job_result(session, job_id, tenant)
-    job = get_job(session, job_id, tenant)
-    mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
-    result = load_result(data)
-    options = DmisOptions(program_name=f"JOB_{job_id[:12]}")
+    from planner.io.dmis import write_dmis
+    result, mps, config, options = _program_inputs(session, tenant, job_id)
     if isinstance(result, CellResult):
         names = ", ".join(m.name for m in result.machines)
         if machine is None:
@@ -113,7 +126,7 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
     else:
         if machine is not None:
             raise Invalid("this job plans one machine: leave machine out", "machine")
-        text = write_dmis(result.plan, mps, PlanConfig.from_dict(job.config), options)
+        text = write_dmis(result.plan, mps, config, options)
         filename = f"probepath-{job_id}.dms"
     return PlainTextResponse(text, headers={
         "Content-Disposition": f'attachment; filename="{filename}"'})
@@ -127,24 +140,14 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
 def read_programs(session: SessionDep, tenant: TenantDep, job_id: str) -> Response:
     """Every machine's DMIS program in one zip: ``<machine>.dms`` for a cell's job,
     ``program.dms`` for one machine's."""
-    import io
-    import zipfile
-
     from planner.cell import CellResult, programs_zip
-    from planner.io.dmis import DmisOptions, write_dmis
-    data = job_result(session, job_id, tenant)
-    job = get_job(session, job_id, tenant)
-    mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
-    result = load_result(data)
-    options = DmisOptions(program_name=f"JOB_{job_id[:12]}")
+    from planner.cell.outputs import zip_texts
+    from planner.io.dmis import write_dmis
+    result, mps, config, options = _program_inputs(session, tenant, job_id)
     if isinstance(result, CellResult):
         payload = programs_zip(result, mps, options)
     else:
-        buf = io.BytesIO()
-        with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
-            z.writestr("program.dms", write_dmis(result.plan, mps,
-                                                 PlanConfig.from_dict(job.config), options))
-        payload = buf.getvalue()
+        payload = zip_texts({"program.dms": write_dmis(result.plan, mps, config, options)})
     return Response(payload, media_type="application/zip", headers={
         "Content-Disposition": f'attachment; filename="probepath-{job_id}.zip"'})
 

@@ -11,7 +11,7 @@ from planner.cell.plan import CellResult
 from planner.geometry.body import Body
 from planner.io.dmis import DmisOptions, write_dmis
 from planner.points import MPSet
-from planner.report.html import report_html
+from planner.report.html import html_page, report_sections
 
 
 class IdleMachineError(LookupError):
@@ -39,15 +39,20 @@ def machine_program(result: CellResult, name: str, mps: MPSet,
     return write_dmis(m.result.plan, own, m.config, named)
 
 
+def zip_texts(files: dict[str, str]) -> bytes:
+    """Text files by name, in one zip."""
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+        for name, text in files.items():
+            z.writestr(name, text)
+    return buf.getvalue()
+
+
 def programs_zip(result: CellResult, mps: MPSet, options: DmisOptions | None = None) -> bytes:
     """Every machine's program as ``<name>.dms`` in one zip (machines without MPs have
     none)."""
-    buf = io.BytesIO()
-    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
-        for m in result.machines:
-            if m.result is not None:
-                z.writestr(f"{m.name}.dms", machine_program(result, m.name, mps, options))
-    return buf.getvalue()
+    return zip_texts({f"{m.name}.dms": machine_program(result, m.name, mps, options)
+                      for m in result.machines if m.result is not None})
 
 
 COLOURS = ("#1b4f72", "#b9770e")
@@ -71,28 +76,15 @@ def cell_report_html(result: CellResult, body: Body, mps: MPSet,
         if m.result is None or own is None:
             sections.append(f"<h2>{esc(m.name)}</h2><p>No MP on its side of the plane.</p>")
             continue
-        page = report_html(m.result, body, own, title=f"{m.name}", path_colour=colour)
-        inner = page[page.index("<body>") + len("<body>"):page.rindex("</body>")]
-        inner = inner.replace("<h1>", "<h2>").replace("</h1>", "</h2>")
+        inner = report_sections(m.result, body, own, path_colour=colour)
         sections.append(f'<section style="border-left: 6px solid {colour}; '
-                        f'padding-left: 1em">{inner}</section>')
+                        f'padding-left: 1em"><h2>{esc(m.name)}</h2>{inner}</section>')
     total = sum(m.total_time for m in result.machines)
-    return f"""<!doctype html>
-<html lang="en"><head><meta charset="utf-8"><title>{esc(title)}</title>
-<style>
-body {{ font-family: sans-serif; margin: 2em; color: #222; }}
-table {{ border-collapse: collapse; margin: 1em 0; }}
-td, th {{ border: 1px solid #bbb; padding: 0.3em 0.7em; text-align: right; }}
-td:first-child, th:first-child {{ text-align: left; }}
-figure {{ margin: 1em 0; }} img {{ max-width: 100%; border: 1px solid #ddd; }}
-</style></head><body>
-<h1>{esc(title)}</h1>
-<p>Makespan (the longer program; the two run at the same time) <b>{result.makespan:,.1f} s</b>;
-the two programs take {total:,.1f} s together. Split: {esc(result.cell.split)}; the paper's
-split at the plane's first offset gives {result.plane_split_makespan:,.1f} s.</p>
+    return html_page(title, f"""<p>Makespan (the longer program; the two run at the same time)
+<b>{result.makespan:,.1f} s</b>; the two programs take {total:,.1f} s together. Split:
+{esc(result.cell.split)}; the paper's split at the plane's first offset gives
+{result.plane_split_makespan:,.1f} s.</p>
 <p>{esc(result.separation())}.</p>
 <table><tr><th>plane offset (mm)</th>{names}<th>makespan (s)</th><th></th></tr>{trials}
 </table>
-{"".join(sections)}
-</body></html>
-"""
+{"".join(sections)}""")

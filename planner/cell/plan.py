@@ -337,15 +337,14 @@ def plan_cell(body: Body, mps: MPSet, config: PlanConfig, solver: str = "default
         first = coordinate < offset
         shares = []
         for side, machine in enumerate(machines):
-            ids = [m.id for m, mine in zip(mps, first if side == 0 else ~first, strict=True)
-                   if mine]
+            mine = [m for m, here in zip(mps, first if side == 0 else ~first, strict=True)
+                    if here]
+            ids = [m.id for m in mine]
             cfg = machine_config(config, machine, keep_out(cell, side, offset))
-            if not ids:
+            if not mine:
                 shares.append(MachinePlan.of(machine.name, cfg, ids, None))
                 continue
-            keep = set(ids)
-            own = MPSet([m for m in mps if m.id in keep])
-            result = plan(body, own, cfg, solver=solver, stop=stop, seed=seed,
+            result = plan(body, MPSet(mine), cfg, solver=solver, stop=stop, seed=seed,
                           workers=workers, checker=CollisionChecker(body, cfg, nodes=nodes),
                           params=params, verify=verify, bound_seconds=bound_seconds,
                           progress=_named(report, machine.name))

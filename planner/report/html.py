@@ -12,10 +12,29 @@ from planner.planning import PlanResult
 from planner.points import MPSet
 from planner.report.pictures import VIEWS, View, render
 
+STYLE = """body { font-family: sans-serif; margin: 2em; color: #222; }
+table { border-collapse: collapse; margin: 1em 0; }
+td, th { border: 1px solid #bbb; padding: 0.3em 0.7em; text-align: right; }
+td:first-child, th:first-child { text-align: left; }
+figure { margin: 1em 0; } img { max-width: 100%; border: 1px solid #ddd; }"""
+
+
+def html_page(title: str, content: str) -> str:
+    """One self-contained HTML page: ``title`` as its title and heading, then ``content``."""
+    esc = html.escape
+    return f"""<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>{esc(title)}</title>
+<style>
+{STYLE}
+</style></head><body>
+<h1>{esc(title)}</h1>
+{content}
+</body></html>
+"""
+
 
 def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probepath plan",
-                views: tuple[str, ...] = ("side", "top", "iso"),
-                path_colour: str = "#333333") -> str:
+                views: tuple[str, ...] = ("side", "top", "iso")) -> str:
     """The report as one self-contained HTML page (pictures embedded as PNG).
 
     Parameters
@@ -26,12 +45,26 @@ def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probep
     title : str
     views : tuple of str
         Which of :data:`planner.report.pictures.VIEWS` to include.
-    path_colour : str
-        The path's colour in the pictures (a cell's machines have their own).
 
     Returns
     -------
     str
+    """
+    return html_page(title, report_sections(result, body, mps, views))
+
+
+def report_sections(result: PlanResult, body: Body, mps: MPSet,
+                    views: tuple[str, ...] = ("side", "top", "iso"),
+                    path_colour: str = "#333333") -> str:
+    """The report's content below its title (what :func:`report_html` puts in its page;
+    a cell's report has one per machine).
+
+    Parameters
+    ----------
+    path_colour : str
+        The path's colour in the pictures (a cell's machines have their own).
+
+    Other parameters as :func:`report_html`.
     """
     esc = html.escape
     rows = "".join(
@@ -56,17 +89,7 @@ def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probep
                f"{solver_rows}</table>" if solver_rows else
                "<p>No solver comparison was asked for (<code>--compare</code>, or the job's "
                "<code>solver.compare_seconds</code>).</p>")
-    return f"""<!doctype html>
-<html lang="en"><head><meta charset="utf-8"><title>{esc(title)}</title>
-<style>
-body {{ font-family: sans-serif; margin: 2em; color: #222; }}
-table {{ border-collapse: collapse; margin: 1em 0; }}
-td, th {{ border: 1px solid #bbb; padding: 0.3em 0.7em; text-align: right; }}
-td:first-child, th:first-child {{ text-align: left; }}
-figure {{ margin: 1em 0; }} img {{ max-width: 100%; border: 1px solid #ddd; }}
-</style></head><body>
-<h1>{esc(title)}</h1>
-<p>{result.plan.summary.measured} MPs measured, {len(left)} left out.
+    return f"""<p>{result.plan.summary.measured} MPs measured, {len(left)} left out.
 Solver <b>{esc(result.solver)}</b>: tour {result.tour_cost:,.1f} s, lower bound
 {result.lower_bound:,.1f} s, gap {100 * result.gap:.2f}%. Stages: {stages}.</p>
 <p>Frame: machine coordinates, {esc(body.frame)}.</p>
@@ -83,9 +106,7 @@ Baseline {esc(result.baseline.summary.touch_line())}.<br>
 <h2>Pictures</h2>{pictures}
 <h2>MPs left out</h2>
 <table><tr><th>MP</th><th>reason</th></tr>{left_rows or '<tr><td colspan="2">none</td></tr>'}
-</table>
-</body></html>
-"""
+</table>"""
 
 
 def _verification(result: PlanResult) -> str:

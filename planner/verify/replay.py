@@ -178,9 +178,10 @@ class _Scene:
         """How far the part's farthest point along the keep-out's normal stays short of its
         plane, mm (negative: the part reaches across); inf without a keep-out.
 
-        The farthest point of a solid along n, written out per shape (not the planner's FCL
-        half-space): the centre plus half the length along the axis's share of n, plus the
-        section's reach across it.
+        The farthest point of a solid along n, written out per shape here on purpose (not
+        the planner's FCL half-space, nor its ``farthest_along``: the verifier shares no
+        check with the planner): the centre plus half the length along the axis's share of
+        n, plus the section's reach across it.
         """
         if self.plane is None:
             return float("inf")

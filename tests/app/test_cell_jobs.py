@@ -26,7 +26,8 @@ def _box_stl() -> bytes:
     return buf.getvalue()
 
 
-def test_a_cell_job_serves_both_arms_programs(client: TestClient, settings: Settings) -> None:
+def submit_cell_job(client: TestClient) -> str:
+    """The box, its three MPs and a two-arm job on them (the paper's split): the job's id."""
     r = client.post("/api/v1/bodies", files={"file": ("box.stl", _box_stl())},
                     data={"name": "box", "units": "mm"})
     assert r.status_code == 201, r.text
@@ -37,7 +38,11 @@ def test_a_cell_job_serves_both_arms_programs(client: TestClient, settings: Sett
         "body_id": body, "mp_set_id": r.json()["id"], "solver": {"time_limit": 0.5},
         "config": {"cell": {"preset": "two-arms", "standoff": 300.0, "split": "plane"}}})
     assert r.status_code == 202, r.text
-    job = r.json()["id"]
+    return str(r.json()["id"])
+
+
+def test_a_cell_job_serves_both_arms_programs(client: TestClient, settings: Settings) -> None:
+    job = submit_cell_job(client)
     work_loop(settings, "test-worker", once=True)
     got = client.get(f"/api/v1/jobs/{job}").json()
     assert got["status"] == "succeeded", got
@@ -127,13 +132,7 @@ def test_a_cell_job_runs_on_a_celery_worker(tmp_path) -> None:
            "PROBEPATH_BROKER_URL": broker, "PROBEPATH_SEED_EXAMPLE": "0"}
     s = Settings(data_dir=tmp_path, runner="celery", broker_url=broker, seed_example=False)
     with TestClient(create_app(s)) as client:
-        body = client.post("/api/v1/bodies", files={"file": ("box.stl", _box_stl())},
-                           data={"name": "box", "units": "mm"}).json()["id"]
-        mps = client.post(f"/api/v1/bodies/{body}/mp-sets",
-                          json={"name": "m", "points": MPS}).json()["id"]
-        job = client.post("/api/v1/jobs", json={
-            "body_id": body, "mp_set_id": mps, "solver": {"time_limit": 0.5},
-            "config": {"cell": {"standoff": 300.0, "split": "plane"}}}).json()["id"]
+        job = submit_cell_job(client)
         worker = subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo",
                                    "--hostname=cell@%h"], env=env, stdout=subprocess.DEVNULL,
                                   stderr=subprocess.DEVNULL)

@@ -98,17 +98,10 @@ def test_view_draws_every_mp_and_path_leg_and_saves_a_screenshot(tmp_path) -> No
 def test_a_cells_view_draws_each_arms_path_in_its_colour(tmp_path) -> None:
     """A two-arm job's page draws both arms' legs, each machine named with its colour, and
     its panel shows the makespan."""
-    from tests.app.test_cell_jobs import MPS as CELL_MPS
-    from tests.app.test_cell_jobs import _box_stl
+    from tests.app.test_cell_jobs import submit_cell_job
     s = Settings(data_dir=tmp_path / "data", workers=0, seed_example=False)
     with TestClient(create_app(s)) as c:
-        body = c.post("/api/v1/bodies", files={"file": ("box.stl", _box_stl())},
-                      data={"name": "box", "units": "mm"}).json()["id"]
-        mps = c.post(f"/api/v1/bodies/{body}/mp-sets",
-                     json={"name": "m", "points": CELL_MPS}).json()["id"]
-        job = c.post("/api/v1/jobs", json={
-            "body_id": body, "mp_set_id": mps, "solver": {"time_limit": 0.5},
-            "config": {"cell": {"standoff": 300.0, "split": "plane"}}}).json()["id"]
+        job = submit_cell_job(c)
         work_loop(s, "w", once=True)
         scene = c.get(f"/api/v1/jobs/{job}/scene.json").json()
     attrs, _, dom = _view(tmp_path, job)
