@@ -291,6 +291,15 @@ class PlanConfig(_Model):
     speed: float = Field(85.0, gt=0, description="v: probe translation, mm/s")
     max_local_time: float = Field(200.0, gt=0, description="local path cap, s (else A_inf)")
     search_margin: float = Field(4.0, gt=0, description="epsilon: growth of the DSV box, mm")
+    matrix: Literal["auto", "full", "lazy"] = Field(
+        "auto", description="full: every pair's local path; lazy: a candidate graph (each "
+        "MP's candidate_neighbours nearest), the rest only when a tour would use it; auto: "
+        "full up to full_matrix_mps MPs, lazy above")
+    full_matrix_mps: int = Field(1000, ge=0, description="auto: the most MPs planned on a "
+                                 "full matrix")
+    candidate_neighbours: int = Field(10, ge=1, le=200, description="lazy: each MP's nearest "
+                                      "in straight-line time plus rotation whose local paths "
+                                      "are computed first")
     home: tuple[float, float, float] = Field((0.0, 0.0, 2000.0), description="home point, mm")
     home_normal: tuple[float, float, float] = Field(
         (0.0, 0.0, 1.0), description="direction treated as the home point's normal")

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from planner.arrays import FloatArray
+from planner.arrays import FloatArray, IntArray
 from planner.config import PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.body import Body
@@ -22,6 +22,7 @@ from planner.machine import describe_machine, head_frame
 from planner.parallel import worker_count
 from planner.paths.assembly import Plan, Summary, assemble, save_json
 from planner.paths.baseline import baseline_plan
+from planner.paths.candidates import pairs_of
 from planner.paths.legs import LegPlanner
 from planner.paths.matrix import (
     ChunkRunner,
@@ -124,8 +125,13 @@ class PlanResult:
         fixed = self.fixed_orientations()
         if fixed:
             lines.append(fixed)
-        lines.append(f"solver {self.solver}: tour {self.tour_cost:.1f} s, lower bound "
-                     f"{self.lower_bound:.1f} s, gap {100 * self.gap:.2f}%")
+        line = (f"solver {self.solver}: tour {self.tour_cost:.1f} s, lower bound "
+                f"{self.lower_bound:.1f} s, gap {100 * self.gap:.2f}%")
+        if self.matrix_stats.get("lower_bound_complete") is False:
+            line += (f" (the bound stopped at its time limit after "
+                     f"{self.matrix_stats['lower_bound_seconds']:.1f} s, before converging: "
+                     "a converged bound is higher, the true gap smaller)")
+        lines.append(line)
         if self.verification:
             v = self.verification
             least = {part: min(kinds.values()) for part, kinds in v["min_distance"].items()}
@@ -214,20 +220,33 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
     -------
     Sequencing
     """
-    times = tm.times if times is None else times
     inaccessible = {mps[i].id: p.reason for i, p in enumerate(tm.poses) if not p.accessible}
     usable = np.flatnonzero(tm.accessible)
-    sub = TourProblem(times[np.ix_(usable, usable)])
-    groups = sub.components()
-    home_group = next(g for g in groups if 0 in g)
-    for g in groups:
-        if g is not home_group:
-            for k in g:
-                inaccessible[mps[int(usable[k]) - 1].id] = (
-                    "no chain of collision-free local paths joins it to home")
-    nodes = usable[home_group]
-    problem = TourProblem(times[np.ix_(nodes, nodes)])
-    result = solve(problem, solver, stop or MaxRuntime(10.0), seed, params)
+    costs = tm.optimistic(usable, times)  # a lazy matrix's pairs not computed: bounds
+    stop = stop or MaxRuntime(10.0)
+    result = None
+    for _ in range(2):
+        groups = TourProblem(costs).components()
+        home_group = next(g for g in groups if 0 in g)
+        for g in groups:
+            if g is not home_group:
+                for k in g:
+                    inaccessible[mps[int(usable[k]) - 1].id] = (
+                        "no chain of collision-free local paths joins it to home")
+        nodes = usable[home_group]
+        problem = TourProblem(costs[np.ix_(home_group, home_group)])
+        if tm.book is None:
+            result = solve(problem, solver, stop, seed, params)
+            break
+        result = _lazy_solve(tm, nodes, problem.costs, solver, stop, seed, params)
+        if result is not None:
+            problem = TourProblem(tm.optimistic(nodes, times))
+            break
+        # the bounded legs kept leading to A_inf: the computed legs alone from here
+        costs = np.where(tm.book.known[np.ix_(usable, usable)], tm.optimistic(usable, times),
+                         np.inf)
+    if result is None:
+        result = solve(problem, solver, stop, seed, params)
     if not result.is_feasible():
         t = result.tour
         legs = [(int(nodes[a]), int(nodes[b])) for a, b in zip(t, np.roll(t, -1), strict=True)
@@ -238,6 +257,92 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
                                 "dummy_step, or leave these MPs out")
     found = lower_bound(problem, upper=result.cost) if bound else 0.0
     return Sequencing([int(nodes[k]) for k in result.tour], result, found, inaccessible)
+
+
+LAZY_ROUNDS = 48
+"""Solves on a lazy matrix (see :func:`_lazy_solve`) before the pairs not computed are
+taken as A_inf."""
+
+LAZY_WIDEN = 20
+"""Near pairs computed around an end of a leg that came out dearer than its bound."""
+
+LAZY_REGION = 12
+"""Each end's nearest whose pairs across a long leg that came out dearer than its bound
+are computed (the other ways between the same two regions)."""
+
+LAZY_SLACK = 0.5
+"""Seconds a computed leg may exceed its bound before its ends' near pairs are computed
+(a leg past a flange by a dummy point or two is not a misleading bound)."""
+
+LAZY_SHARE = 1 / 32
+"""The share of the sequencing budget of each solve that only finds which bounded legs a
+tour would use (the solver has its whole budget once the tour uses computed legs only)."""
+
+
+def _lazy_solve(tm: TimeMatrix, nodes: IntArray, costs: FloatArray, solver: str,
+                stop: StoppingCriterion, seed: int,
+                params: SolverParams | Mapping[str, object] | None) -> SolveResult | None:
+    """The tour over ``nodes`` of a lazy matrix, every leg of it computed.
+
+    Solves on ``costs`` (exact where the pair is computed, its bound elsewhere), computes
+    every leg the tour uses that was only bounded, and solves again until the tour uses
+    computed legs only: first with short budgets (:data:`LAZY_SHARE`), then once with
+    the rest of the budget, then short again until that tour, too, is all computed
+    (:data:`LAZY_ROUNDS` solves at most). A computed leg costs at least its bound, so a
+    tour of computed legs is one the solver would also have found on the full matrix.
+
+    Parameters
+    ----------
+    tm : TimeMatrix
+        With a book; its pairs are computed in place.
+    nodes : (n,) int
+    costs : (n, n) float
+        Patched in place as legs are computed.
+
+    Returns
+    -------
+    SolveResult or None
+        None when the rounds ran out with bounded legs still in the tour.
+    """
+    book = tm.book
+    assert book is not None
+    seconds = stop.seconds if isinstance(stop, MaxRuntime) else None
+    short_seconds = max(0.5, seconds * LAZY_SHARE) if seconds else 0.0
+    short = MaxRuntime(short_seconds) if seconds else stop
+    position = {int(v): k for k, v in enumerate(nodes)}
+    phase, spent = "explore", 0.0  # then "full" (one solve), then "settle"
+    for _ in range(LAZY_ROUNDS):
+        budget = short
+        if phase == "full" and seconds is not None:
+            budget = MaxRuntime(max(short_seconds, seconds - spent))
+        result = solve(TourProblem(costs), solver, budget, seed, params)
+        spent += result.runtime
+        pending = book.unknown((int(nodes[a]), int(nodes[b]))
+                               for a, b in pairs_of(result.tour.tolist()))
+        if phase == "full":
+            phase = "settle"
+        if not pending:
+            if phase == "explore" and seconds is not None and spent < seconds:
+                phase = "full"
+                continue
+            return result
+        if seconds is not None and spent > seconds:
+            return None  # the budget is gone and the bounds still mislead
+        before = {p: costs[position[p[0]], position[p[1]]] for p in pending}
+        book.compute(pending)
+        # an end whose leg came out dearer than its bound (a panel between, a cavity's
+        # wall) is where the bounds mislead: compute its other near pairs at once
+        dearer = [(i, j) for (i, j), bound in before.items()
+                  if book.translation[i, j] + tm.rotation[i, j] > bound + LAZY_SLACK]
+        more = book.around([v for p in dearer for v in p], LAZY_WIDEN)
+        more += book.between(dearer, LAZY_REGION)
+        book.compute(more)
+        tm.stats.lazy_rounds += 1
+        for i, j in pending + [p for p in more if p[0] in position and p[1] in position]:
+            a, b = position[i], position[j]
+            costs[a, b] = book.translation[i, j] + tm.rotation[i, j]
+            costs[b, a] = book.translation[j, i] + tm.rotation[j, i]
+    return None
 
 
 JOINT_STARTS = 4
@@ -308,10 +413,12 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         return value
 
     rounds = config.orientation_rounds
-    optimistic = tm.translation + least_rotation(candidates.poses, config.home_angles, config)
+    least = least_rotation(candidates.poses, config.home_angles, config)
+    # its rotation is the least one: a lazy matrix bounds and patches its legs with it
+    optimistic = replace(tm, times=tm.translation + least, rotation=least)
     for start in range(JOINT_STARTS):
-        tour = sequence(replace(tm, times=optimistic), mps, solver, MaxRuntime(seconds),
-                        seed + start, params, bound=False)
+        tour = sequence(optimistic, mps, solver, MaxRuntime(seconds), seed + start, params,
+                        bound=False)
         current = np.inf
         for r in range(rounds):
             poses = list(tm.poses)
@@ -605,7 +712,8 @@ def take_back_contacts(contacts: list[Contact], seq: Sequencing, mps: MPSet,
 
 
 def joint_lower_bound(tm: TimeMatrix, tour: Sequence[int], candidates: Candidates,
-                      config: PlanConfig, seconds: float | None) -> dict[str, float]:
+                      config: PlanConfig, seconds: float | None,
+                      progress: Callable[[float], None] | None = None) -> dict[str, float]:
     """A lower bound on the tour cost over the MPs of ``tour`` in any of their candidate
     orientations: the Held-Karp bound of the tip-only translation (which no orientation
     changes) plus :func:`planner.probe.orientations.rotation_bound`.
@@ -617,8 +725,8 @@ def joint_lower_bound(tm: TimeMatrix, tour: Sequence[int], candidates: Candidate
         ``joint_bound_rotation``, s.
     """
     nodes = np.array(sorted(set(tour)))
-    translation = tour_bound(TourProblem(tm.translation[np.ix_(nodes, nodes)]),
-                             seconds=seconds).value
+    translation = tour_bound(TourProblem(tm.optimistic_translation(nodes)),
+                             seconds=seconds, progress=progress).value
     rotation = rotation_bound([candidates.poses[v - 1] for v in nodes if v],
                               config.home_angles, config)
     return {"joint_lower_bound": translation + rotation,
@@ -629,8 +737,9 @@ class _Bounds:
     """Lower bounds of the tip-only matrix over sets of nodes, each computed once, each
     within ``seconds`` (the last one's :class:`Bound` is kept for the plan's statistics)."""
 
-    def __init__(self, tm: TimeMatrix, seconds: float | None) -> None:
-        self.tm, self.seconds = tm, seconds
+    def __init__(self, tm: TimeMatrix, seconds: float | None,
+                 progress: Callable[[float], None] | None = None) -> None:
+        self.tm, self.seconds, self.progress = tm, seconds, progress
         self._known: dict[tuple[int, ...], Bound] = {}
         self.last: Bound | None = None
 
@@ -639,8 +748,9 @@ class _Bounds:
         key = tuple(sorted(nodes))
         if key not in self._known:
             index = np.array(key)
-            self._known[key] = tour_bound(TourProblem(self.tm.times[np.ix_(index, index)]),
-                                          upper=upper, seconds=self.seconds)
+            self._known[key] = tour_bound(TourProblem(self.tm.optimistic(index)),
+                                          upper=upper, seconds=self.seconds,
+                                          progress=self.progress)
         self.last = self._known[key]
         return self.last.value
 
@@ -743,7 +853,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     times: dict[str, float] = {}
     t = time.perf_counter()
     report("prepare", 0.0)
-    checker = checker or prepare(body, config)
+    checker = checker or prepare(body, config, lambda f: report("prepare", f))
     times["prepare"] = time.perf_counter() - t
     t = time.perf_counter()
     tm = build_time_matrix(checker, mps, config, workers=workers,
@@ -787,9 +897,13 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         seq, moved = polish_realised(mps, legs, seq, candidates, config, workers, fallback)
         rounds += moved
     tm = legs.tm
-    bounds = _Bounds(tm, bound_seconds)
-    seq = bounds.bounded(seq)
     times["legs"] = time.perf_counter() - t
+    t = time.perf_counter()
+    report("bound", 0.0)
+    bounding = lambda f: report("bound", f)  # noqa: E731
+    bounds = _Bounds(tm, bound_seconds, bounding)
+    seq = bounds.bounded(seq)
+    times["bound"] = time.perf_counter() - t
     comparison = []
     if compare_seconds:
         t = time.perf_counter()
@@ -841,14 +955,15 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     if repairs:  # the tour lost MPs: bound what it visits now
         t = time.perf_counter()
         if bounds.tm is not tm:  # an MP fell back to its fixed pose: other rotations
-            bounds = _Bounds(tm, bound_seconds)
+            bounds = _Bounds(tm, bound_seconds, bounding)
         seq = bounds.bounded(seq)
-        times["legs"] += time.perf_counter() - t
+        times["bound"] += time.perf_counter() - t
     joint_bound: dict[str, float] = {}
     if config.orientations == "joint":
         t = time.perf_counter()
-        joint_bound = joint_lower_bound(tm, seq.tour, candidates, config, bound_seconds)
-        times["legs"] += time.perf_counter() - t
+        joint_bound = joint_lower_bound(tm, seq.tour, candidates, config, bound_seconds,
+                                        bounding)
+        times["bound"] += time.perf_counter() - t
     t = time.perf_counter()
     base = baseline_plan(fixed_tm, mps, checker, config, body.bounds, seq.inaccessible,
                          seq.tour)

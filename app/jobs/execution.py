@@ -154,7 +154,8 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
         mps = MPSet(mp_row.points)
         report("prepare", 0.0)
         key = geometry_key(body_row.sha256, body_row.units, body_row.transform, config)
-        checker = _cache(settings).checker(key, body, config)
+        checker = _cache(settings).checker(key, body, config,
+                                           lambda f: report("prepare", f))
         runner = None
         n = len(mps) + 1
         if share_chunks is not None and n * (n - 1) // 2 > settings.distribute_pairs:

@@ -7,6 +7,7 @@ from __future__ import annotations
 import hashlib
 import json
 from collections import OrderedDict
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -39,8 +40,10 @@ class GeometryCache:
         self._memory: OrderedDict[str, CollisionChecker] = OrderedDict()
         self.hits = 0
 
-    def checker(self, key: str, body: Body, config: PlanConfig) -> CollisionChecker:
-        """The prepared body for this key, from memory, from disk, or built and kept."""
+    def checker(self, key: str, body: Body, config: PlanConfig,
+                progress: Callable[[float], None] | None = None) -> CollisionChecker:
+        """The prepared body for this key, from memory, from disk, or built and kept
+        (``progress`` gets the share of the preparation's steps done)."""
         if key in self._memory:
             self._memory.move_to_end(key)
             self.hits += 1
@@ -56,7 +59,7 @@ class GeometryCache:
                 tmp = path.with_suffix(".tmp.npy")
                 np.save(tmp, nodes)
                 tmp.replace(path)
-        checker = CollisionChecker(body, config, nodes=nodes)
+        checker = CollisionChecker(body, config, nodes=nodes, progress=progress)
         self._memory[key] = checker
         while len(self._memory) > self.size:
             self._memory.popitem(last=False)

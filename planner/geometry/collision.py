@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -73,18 +74,23 @@ class CollisionChecker:
     moves); the capsule test runs on what the node test lets through.
     """
 
-    def __init__(self, body: Body, config: PlanConfig, nodes: FloatArray | None = None) -> None:
+    def __init__(self, body: Body, config: PlanConfig, nodes: FloatArray | None = None,
+                 progress: Callable[[float], None] | None = None) -> None:
         self.mode = config.collision_mode
         self.clearance = config.clearance
         self.body = body
+        report = progress or (lambda f: None)
         need_dsv = self.mode in (CollisionMode.DSV, CollisionMode.BOTH)
         if need_dsv and nodes is None:
             nodes = refine_nodes(body, config.node_spacing)
+        report(1 / 3)  # its three steps: the nodes, their box tree, the triangles' BVH
         self.dsv: NodeTest | None = (None if nodes is None or not need_dsv
                                      else NodeClearance(nodes, config.clearance))
+        report(2 / 3)
         keep = config.machine.keep_out
         self.bvh = BodyBVH(body, config.clearance,
                            None if keep is None else (keep.unit, keep.offset))
+        report(1.0)
 
     @property
     def node_count(self) -> int:

@@ -171,6 +171,7 @@ def baseline_plan(tm: TimeMatrix, mps: MPSet, checker: CollisionChecker, config:
     order = baseline_order(tm, [v for v in measured if v != 0], config)
     b = PathBuilder(config, tm.points[0], config.home_angles)
     nodes = [*order, 0]
+    tm.ensure(itertools.pairwise(nodes))  # a lazy matrix's missing legs, all at once
     for i, j in itertools.pairwise(nodes):
         mp_id = mps[j - 1].id if j else None
         target = config.home_angles if j == 0 else tm.poses[j - 1].angles

@@ -14,8 +14,9 @@ safe is A_inf.
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable, Iterable, Iterator, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 from typing import Any
 
@@ -107,6 +108,7 @@ class LegPlanner:
         todo = [p for p in dict.fromkeys(pairs) if self._key(*p) not in self._cache]
         if not todo:
             return
+        self.tm.ensure(todo)  # a lazy matrix's local paths first, all at once
         if workers <= 1 or len(todo) < POOL_MIN_LEGS:
             for k, (i, j) in enumerate(todo):
                 self.leg(i, j)
@@ -116,12 +118,23 @@ class LegPlanner:
         pieces = min(len(todo), 8 * workers) if workers > 1 else 1
         chunks = [todo[k::pieces] for k in range(pieces)]  # interleaved: mixes hard and easy
         done = 0
-        for chunk, legs in zip(chunks, map_in_workers(_realise_chunk, chunks, {"planner": self},
+        for chunk, legs in zip(chunks, map_in_workers(_realise_chunk, chunks,
+                                                      {"planner": self._for_workers()},
                                                       workers), strict=True):
             self._cache.update(zip([self._key(*p) for p in chunk], legs, strict=True))
             done += len(chunk)
             if progress is not None:
                 progress(done / len(todo))
+
+    def _for_workers(self) -> LegPlanner:
+        """This planner without the matrix's (N, N) arrays and book (a leg reads the
+        nodes, their poses and the local paths; at 5,000 MPs the arrays are 600 MB that
+        every worker would load) and without the legs realised so far."""
+        empty = np.empty((0, 0))
+        slim = copy.copy(self)
+        slim.tm = replace(self.tm, times=empty, translation=empty, rotation=empty, book=None)
+        slim._cache = {}
+        return slim
 
     def repose(self, tm: TimeMatrix) -> None:
         """Use ``tm`` from now on (the same nodes, some in other poses): legs are realised

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import itertools
 import time
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -24,6 +24,7 @@ from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
 from planner.machine import head_frame
 from planner.parallel import map_in_workers, worker_count
+from planner.paths.candidates import LegBook, candidate_pairs
 from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
 from planner.points import MPSet
 from planner.probe.head import rotation_time
@@ -57,6 +58,13 @@ class MatrixStats:
     workers : int
     via : int
         A_inf pairs joined through other approach points (:func:`with_via_points`).
+    candidates : int
+        Pairs of the candidate graph (a lazy matrix, see :mod:`planner.paths.candidates`);
+        ``pairs`` counts these and every pair computed since.
+    all_pairs : int
+        Unordered pairs of accessible nodes (what a full matrix computes).
+    lazy_rounds : int
+        Solves the sequencing needed before its tour used computed legs only.
     """
 
     pairs: int = 0
@@ -69,6 +77,9 @@ class MatrixStats:
     paths_seconds: float = 0.0
     workers: int = 1
     via: int = 0
+    candidates: int = 0
+    all_pairs: int = 0
+    lazy_rounds: int = 0
 
 
 @dataclass
@@ -92,6 +103,10 @@ class TimeMatrix:
     paths : dict
         ``(i, j)`` with ``i < j`` to the :class:`LocalPath` from i to j.
     stats : MatrixStats
+    book : LegBook, optional
+        A lazy matrix's record of the pairs computed (see :mod:`planner.paths.candidates`):
+        a pair not computed yet is A_inf in ``times`` and ``translation`` until it is, and
+        :meth:`local_path` computes it when asked. None: every pair is computed.
     """
 
     times: FloatArray
@@ -103,6 +118,11 @@ class TimeMatrix:
     poses: list[Pose]
     paths: dict[tuple[int, int], LocalPath]
     stats: MatrixStats = field(default_factory=MatrixStats)
+    book: LegBook | None = field(default=None, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        if self.book is not None:
+            self.book.track(self)
 
     @property
     def accessible(self) -> npt.NDArray[np.bool_]:
@@ -113,10 +133,42 @@ class TimeMatrix:
         """The local path from node i to node j, or None for A_inf."""
         if i == j:
             return LocalPath(np.empty((0, 3)), 0.0)
+        if self.book is not None:
+            self.book.compute([(i, j)])
         if i < j:
             return self.paths.get((i, j))
         found = self.paths.get((j, i))
         return None if found is None else found.reversed()
+
+    def ensure(self, pairs: Iterable[tuple[int, int]]) -> int:
+        """Compute the local paths of ``pairs`` a lazy matrix does not know yet (all at once,
+        in the book's workers); returns how many."""
+        return 0 if self.book is None else self.book.compute(pairs)
+
+    def optimistic(self, nodes: IntArray, times: FloatArray | None = None) -> FloatArray:
+        """The costs among ``nodes`` for a solver: ``times`` (default this matrix's),
+        with each pair not computed yet at its bound, the straight line's time plus
+        ``rotation`` (see :mod:`planner.paths.candidates`).
+
+        Returns
+        -------
+        (len(nodes), len(nodes)) float
+        """
+        times = self.times if times is None else times
+        block = times[np.ix_(nodes, nodes)]
+        if self.book is None:
+            return block
+        unknown = ~self.book.known[np.ix_(nodes, nodes)]
+        bound = self.book.bound(nodes, nodes) + self.rotation[np.ix_(nodes, nodes)]
+        block[unknown] = bound[unknown]
+        return block
+
+    def optimistic_translation(self, nodes: IntArray) -> FloatArray:
+        """:meth:`optimistic` of the translation alone (a lower bound on any tour's
+        translation over ``nodes``)."""
+        if self.book is None:
+            return self.translation[np.ix_(nodes, nodes)]
+        return self.book.bound(nodes, nodes)
 
     def polyline(self, i: int, j: int) -> FloatArray | None:
         """(k, 3) float: Q_i, the dummy points, Q_j; None for A_inf."""
@@ -126,19 +178,22 @@ class TimeMatrix:
         return np.vstack([self.points[i], path.dummies, self.points[j]])
 
 
-def prepare(body: Body, config: PlanConfig) -> CollisionChecker:
+def prepare(body: Body, config: PlanConfig,
+            progress: Progress | None = None) -> CollisionChecker:
     """Prepare the body for the matrix: refined nodes, their box tree and the triangle BVH.
 
     Parameters
     ----------
     body : Body
     config : PlanConfig
+    progress : callable, optional
+        Called with the share of the three steps done.
 
     Returns
     -------
     CollisionChecker
     """
-    return CollisionChecker(body, config)
+    return CollisionChecker(body, config, progress=progress)
 
 
 def approach_points(mps: MPSet, config: PlanConfig) -> FloatArray:
@@ -160,8 +215,10 @@ def approach_points(mps: MPSet, config: PlanConfig) -> FloatArray:
 def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
                       workers: int | None = None,
                       progress: Progress | None = None,
-                      chunk_runner: ChunkRunner | None = None) -> TimeMatrix:
-    """Compute every local path and the inspection-time matrix.
+                      chunk_runner: ChunkRunner | None = None,
+                      lazy: bool | None = None) -> TimeMatrix:
+    """Compute every local path and the inspection-time matrix (or, lazily, a candidate
+    graph's: see :mod:`planner.paths.candidates`).
 
     Parameters
     ----------
@@ -202,7 +259,15 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
     normals = np.vstack([home_n / np.linalg.norm(home_n), mps.normals])
     angles = np.vstack([config.home_angles,
                         [p.angles if p.angles else (np.nan, np.nan) for p in poses]])
-    usable = np.flatnonzero(np.concatenate([[True], [p.accessible for p in poses]]))
+    mask = np.concatenate([[True], [p.accessible for p in poses]])
+    usable = np.flatnonzero(mask)
+    stats.all_pairs = len(usable) * (len(usable) - 1) // 2
+    if lazy is None:
+        lazy = config.matrix == "lazy" or (config.matrix == "auto"
+                                           and len(mps) > config.full_matrix_mps)
+    if lazy:
+        return _lazy_matrix(checker, config, points, normals, angles, poses, mask, stats,
+                            workers, progress, chunk_runner)
     ii, jj = np.triu_indices(len(usable), k=1)
     pairs = np.stack([usable[ii], usable[jj]], axis=1)
     stats.pairs = len(pairs)
@@ -224,6 +289,31 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
                 stats.direct += 1
     stats.paths_seconds = time.perf_counter() - t1
     return _assemble(points, normals, angles, poses, paths, config, stats)
+
+
+def _lazy_matrix(checker: CollisionChecker, config: PlanConfig, points: FloatArray,
+                 normals: FloatArray, angles: FloatArray, poses: list[Pose],
+                 usable: npt.NDArray[np.bool_], stats: MatrixStats, workers: int,
+                 progress: Progress | None, chunk_runner: ChunkRunner | None) -> TimeMatrix:
+    """The matrix with the candidate graph's local paths computed and a book for the rest
+    (:mod:`planner.paths.candidates`)."""
+    t1 = time.perf_counter()
+    n = len(points)
+    translation = np.full((n, n), np.inf)
+    np.fill_diagonal(translation, 0.0)
+    rot = rotation_time(angles[:, None, :], angles[None, :, :], config)
+    rot = np.where(np.isnan(rot), np.inf, rot)
+    paths: dict[tuple[int, int], LocalPath] = {}
+    book = LegBook(LocalPathSearch(checker, config), points, normals, usable, translation,
+                   paths, stats, workers, chunk_runner)
+    pairs = candidate_pairs(points, rot, usable, config, config.candidate_neighbours)
+    stats.candidates = len(pairs)
+    book.compute(map(tuple, pairs.tolist()), progress)
+    times = translation + rot
+    np.fill_diagonal(times, 0.0)
+    stats.paths_seconds = time.perf_counter() - t1
+    return TimeMatrix(times, translation, rot, points, normals, angles, poses, paths, stats,
+                      book)
 
 
 def with_via_points(tm: TimeMatrix, config: PlanConfig) -> TimeMatrix:
@@ -273,7 +363,11 @@ def with_via_points(tm: TimeMatrix, config: PlanConfig) -> TimeMatrix:
         paths[(i, j)] = LocalPath(np.vstack(dummies), float(dist[a, b]), PathRule.VIA)
         joined += 1
     stats = replace(tm.stats, via=joined, infeasible=tm.stats.infeasible - joined)
-    return _assemble(tm.points, tm.normals, tm.angles, tm.poses, paths, config, stats)
+    joined_tm = _assemble(tm.points, tm.normals, tm.angles, tm.poses, paths, config, stats)
+    if tm.book is None:
+        return joined_tm
+    tm.book.rebind(joined_tm.translation, joined_tm.paths, joined_tm.stats)
+    return replace(joined_tm, book=tm.book)
 
 
 def with_poses(tm: TimeMatrix, poses: list[Pose], config: PlanConfig) -> TimeMatrix:

@@ -243,9 +243,13 @@ def least_rotation(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, 
         member[i + 1, [index[p.angles] for p in c if p.angles is not None]] = True
     # from each node, the least rotation to every orientation: (n + 1, P)
     start = np.where(member[:, :, None], between[None], np.inf).min(axis=1)
-    out = np.empty((len(member), len(member)))
-    for j in range(len(member)):  # a loop over targets keeps memory at (n + 1, P)
-        out[:, j] = np.where(member[j][None, :], start, np.inf).min(axis=1)
+    # to each distinct candidate set (MPs with like normals share theirs): a few hundred
+    # sets at 5,000 MPs, where a loop over every target took minutes
+    sets, which = np.unique(member, axis=0, return_inverse=True)
+    to_set = np.empty((len(member), len(sets)))
+    for u, row in enumerate(sets):  # a loop over sets keeps memory at (n + 1, P)
+        to_set[:, u] = start[:, row].min(axis=1) if row.any() else np.inf
+    out: FloatArray = to_set[:, np.ravel(which)]
     np.fill_diagonal(out, 0.0)
     return out
 
@@ -439,7 +443,8 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
     # those only (a place among far nodes costs more translation than any turn it saves)
     both = translation[np.ix_(nodes, nodes)] + translation[np.ix_(nodes, nodes)].T
     np.fill_diagonal(both, np.inf)
-    nearest = nodes[np.argsort(both, axis=1)[:, :NEAR_PLACES]]
+    places = min(NEAR_PLACES, len(nodes))  # a partition, not a sort: order is not used
+    nearest = nodes[np.argpartition(both, places - 1, axis=1)[:, :places]]
     near = {int(v): nearest[k] for k, v in enumerate(nodes) if v}
     where = np.zeros(len(poses) + 1, dtype=np.int64)
     for _ in range(passes):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numba
@@ -50,7 +51,8 @@ def lower_bound(problem: TourProblem, iterations: int = 20000,
 
 
 def tour_bound(problem: TourProblem, iterations: int = 20000, upper: float | None = None,
-               seconds: float | None = None) -> Bound:
+               seconds: float | None = None,
+               progress: Callable[[float], None] | None = None) -> Bound:
     """A lower bound on the cost of any tour.
 
     Symmetric costs: the Held-Karp bound (minimum 1-trees with node penalties
@@ -68,6 +70,9 @@ def tour_bound(problem: TourProblem, iterations: int = 20000, upper: float | Non
         A time budget for the subgradient steps, looked at between blocks of
         :data:`BLOCK_WORK` (the first block always runs, so the bound is finite); when it
         ends them early the bound so far is returned, marked incomplete.
+    progress : callable, optional
+        Called between blocks with the share done: of ``seconds`` when given, else of
+        ``iterations`` (the steps often converge before either runs out).
 
     Returns
     -------
@@ -96,6 +101,9 @@ def tour_bound(problem: TourProblem, iterations: int = 20000, upper: float | Non
         steps = min(block, iterations - taken)
         done, used = _held_karp(c, pi, state, steps, upper)
         taken += used
+        if progress is not None:
+            progress(min(1.0, (time.perf_counter() - t0) / seconds) if seconds
+                     else taken / iterations)
     complete = done or taken >= iterations
     return Bound(float(state[0]), complete, taken, time.perf_counter() - t0)
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import numpy.typing as npt
@@ -57,9 +58,10 @@ class TourProblem:
         """Number of nodes."""
         return len(self.costs)
 
-    @property
+    @cached_property
     def symmetric(self) -> bool:
-        """True when every leg costs the same both ways."""
+        """True when every leg costs the same both ways (looked at once: at 5,000 nodes the
+        look costs a third of a second)."""
         return bool(np.array_equal(self.costs, self.costs.T))
 
     @property

@@ -166,3 +166,51 @@ def test_scale_out_on_postgresql_redis_and_two_celery_workers_survives_a_sigkill
         assert len(plan["plan"]["sequence"]) + len(plan["plan"]["summary"]["inaccessible"]) == 150
         listed = client.get("/api/v1/jobs").json()
         assert listed["total"] == 1 and listed["items"][0]["status"] == "succeeded"
+
+
+def test_a_lazy_matrix_shares_its_candidate_legs_with_a_second_celery_worker(
+        tmp_path) -> None:
+    """On a lazy matrix the candidate graph's pairs are the helpers' unit of work: with two
+    real worker processes both compute candidate legs (the ledger counts them per
+    process), and the job succeeds having computed a fraction of the pairs."""
+    broker = "redis://127.0.0.1:6379/11"
+    redis_lib.Redis.from_url(broker).flushdb()
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
+           "PROBEPATH_BROKER_URL": broker, "PROBEPATH_SEED_EXAMPLE": "0",
+           "PROBEPATH_DISTRIBUTE_PAIRS": "0", "PROBEPATH_CHUNK_HELPERS": "2"}
+    s = Settings(data_dir=tmp_path, runner="celery", broker_url=broker, seed_example=False)
+    grid = [(float(x), float(y)) for x in np.linspace(10, 190, 20) if abs(x - 100) > 8
+            for y in np.linspace(-45, 45, 12)]
+    count = len(grid)
+    with TestClient(create_app(s)) as client:
+        body = upload_body(client)
+        points = [mp(f"G{k}", (x, y, 0.0), (0, 0, 1)) for k, (x, y) in enumerate(grid)]
+        mps = client.post(f"/api/v1/bodies/{body}/mp-sets",
+                          json={"name": "grid", "points": points}).json()["id"]
+        job = client.post("/api/v1/jobs", json={
+            "body_id": body, "mp_set_id": mps,
+            "config": {"home": [100.0, 0.0, 300.0], "matrix": "lazy",
+                       "candidate_neighbours": 60, "orientations": "fixed"},
+            "solver": {"time_limit": 1, "bound_seconds": 2}}).json()["id"]
+        workers = [subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo",
+                                     f"--hostname=w{k}@%h"], env=env,
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                   for k in range(2)]
+        try:
+            got = _wait(client, job, {"succeeded", "failed"}, seconds=240)
+        finally:
+            for w in workers:
+                w.terminate()
+            for w in workers:
+                w.wait(20)
+        assert got["status"] == "succeeded", got
+        counts = {k.decode(): int(v) for k, v in redis_lib.Redis.from_url(broker).hgetall(
+            "probepath:matrix:ledger").items()}
+        pids = {f"-{w.pid}" for w in workers}
+        assert len([k for k, v in counts.items() if v > 0 and k[k.rindex("-"):] in pids]) == 2, \
+            counts
+        plan = client.get(f"/api/v1/jobs/{job}/plan").json()
+        stats = plan["matrix_stats"]
+        assert stats["candidates"] > 0 and stats["pairs"] < stats["all_pairs"] / 4
+        assert len(plan["plan"]["sequence"]) + len(plan["plan"]["summary"]["inaccessible"]) \
+            == count
