@@ -1,7 +1,7 @@
 """Scale: whole-body MP sets on the DrivAer body (../shared/data), planned as users run it.
 
 Each size is planned by ``probepath plan``'s own call (:func:`planner.planning.plan`: bridge,
-orientations chosen with the sequence, the verifier on) in a child process of its own, so
+orientations chosen with the sequence unless ``--orientations fixed``, the verifier on) in a child process of its own, so
 its wall time includes the body's preparation and its memory is its own. While it runs,
 this process samples, every 0.5 s, the resident memory of the child and all its
 descendants (the fork server and the worker pools): the sum of their RSS (pages the
@@ -84,7 +84,7 @@ class TreeMemory:
         self._thread.join()
 
 
-def one(count: int, time_limit: float, matrix: str) -> dict[str, object]:
+def one(count: int, time_limit: float, matrix: str, orientations: str) -> dict[str, object]:
     """Plan ``count`` whole-body MPs (in this process); the figures as plain data."""
     from planner.config import PlanConfig
     from planner.example import whole_body_mps
@@ -95,7 +95,7 @@ def one(count: int, time_limit: float, matrix: str) -> dict[str, object]:
     t = time.perf_counter()
     car = load_body(DRIVAER, units="m")
     mps = whole_body_mps(car, count)
-    config = PlanConfig(home=HOME, matrix=matrix)
+    config = PlanConfig(home=HOME, matrix=matrix, orientations=orientations)
     stages: list[str] = []
 
     def progress(stage: str, fraction: float) -> None:  # where the time goes, on stderr
@@ -159,6 +159,7 @@ def main() -> None:
                     help="also compare the full and the lazy matrix's tours at N MPs")
     ap.add_argument("--time-limit", type=float, default=30.0)
     ap.add_argument("--matrix", choices=["auto", "full", "lazy"], default="auto")
+    ap.add_argument("--orientations", choices=["joint", "fixed"], default="joint")
     ap.add_argument("--one", type=int, help=argparse.SUPPRESS)
     args = ap.parse_args()
     if not DRIVAER.exists():
@@ -167,17 +168,18 @@ def main() -> None:
         import faulthandler
         import signal
         faulthandler.register(signal.SIGUSR1)  # kill -USR1 <pid>: where it is, on stderr
-        print(json.dumps(one(args.one, args.time_limit, args.matrix)))
+        print(json.dumps(one(args.one, args.time_limit, args.matrix, args.orientations)))
         return
     print(f"DrivAer whole body (planner.example.whole_body_mps), bridge, home {HOME}, "
-          f"orientations joint, --time-limit {args.time_limit:g}, matrix {args.matrix}, "
+          f"orientations {args.orientations}, --time-limit {args.time_limit:g}, matrix {args.matrix}, "
           f"{os.cpu_count()} cores", flush=True)
     if args.compare:
         compare(args.compare, args.time_limit)
     walls = {}
-    for count in [int(c) for c in args.sizes.split(",")]:
+    for count in [int(c) for c in args.sizes.split(",") if c]:
         child = subprocess.Popen([sys.executable, __file__, "--one", str(count),
-                                  "--time-limit", str(args.time_limit), "--matrix", args.matrix],
+                                  "--time-limit", str(args.time_limit), "--matrix", args.matrix,
+                                  "--orientations", args.orientations],
                                  stdout=subprocess.PIPE, text=True)
         memory = TreeMemory(child.pid)
         out, _ = child.communicate()

@@ -17,10 +17,12 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import pickle
+import shutil
 import tempfile
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from pathlib import Path
 from typing import Any, TypeVar
+
+import numpy as np
 
 Item = TypeVar("Item")
 Result = TypeVar("Result")
@@ -43,8 +45,38 @@ def _context() -> mp.context.BaseContext:
     return ctx
 
 
+SHARED_BYTES = 8 * 1024 * 1024
+"""Arrays of the state at least this large are written once as ``.npy`` files beside it
+and mapped read-only by every worker, not copied into each: the body's nodes and their box
+tree (hundreds of MB for a car body) then take their memory once, not once per worker."""
+
+
+class _StatePickler(pickle.Pickler):
+    """Pickles the state with its large arrays as references to ``.npy`` files."""
+
+    def __init__(self, file: Any, folder: str) -> None:
+        super().__init__(file, protocol=pickle.HIGHEST_PROTOCOL)
+        self.folder = folder
+        self.files: list[str] = []
+
+    def persistent_id(self, obj: Any) -> str | None:
+        if (isinstance(obj, np.ndarray) and obj.nbytes >= SHARED_BYTES
+                and not obj.dtype.hasobject):
+            name = os.path.join(self.folder, f"array-{len(self.files)}.npy")
+            np.save(name, obj, allow_pickle=False)
+            self.files.append(name)
+            return name
+        return None
+
+
+class _StateUnpickler(pickle.Unpickler):
+    def persistent_load(self, pid: Any) -> Any:
+        return np.load(pid, mmap_mode="r")  # shared pages: every worker maps the same file
+
+
 def _load_state(path: str) -> None:
-    """Pool initializer: this worker's copy of the call's state.
+    """Pool initializer: this worker's copy of the call's state (its large arrays mapped
+    read-only from the files beside it).
 
     A failure is kept and raised by the worker's first item, so it reaches the caller: an
     initializer that raises would make the pool start replacement workers for ever.
@@ -52,7 +84,7 @@ def _load_state(path: str) -> None:
     _STATE.clear()
     try:
         with open(path, "rb") as f:
-            _STATE.update(pickle.load(f))
+            _STATE.update(_StateUnpickler(f).load())
     except BaseException as exc:  # handed to the caller by _call
         _STATE[_FAILED] = exc
 
@@ -82,11 +114,12 @@ def map_in_workers(func: Callable[[Mapping[str, Any], Item], Result], items: Seq
         for item in items:
             yield func(state, item)
         return
-    fd, name = tempfile.mkstemp(prefix="probepath-state-", suffix=".pickle",
-                                dir="/dev/shm" if os.path.isdir("/dev/shm") else None)
+    folder = tempfile.mkdtemp(prefix="probepath-state-",
+                              dir="/dev/shm" if os.path.isdir("/dev/shm") else None)
+    name = os.path.join(folder, "state.pickle")
     try:
-        with os.fdopen(fd, "wb") as f:
-            pickle.dump(dict(state), f, protocol=pickle.HIGHEST_PROTOCOL)
+        with open(name, "wb") as f:
+            _StatePickler(f, folder).dump(dict(state))
         pool = _context().Pool(min(workers, len(items)), initializer=_load_state,
                                initargs=(name,))
         try:
@@ -97,7 +130,7 @@ def map_in_workers(func: Callable[[Mapping[str, Any], Item], Result], items: Seq
         finally:
             pool.terminate()  # a no-op after join; on an error or early exit it stops the workers
     finally:
-        Path(name).unlink(missing_ok=True)
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 def _call(work: tuple[Callable[[Mapping[str, Any], Any], Any], Any]) -> Any:

@@ -345,6 +345,10 @@ def _lazy_solve(tm: TimeMatrix, nodes: IntArray, costs: FloatArray, solver: str,
     return None
 
 
+CANDIDATE_SHARE = 0.25
+"""The share of the orientations stage's progress its candidates' checks report (the joint
+search reports the rest)."""
+
 JOINT_STARTS = 4
 """Tours on the optimistic matrix the joint search starts from (the solver's runs differ,
 and which local optimum a start ends in varies more than the tour of one solve)."""
@@ -853,7 +857,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     times: dict[str, float] = {}
     t = time.perf_counter()
     report("prepare", 0.0)
-    checker = checker or prepare(body, config, lambda f: report("prepare", f))
+    checker = checker or prepare(body, config, lambda f: report("prepare", f), workers)
     times["prepare"] = time.perf_counter() - t
     t = time.perf_counter()
     tm = build_time_matrix(checker, mps, config, workers=workers,
@@ -874,12 +878,15 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     fixed_tm = tm  # the fixed rule's poses: the hand-programmed baseline's tips
     frame = head_frame(config.machine, mps.normals)
     if config.orientations == "joint":
+        report("orientations", 0.0)
         candidates = orientation_candidates(tm.points[1:], mps, tm.poses, config,
-                                            checker.bvh, frame, workers)
+                                            checker.bvh, frame, workers,
+                                            lambda f: report("orientations", CANDIDATE_SHARE * f))
         seconds = stop.seconds * JOINT_SOLVE_SHARE if isinstance(stop, MaxRuntime) else 1.0
         fixed_cost = seq.result.cost
-        tm, seq, history = joint_sequence(tm, mps, seq, candidates, config, solver, seconds,
-                                          seed, params, lambda f: report("orientations", f))
+        tm, seq, history = joint_sequence(
+            tm, mps, seq, candidates, config, solver, seconds, seed, params,
+            lambda f: report("orientations", CANDIDATE_SHARE + (1 - CANDIDATE_SHARE) * f))
         orientation_stats = {"orientation_palette": len(candidates.palette),
                              "orientation_candidates": int(sum(candidates.counts)),
                              "orientation_rounds_kept": len(history) - 1,

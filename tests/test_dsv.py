@@ -99,3 +99,13 @@ def test_point_segment_distance_handles_a_degenerate_segment() -> None:
     d = point_segment_distance(np.array([[3.0, 4, 0]]), np.zeros(3), np.zeros(3))
     assert d.tolist() == [5.0]
 
+
+
+def test_refining_in_chunks_of_faces_gives_the_whole_meshs_nodes() -> None:
+    """Each face refined on its own (chunks of one face, in two workers) gives exactly the
+    nodes of the whole mesh refined at once: shared edges' midpoints agree to the bit."""
+    body = plate_with_wall()
+    whole = np.unique(refine_nodes(body, 4.0, chunk=10**9), axis=0)
+    apart = refine_nodes(body, 4.0, chunk=1, workers=2)
+    assert len(apart) == len(whole)
+    assert np.array_equal(np.unique(apart, axis=0), whole)

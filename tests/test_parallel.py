@@ -93,3 +93,26 @@ def test_a_pickled_body_bvh_is_rebuilt_and_answers_the_same() -> None:
         assert copy.segment_is_free(pa, pb) == bvh.segment_is_free(pa, pb)
     assert not copy.segment_is_free(np.array([10.0, 10, 2]), np.array([20.0, 20, 2]))
     assert copy.segment_is_free(np.array([10.0, 10, 10]), np.array([20.0, 20, 10]))
+
+
+def _array_view(state: Mapping[str, Any], k: int) -> tuple[str, bool, float, str]:
+    a = state["big"]
+    return (type(a).__name__, bool(a.flags.writeable), float(a[k].sum()),
+            str(getattr(a, "filename", "")))
+
+
+def test_large_state_arrays_are_mapped_from_one_file_not_copied_per_worker(tmp_path) -> None:
+    """An array of the state above SHARED_BYTES reaches every worker as a read-only map of
+    the same file (the body's nodes take their memory once); the values are the caller's,
+    small arrays are plain copies, and the files are gone when the call ends."""
+    from planner.parallel import SHARED_BYTES
+
+    big = np.arange(SHARED_BYTES // 8 + 30, dtype=np.float64)
+    got = list(map_in_workers(_array_view, [0, 1, 2, 3], {"big": big.reshape(-1, 2)}, 2))
+    assert {g[0] for g in got} == {"memmap"} and not any(g[1] for g in got)
+    assert [g[2] for g in got] == [float(big.reshape(-1, 2)[k].sum()) for k in range(4)]
+    files = {g[3] for g in got}
+    assert len(files) == 1
+    assert not os.path.exists(files.pop())
+    small = list(map_in_workers(_array_view, [0, 1], {"big": np.ones((4, 2))}, 2))
+    assert {g[0] for g in small} == {"ndarray"}

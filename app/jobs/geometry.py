@@ -16,6 +16,7 @@ from planner.config import CollisionMode, PlanConfig
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
 from planner.geometry.nodes import refine_nodes
+from planner.parallel import worker_count
 
 GEOMETRY_VERSION = 2
 """Raised whenever the nodes made from one stored file change (2: coincident vertices are
@@ -54,7 +55,7 @@ class GeometryCache:
             if path.is_file():
                 nodes = np.load(path)
             else:
-                nodes = refine_nodes(body, config.node_spacing)
+                nodes = refine_nodes(body, config.node_spacing, workers=worker_count(None))
                 self.root.mkdir(parents=True, exist_ok=True)
                 tmp = path.with_suffix(".tmp.npy")
                 np.save(tmp, nodes)

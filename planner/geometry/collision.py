@@ -75,14 +75,14 @@ class CollisionChecker:
     """
 
     def __init__(self, body: Body, config: PlanConfig, nodes: FloatArray | None = None,
-                 progress: Callable[[float], None] | None = None) -> None:
+                 progress: Callable[[float], None] | None = None, workers: int = 1) -> None:
         self.mode = config.collision_mode
         self.clearance = config.clearance
         self.body = body
         report = progress or (lambda f: None)
         need_dsv = self.mode in (CollisionMode.DSV, CollisionMode.BOTH)
         if need_dsv and nodes is None:
-            nodes = refine_nodes(body, config.node_spacing)
+            nodes = refine_nodes(body, config.node_spacing, workers=workers)
         report(1 / 3)  # its three steps: the nodes, their box tree, the triangles' BVH
         self.dsv: NodeTest | None = (None if nodes is None or not need_dsv
                                      else NodeClearance(nodes, config.clearance))

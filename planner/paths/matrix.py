@@ -178,8 +178,8 @@ class TimeMatrix:
         return np.vstack([self.points[i], path.dummies, self.points[j]])
 
 
-def prepare(body: Body, config: PlanConfig,
-            progress: Progress | None = None) -> CollisionChecker:
+def prepare(body: Body, config: PlanConfig, progress: Progress | None = None,
+            workers: int = 1) -> CollisionChecker:
     """Prepare the body for the matrix: refined nodes, their box tree and the triangle BVH.
 
     Parameters
@@ -188,12 +188,14 @@ def prepare(body: Body, config: PlanConfig,
     config : PlanConfig
     progress : callable, optional
         Called with the share of the three steps done.
+    workers : int
+        Processes refining the mesh.
 
     Returns
     -------
     CollisionChecker
     """
-    return CollisionChecker(body, config, progress=progress)
+    return CollisionChecker(body, config, progress=progress, workers=workers)
 
 
 def approach_points(mps: MPSet, config: PlanConfig) -> FloatArray:

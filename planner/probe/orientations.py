@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import itertools
 from collections import Counter
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -113,7 +113,8 @@ def orientation_palette(mps: MPSet, fixed: Sequence[Pose], config: PlanConfig,
 
 def orientation_candidates(approach: FloatArray, mps: MPSet, fixed: Sequence[Pose],
                            config: PlanConfig, bvh: BodyBVH, frame: HeadFrame,
-                           workers: int = 1) -> Candidates:
+                           workers: int = 1,
+                           progress: Callable[[float], None] | None = None) -> Candidates:
     """The fixed pose of every accessible MP, plus each palette orientation
     (:func:`orientation_palette`) within its touch cone and the machine's travel whose
     whole probe is free at the approach point and on the MP's measuring moves.
@@ -130,6 +131,8 @@ def orientation_candidates(approach: FloatArray, mps: MPSet, fixed: Sequence[Pos
     frame : HeadFrame
     workers : int
         Processes for the pose checks.
+    progress : callable, optional
+        Called with the share of the MPs checked, as their chunks come in.
 
     Returns
     -------
@@ -138,10 +141,14 @@ def orientation_candidates(approach: FloatArray, mps: MPSet, fixed: Sequence[Pos
     palette = orientation_palette(mps, fixed, config, frame)
     state = {"approach": approach, "mps": mps, "fixed": list(fixed), "config": config,
              "bvh": bvh, "frame": frame, "palette": palette}
-    pieces = min(len(mps), 4 * workers) if workers > 1 else 1
+    # chunks of about 50 MPs (at least four per worker): progress moves at scale
+    pieces = max(min(len(mps), 4 * workers), len(mps) // 50) if workers > 1 else 1
     chunks = [c for c in np.array_split(np.arange(len(mps)), pieces) if len(c)]
-    found = [p for chunk in map_in_workers(_candidate_chunk, chunks, state, workers)
-             for p in chunk]
+    found: list[list[Pose]] = []
+    for chunk in map_in_workers(_candidate_chunk, chunks, state, workers):
+        found += chunk
+        if progress is not None:
+            progress(len(found) / len(mps))
     return Candidates(found, palette)
 
 
