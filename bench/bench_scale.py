@@ -1,8 +1,9 @@
 """Scale: whole-body MP sets on the DrivAer body (../shared/data), planned as users run it.
 
 Each size is planned by ``probepath plan``'s own call (:func:`planner.planning.plan`: bridge,
-orientations chosen with the sequence unless ``--orientations fixed``, the verifier on) in a child process of its own, so
-its wall time includes the body's preparation and its memory is its own. While it runs,
+orientations chosen with the sequence unless ``--orientations fixed``, the verifier on) in a
+child process of its own, so its wall time includes the body's preparation and its memory is
+its own. While it runs,
 this process samples, every 0.5 s, the resident memory of the child and all its
 descendants (the fork server and the worker pools): the sum of their RSS (pages the
 processes share count once per process: an upper bound) and of their PSS (shared pages
@@ -171,8 +172,8 @@ def main() -> None:
         print(json.dumps(one(args.one, args.time_limit, args.matrix, args.orientations)))
         return
     print(f"DrivAer whole body (planner.example.whole_body_mps), bridge, home {HOME}, "
-          f"orientations {args.orientations}, --time-limit {args.time_limit:g}, matrix {args.matrix}, "
-          f"{os.cpu_count()} cores", flush=True)
+          f"orientations {args.orientations}, --time-limit {args.time_limit:g}, matrix "
+          f"{args.matrix}, {os.cpu_count()} cores", flush=True)
     if args.compare:
         compare(args.compare, args.time_limit)
     walls = {}

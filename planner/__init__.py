@@ -10,8 +10,9 @@ from planner.example import example, write_example
 from planner.geometry.body import Body, body_from_arrays, load_body
 from planner.geometry.collision import CollisionChecker
 from planner.io.mps import read_mps_csv, write_mps_csv
+from planner.paths.chunks import MatrixStats
 from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
-from planner.paths.matrix import HOME, MatrixStats, TimeMatrix, build_time_matrix, prepare
+from planner.paths.matrix import HOME, TimeMatrix, build_time_matrix, prepare
 from planner.points import MeasuringPoint, MPSet, MPType
 from planner.probe.pose import Pose, choose_poses
 

@@ -23,9 +23,9 @@ from planner.parallel import worker_count
 from planner.paths.assembly import Plan, Summary, assemble, save_json
 from planner.paths.baseline import baseline_plan
 from planner.paths.candidates import pairs_of
+from planner.paths.chunks import ChunkRunner
 from planner.paths.legs import LegPlanner
 from planner.paths.matrix import (
-    ChunkRunner,
     TimeMatrix,
     build_time_matrix,
     prepare,

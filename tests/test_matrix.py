@@ -136,8 +136,8 @@ def test_matrix_is_unchanged_by_moving_body_mps_and_home_together(quarters, shif
 def test_chunks_computed_elsewhere_in_any_order_give_the_same_matrix() -> None:
     """A chunk runner that sends each chunk through plain data and returns them in reverse
     order builds exactly the matrix the process pool builds."""
+    from planner.paths.chunks import ChunkResult, compute_chunk
     from planner.paths.localpath import LocalPathSearch
-    from planner.paths.matrix import ChunkResult, compute_chunk
 
     body, mps = _scene()
     checker = prepare(body, CFG)

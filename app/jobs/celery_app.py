@@ -14,8 +14,8 @@ from app.jobs.queue import claim
 from app.settings import Settings, get_settings
 from planner.config import PlanConfig
 from planner.geometry.collision import CollisionChecker
+from planner.paths.chunks import ChunkRunner
 from planner.paths.localpath import LocalPathSearch
-from planner.paths.matrix import ChunkRunner
 
 
 def make_celery(settings: Settings) -> Celery:

@@ -20,8 +20,8 @@ import numpy as np
 import redis
 
 from planner.arrays import FloatArray
+from planner.paths.chunks import ChunkResult, ChunkRunner, compute_chunk
 from planner.paths.localpath import LocalPathSearch
-from planner.paths.matrix import ChunkResult, ChunkRunner, compute_chunk
 
 PREFIX = "probepath:matrix:"
 TTL = 24 * 3600

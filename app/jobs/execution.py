@@ -22,8 +22,8 @@ from planner.cell import CellResult, plan_cell
 from planner.config import PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.collision import CollisionChecker
+from planner.paths.chunks import ChunkRunner
 from planner.paths.localpath import LocalPathSearch
-from planner.paths.matrix import ChunkRunner
 from planner.planning import PlanResult, plan
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime

@@ -3,8 +3,9 @@ the hand-programming baseline."""
 
 from planner.paths.assembly import Move, Plan, Summary, assemble
 from planner.paths.baseline import baseline_plan
+from planner.paths.chunks import MatrixStats
 from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
-from planner.paths.matrix import HOME, MatrixStats, TimeMatrix, build_time_matrix, prepare
+from planner.paths.matrix import HOME, TimeMatrix, build_time_matrix, prepare
 
 __all__ = [
     "HOME",

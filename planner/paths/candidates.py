@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Callable, Iterable
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -36,10 +36,17 @@ from scipy.spatial import cKDTree
 
 from planner.arrays import FloatArray, IntArray
 from planner.config import PlanConfig
+from planner.paths.chunks import ChunkResult, ChunkRunner, MatrixStats, compute_chunk, run_pairs
 from planner.paths.localpath import LocalPath, LocalPathSearch
 
-if TYPE_CHECKING:
-    from planner.paths.matrix import ChunkRunner, MatrixStats, TimeMatrix
+
+class _Matrix(Protocol):
+    """What the book patches of a matrix it tracks (a :class:`~planner.paths.matrix.
+    TimeMatrix`; named by its parts, so that this module does not import the matrix's)."""
+
+    times: FloatArray
+    translation: FloatArray
+    rotation: FloatArray
 
 POOL_MIN_PAIRS = 3000
 """Fewer pairs than this are computed in this process: a pool's start costs about a second,
@@ -134,7 +141,7 @@ class LegBook:
         # a pair is known when computed, and when an end has no pose (A_inf for certain)
         self.known = ~(usable[:, None] & usable[None, :])
         np.fill_diagonal(self.known, True)
-        self._tracked: list[weakref.ref[TimeMatrix]] = []
+        self._tracked: list[weakref.ref[_Matrix]] = []
         self._tree: cKDTree | None = None
         self._usable_nodes = np.flatnonzero(usable)
         self.size = n
@@ -146,7 +153,7 @@ class LegBook:
         state.update(_tracked=[], chunk_runner=None, workers=1, _tree=None)
         return state
 
-    def track(self, tm: TimeMatrix) -> None:
+    def track(self, tm: _Matrix) -> None:
         """Patch ``tm.times`` whenever pairs are computed (``tm`` shares the translation)."""
         self._tracked = [r for r in self._tracked if r() is not None]
         if tm.translation is self.translation:
@@ -225,14 +232,12 @@ class LegBook:
         todo = self.unknown(pairs)
         if not todo:
             return 0
-        from planner.paths.matrix import ChunkResult, _run_pairs, compute_chunk
-
         chunk = np.array(todo, dtype=np.int64)
         batches: Iterable[ChunkResult]
         if len(todo) < POOL_MIN_PAIRS or (self.workers <= 1 and self.chunk_runner is None):
             batches = [compute_chunk(self.search, self.points, self.normals, chunk)]
         else:
-            batches = _run_pairs(self.search.checker, self.search.config, self.points,
+            batches = run_pairs(self.search.checker, self.search.config, self.points,
                                  self.normals, chunk, self.workers, progress,
                                  self.chunk_runner)
         for batch in batches:
@@ -241,7 +246,7 @@ class LegBook:
             progress(1.0)
         return len(todo)
 
-    def record(self, batch: Any) -> None:
+    def record(self, batch: ChunkResult) -> None:
         """Take in a computed :class:`~planner.paths.matrix.ChunkResult`."""
         speed = self.search.config.speed
         rows, cols = batch.pairs[:, 0], batch.pairs[:, 1]

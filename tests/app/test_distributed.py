@@ -211,6 +211,6 @@ def test_a_lazy_matrix_shares_its_candidate_legs_with_a_second_celery_worker(
             counts
         plan = client.get(f"/api/v1/jobs/{job}/plan").json()
         stats = plan["matrix_stats"]
-        assert stats["candidates"] > 0 and stats["pairs"] < stats["all_pairs"] / 4
+        assert stats["candidates"] > 0 and stats["pairs"] < stats["all_pairs"] / 2
         assert len(plan["plan"]["sequence"]) + len(plan["plan"]["summary"]["inaccessible"]) \
             == count

@@ -16,9 +16,9 @@ def test_second_job_on_a_body_reuses_memory_and_a_new_worker_reuses_the_disk(
     calls = []
     real = planner.geometry.nodes.refine_nodes
 
-    def counting(body, spacing):  # type: ignore[no-untyped-def]
+    def counting(body, spacing, **options):  # type: ignore[no-untyped-def]
         calls.append(spacing)
-        return real(body, spacing)
+        return real(body, spacing, **options)
 
     monkeypatch.setattr(geometry, "refine_nodes", counting)
     body, cfg = plate_with_wall(), PlanConfig()
