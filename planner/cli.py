@@ -294,7 +294,7 @@ def _compare(args: argparse.Namespace) -> int:
             for name in ("sa", "aco", "ga", "default")]
     # one bound for all four, so that every gap has the same yardstick
     nodes = np.array(sorted(runs[0][1].tour))
-    bound = tour_bound(TourProblem(tm.times[np.ix_(nodes, nodes)]),
+    bound = tour_bound(TourProblem(tm.optimistic(nodes)),  # a lazy matrix's bounds too
                        upper=min(s.result.cost for _, s in runs), seconds=args.bound_time)
     print(f"{'solver':10s}{'cost (s)':>12s}{'runtime (s)':>13s}{'iterations':>12s}{'gap':>9s}")
     for name, seq in runs:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import copy
 import itertools
 import threading
 import time
@@ -246,7 +247,9 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
         costs = np.where(tm.book.known[np.ix_(usable, usable)], tm.optimistic(usable, times),
                          np.inf)
     if result is None:
-        result = solve(problem, solver, stop, seed, params)
+        result = solve(problem, solver, copy.deepcopy(stop), seed, params)
+    if tm.book is not None:  # the bound sees every pair not computed at its bound
+        bounded = TourProblem(tm.optimistic(nodes, times))
     if not result.is_feasible():
         t = result.tour
         legs = [(int(nodes[a]), int(nodes[b])) for a, b in zip(t, np.roll(t, -1), strict=True)
@@ -255,13 +258,18 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
         raise NoFiniteTourError("mps", f"no tour without an A_inf leg was found; legs without a "
                                 f"collision-free local path: {names}. Raise max_steps or "
                                 "dummy_step, or leave these MPs out")
-    found = lower_bound(problem, upper=result.cost) if bound else 0.0
+    found = lower_bound(bounded if tm.book is not None else problem,
+                        upper=result.cost) if bound else 0.0
     return Sequencing([int(nodes[k]) for k in result.tour], result, found, inaccessible)
 
 
 LAZY_ROUNDS = 48
 """Solves on a lazy matrix (see :func:`_lazy_solve`) before the pairs not computed are
 taken as A_inf."""
+
+LAZY_MIN_SECONDS = 5.0
+"""Solving time the rounds may take to find the legs a tour uses even when the budget is
+smaller (a budget of one short solve would otherwise leave the bounds untested)."""
 
 LAZY_WIDEN = 20
 """Near pairs computed around an end of a leg that came out dearer than its bound."""
@@ -307,27 +315,29 @@ def _lazy_solve(tm: TimeMatrix, nodes: IntArray, costs: FloatArray, solver: str,
     book = tm.book
     assert book is not None
     seconds = stop.seconds if isinstance(stop, MaxRuntime) else None
-    short_seconds = max(0.5, seconds * LAZY_SHARE) if seconds else 0.0
-    short = MaxRuntime(short_seconds) if seconds else stop
+    short_seconds = min(seconds, max(0.5, seconds * LAZY_SHARE)) if seconds else 0.0
     position = {int(v): k for k, v in enumerate(nodes)}
     phase, spent = "explore", 0.0  # then "full" (one solve), then "settle"
+    exact: SolveResult | None = None  # the last tour of computed legs only
     for _ in range(LAZY_ROUNDS):
-        budget = short
+        # a criterion keeps its own clock: a new one for every solve
+        budget = MaxRuntime(short_seconds) if seconds else copy.deepcopy(stop)
         if phase == "full" and seconds is not None:
             budget = MaxRuntime(max(short_seconds, seconds - spent))
         result = solve(TourProblem(costs), solver, budget, seed, params)
         spent += result.runtime
         pending = book.unknown((int(nodes[a]), int(nodes[b]))
                                for a, b in pairs_of(result.tour.tolist()))
+        exploring = phase == "explore"
         if phase == "full":
             phase = "settle"
         if not pending:
-            if phase == "explore" and seconds is not None and spent < seconds:
-                phase = "full"
+            if exploring and seconds is not None and spent < seconds:
+                exact, phase = result, "full"
                 continue
             return result
-        if seconds is not None and spent > seconds:
-            return None  # the budget is gone and the bounds still mislead
+        if exploring and seconds is not None and spent > max(seconds, LAZY_MIN_SECONDS):
+            return exact  # the budget is gone and the bounds still mislead
         before = {p: costs[position[p[0]], position[p[1]]] for p in pending}
         book.compute(pending)
         # an end whose leg came out dearer than its bound (a panel between, a cavity's
@@ -342,7 +352,7 @@ def _lazy_solve(tm: TimeMatrix, nodes: IntArray, costs: FloatArray, solver: str,
             a, b = position[i], position[j]
             costs[a, b] = book.translation[i, j] + tm.rotation[i, j]
             costs[b, a] = book.translation[j, i] + tm.rotation[j, i]
-    return None
+    return exact
 
 
 CANDIDATE_SHARE = 0.25

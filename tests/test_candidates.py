@@ -165,3 +165,14 @@ def test_bad_matrix_settings_are_refused_naming_the_field(update, field) -> None
     with pytest.raises(InputError) as err:
         PlanConfig.from_dict({"home": [0, 0, 100], **update})
     assert err.value.field == field
+
+
+def test_the_papers_solvers_get_a_fresh_budget_for_every_lazy_round(scene) -> None:
+    """SA keeps its own clock: each round's solve gets a new one (a spent one left every
+    round after the first with the random start tour)."""
+    _, mps, _, full = scene
+    lazy = _lazy(scene)
+    got = sequence(lazy, mps, "sa", MaxRuntime(0.5), bound=False)
+    want = sequence(full, mps, stop=MaxRuntime(1.0), bound=False)
+    assert got.result.cost == pytest.approx(tour_cost(got.tour, full.times))
+    assert got.result.cost <= want.result.cost * 1.15

@@ -302,9 +302,14 @@ def with_via_points(tm: TimeMatrix, config: PlanConfig) -> TimeMatrix:
     dist, pred = shortest_path(graph, method="D", directed=False, return_predecessors=True)
     paths = dict(tm.paths)
     joined = 0
-    for a, b in zip(*np.triu_indices(len(usable), k=1), strict=True):
+    # the A_inf pairs a chain can join: on a lazy matrix only those computed (a pair not
+    # computed yet is not A_inf, and its own local path may well exist)
+    wanted = np.triu(~np.isfinite(lengths) & (dist <= config.max_local_length), k=1)
+    if tm.book is not None:
+        wanted &= tm.book.known[np.ix_(usable, usable)]
+    for a, b in zip(*np.nonzero(wanted), strict=True):
         i, j = int(usable[a]), int(usable[b])
-        if (i, j) in paths or not dist[a, b] <= config.max_local_length:
+        if (i, j) in paths:
             continue
         chain = [int(b)]
         while chain[-1] != a:
