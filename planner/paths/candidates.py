@@ -137,14 +137,12 @@ class LegBook:
         self.stats = stats
         self.workers = workers
         self.chunk_runner = chunk_runner
-        n = len(points)
         # a pair is known when computed, and when an end has no pose (A_inf for certain)
         self.known = ~(usable[:, None] & usable[None, :])
         np.fill_diagonal(self.known, True)
         self._tracked: list[weakref.ref[_Matrix]] = []
         self._tree: cKDTree | None = None
         self._usable_nodes = np.flatnonzero(usable)
-        self.size = n
 
     def __getstate__(self) -> dict[str, Any]:
         # for the worker processes (legs, verifier): no runner or tracked matrices to send,
@@ -167,11 +165,6 @@ class LegBook:
         self.known |= np.isfinite(translation)
         self._tracked = []
 
-    @property
-    def bounded(self) -> int:
-        """Unordered pairs of usable nodes not computed (their entries are bounds)."""
-        return int((~self.known).sum()) // 2
-
     def bound(self, rows: IntArray, cols: IntArray) -> FloatArray:
         """Optimistic translation times of the pairs ``rows`` x ``cols`` (a block): the
         straight line's time, exact where the pair is known.
@@ -188,31 +181,26 @@ class LegBook:
         block: FloatArray = np.where(known, self.translation[np.ix_(rows, cols)], straight)
         return block
 
+    def _hoods(self, nodes: list[int], count: int) -> dict[int, list[int]]:
+        """Each of ``nodes`` with itself and its ``count`` nearest usable nodes."""
+        if self._tree is None:
+            self._tree = cKDTree(self.points[self._usable_nodes])
+        k = min(count + 1, len(self._usable_nodes))
+        _, near = self._tree.query(self.points[nodes], k=k)
+        return dict(zip(nodes, self._usable_nodes[np.atleast_2d(near)].tolist(), strict=True))
+
     def around(self, nodes: Iterable[int], count: int) -> list[tuple[int, int]]:
         """The pairs not computed yet between each of ``nodes`` and its ``count`` nearest
         usable nodes (by distance)."""
-        if self._tree is None:
-            self._tree = cKDTree(self.points[self._usable_nodes])
-        nodes = list(dict.fromkeys(nodes))
-        if not nodes:
-            return []
-        _, near = self._tree.query(self.points[nodes], k=min(count + 1, len(self._usable_nodes)))
-        near = self._usable_nodes[np.atleast_2d(near)]
-        return self.unknown((v, int(w)) for v, row in zip(nodes, near, strict=True)
-                            for w in row if int(w) != v)
+        hoods = self._hoods(list(dict.fromkeys(nodes)), count)
+        return self.unknown((v, w) for v, near in hoods.items() for w in near if w != v)
 
     def between(self, pairs: Iterable[tuple[int, int]], count: int) -> list[tuple[int, int]]:
         """The pairs not computed yet between the neighbourhoods of each pair's ends (each
         end and its ``count`` nearest usable nodes): where a long leg came out A_inf, the
         other legs between the same two regions."""
         pairs = list(pairs)
-        if not pairs:
-            return []
-        ends = list(dict.fromkeys(v for p in pairs for v in p))
-        if self._tree is None:
-            self._tree = cKDTree(self.points[self._usable_nodes])
-        _, near = self._tree.query(self.points[ends], k=min(count + 1, len(self._usable_nodes)))
-        hood = dict(zip(ends, self._usable_nodes[np.atleast_2d(near)].tolist(), strict=True))
+        hood = self._hoods(list(dict.fromkeys(v for p in pairs for v in p)), count)
         return self.unknown((a, b) for i, j in pairs for a in hood[i] for b in hood[j]
                             if a != b)
 

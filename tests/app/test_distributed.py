@@ -36,6 +36,23 @@ def _grid_mps(n: int) -> MPSet:
                   for k, x in enumerate(xs)])
 
 
+def _run_on_celery_workers(client: TestClient, job: str, env: dict[str, str],
+                           seconds: float) -> tuple[list[subprocess.Popen[bytes]], dict]:
+    """Two real `app.cli worker` processes run until the job ends; they are stopped after.
+    Returns them (for their pids) and the ended job."""
+    workers = [subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo",
+                                 f"--hostname=w{k}@%h"], env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+               for k in range(2)]
+    try:
+        return workers, _wait(client, job, {"succeeded", "failed"}, seconds=seconds)
+    finally:
+        for w in workers:
+            w.terminate()
+        for w in workers:
+            w.wait(20)
+
+
 def test_helpers_and_a_dead_helper_still_give_the_exact_matrix() -> None:
     """One helper thread takes chunks honestly, another takes one and dies; the
     coordinator re-queues the lost chunk after the lease and the matrix equals the local one."""
@@ -83,17 +100,7 @@ def test_a_large_job_on_two_celery_workers_succeeds(tmp_path) -> None:
         job = client.post("/api/v1/jobs", json={
             "body_id": body, "mp_set_id": mps, "config": {"home": [100.0, 0.0, 300.0]},
             "solver": {"time_limit": 1}}).json()["id"]
-        workers = [subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo",
-                                     f"--hostname=w{k}@%h"], env=env,
-                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-                   for k in range(2)]
-        try:
-            got = _wait(client, job, {"succeeded", "failed"}, seconds=120)
-        finally:
-            for w in workers:
-                w.terminate()
-            for w in workers:
-                w.wait(20)
+        _, got = _run_on_celery_workers(client, job, env, seconds=120)
         assert got["status"] == "succeeded", got
         plan = client.get(f"/api/v1/jobs/{job}/plan").json()
         summary = plan["plan"]["summary"]
@@ -192,17 +199,7 @@ def test_a_lazy_matrix_shares_its_candidate_legs_with_a_second_celery_worker(
             "config": {"home": [100.0, 0.0, 300.0], "matrix": "lazy",
                        "candidate_neighbours": 60, "orientations": "fixed"},
             "solver": {"time_limit": 1, "bound_seconds": 2}}).json()["id"]
-        workers = [subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo",
-                                     f"--hostname=w{k}@%h"], env=env,
-                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-                   for k in range(2)]
-        try:
-            got = _wait(client, job, {"succeeded", "failed"}, seconds=240)
-        finally:
-            for w in workers:
-                w.terminate()
-            for w in workers:
-                w.wait(20)
+        workers, got = _run_on_celery_workers(client, job, env, seconds=240)
         assert got["status"] == "succeeded", got
         counts = {k.decode(): int(v) for k, v in redis_lib.Redis.from_url(broker).hgetall(
             "probepath:matrix:ledger").items()}
