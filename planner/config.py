@@ -321,6 +321,10 @@ class PlanConfig(_Model):
                              "orientation (the rule before, kept for comparison)")
     orientation_rounds: int = Field(4, ge=1, le=50, description="joint: rounds of exact "
                                     "orientation assignment and re-sequencing")
+    orientation_palette_size: int = Field(
+        96, ge=1, le=10000, description="joint: most orientations the candidates are drawn "
+                                        "from: the touch-cone covers', then those the fixed "
+                                        "rule gives most MPs")
     touch_angle_weight: float = Field(
         0.01, ge=0, description="joint: seconds charged per degree a touch leans from -n "
                                 "beyond preferred_touch_angle (trades touch quality for time)")

@@ -363,6 +363,11 @@ JOINT_STARTS = 4
 """Tours on the optimistic matrix the joint search starts from (the solver's runs differ,
 and which local optimum a start ends in varies more than the tour of one solve)."""
 
+JOINT_BUDGET_SHARE = 2.0
+"""The joint search's whole budget, as a share of the sequencing budget. The example's
+4 starts take about 1.1 times a 10 s budget (bench/README.md), so the limit binds only at
+scale: at 5,000 MPs one round's local search alone took minutes."""
+
 JOINT_SOLVE_SHARE = 1 / 32
 """The share of the sequencing budget each of the joint search's solves gets. The solver
 reaches its tour on these matrices in a fraction of a second; starts are worth more than
@@ -374,7 +379,8 @@ solves gave tours of 1,579-1,626 s in 11.2 s, 2 starts of 1.25 s solves 1,578-1,
 def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Candidates,
                    config: PlanConfig, solver: str, seconds: float, seed: int,
                    params: SolverParams | Mapping[str, object] | None,
-                   report: Callable[[float], None] | None = None
+                   report: Callable[[float], None] | None = None,
+                   budget: float | None = None
                    ) -> tuple[TimeMatrix, Sequencing, list[float]]:
     """Orientations chosen with the order.
 
@@ -394,6 +400,10 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     seconds : float
         The solver's budget for each tour (the plan gives each :data:`JOINT_SOLVE_SHARE` of
         its own).
+    budget : float, optional
+        Seconds the whole search may take (the plan gives it :data:`JOINT_BUDGET_SHARE` of
+        its own): no round starts after it, and a local search running then stops where
+        it is. None: no limit.
 
     Returns
     -------
@@ -408,9 +418,11 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         return tour_cost(tour, m.times) + pose_cost([m.poses[v - 1] for v in tour if v],
                                                     config)
 
+    deadline = None if budget is None else time.monotonic() + budget
+
     def polish(m: TimeMatrix, tour: list[int]) -> tuple[TimeMatrix, list[int]]:
         order, polished = improve(tour, list(m.poses), candidates.poses, tm.translation,
-                                  config.home_angles, config)
+                                  config.home_angles, config, deadline)
         return with_poses(m, polished, config), order
 
     history = [objective(tm, seq.tour)]
@@ -430,11 +442,18 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     least = least_rotation(candidates.poses, config.home_angles, config)
     # its rotation is the least one: a lazy matrix bounds and patches its legs with it
     optimistic = replace(tm, times=tm.translation + least, rotation=least)
+    def spent() -> bool:
+        return deadline is not None and time.monotonic() > deadline
+
     for start in range(JOINT_STARTS):
+        if spent():
+            break
         tour = sequence(optimistic, mps, solver, MaxRuntime(seconds), seed + start, params,
                         bound=False)
         current = np.inf
         for r in range(rounds):
+            if spent():
+                break
             poses = list(tm.poses)
             picks = assign_orientations(tour.tour, candidates.poses, config.home_angles, config)
             for v, k in zip([v for v in tour.tour if v != 0], picks, strict=True):
@@ -592,7 +611,8 @@ realises the tour it finds."""
 
 def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: Candidates,
                     config: PlanConfig, workers: int = 1,
-                    fallback: Sequence[Pose] | None = None) -> tuple[Sequencing, int]:
+                    fallback: Sequence[Pose] | None = None,
+                    budget: float | None = None) -> tuple[Sequencing, int]:
     """Move runs and single MPs again once the legs are realised, and keep what is quicker.
 
     The repair (:func:`safe_sequence`) puts an MP moved off an unsafe leg in the first safe
@@ -616,6 +636,9 @@ def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: C
     workers : int
     fallback : sequence of Pose, optional
         As for :func:`safe_sequence`.
+    budget : float, optional
+        Seconds the rounds may take: none starts after it, and its search stops where it
+        is then (None: no limit).
 
     Returns
     -------
@@ -627,11 +650,14 @@ def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: C
         return s.result.cost + pose_cost([m.poses[v - 1] for v in s.tour if v], config)
 
     moved_total = 0
+    deadline = None if budget is None else time.monotonic() + budget
     for _ in range(POLISH_ROUNDS):
+        if deadline is not None and time.monotonic() > deadline:
+            break
         here = legs.tm
         translation = _realised_translation(legs)
         order, poses = improve(seq.tour, list(here.poses), candidates.poses, translation,
-                               config.home_angles, config)
+                               config.home_angles, config, deadline)
         trial_tm = with_poses(here, poses, config)
         estimate = (tour_cost(order, translation + trial_tm.rotation)
                     + pose_cost([poses[v - 1] for v in order if v], config))
@@ -894,9 +920,12 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
                                             lambda f: report("orientations", CANDIDATE_SHARE * f))
         seconds = stop.seconds * JOINT_SOLVE_SHARE if isinstance(stop, MaxRuntime) else 1.0
         fixed_cost = seq.result.cost
+        budget = (stop.seconds * JOINT_BUDGET_SHARE if isinstance(stop, MaxRuntime)
+                  else None)
         tm, seq, history = joint_sequence(
             tm, mps, seq, candidates, config, solver, seconds, seed, params,
-            lambda f: report("orientations", CANDIDATE_SHARE + (1 - CANDIDATE_SHARE) * f))
+            lambda f: report("orientations", CANDIDATE_SHARE + (1 - CANDIDATE_SHARE) * f),
+            budget)
         orientation_stats = {"orientation_palette": len(candidates.palette),
                              "orientation_candidates": int(sum(candidates.counts)),
                              "orientation_rounds_kept": len(history) - 1,
@@ -911,7 +940,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback,
                                    progress=lambda f: report("legs", 0.9 * f))
     if config.orientations == "joint":
-        seq, moved = polish_realised(mps, legs, seq, candidates, config, workers, fallback)
+        seq, moved = polish_realised(mps, legs, seq, candidates, config, workers, fallback,
+                                     budget)
         rounds += moved
     tm = legs.tm
     times["legs"] = time.perf_counter() - t

@@ -271,3 +271,79 @@ def test_a_zero_at_any_b_is_one_probe_direction() -> None:
 
     assert direction_of((0.0, -165.0)) == direction_of((0.0, 0.0))
     assert direction_of((7.5, 0.0)) != direction_of((7.5, 90.0))
+
+
+def _random_runs(seed: int) -> tuple[list[int], list[Pose], list[list[Pose]], np.ndarray]:
+    """A tour of 40 MPs in a plane, each with 1 to 3 of four orientations, given one at
+    random (many short runs to move)."""
+    rng = np.random.default_rng(seed)
+    grid = [Pose((45.0, b), 0.0) for b in (-90.0, 0.0, 90.0, 180.0)]
+    choices = [[grid[k] for k in rng.choice(4, rng.integers(1, 4), replace=False)]
+               for _ in range(40)]
+    given = [c[int(rng.integers(len(c)))] for c in choices]
+    points = rng.uniform(0, 400, size=(41, 2))
+    translation = np.linalg.norm(points[:, None] - points[None], axis=2) / 85.0
+    return [0, *rng.permutation(np.arange(1, 41)).tolist()], given, choices, translation
+
+
+def test_the_run_search_ends_where_no_run_move_is_cheaper() -> None:
+    """After a move the scan goes on from where the run was (no restart from the tour's
+    start): on random tours it still ends in a local optimum, from which one more pass
+    moves nothing, and it costs no more than where it started."""
+    from planner.probe.orientations import move_runs
+
+    for seed in range(5):
+        start, given, choices, translation = _random_runs(seed)
+        tour, poses = move_runs(start, given, choices, translation, (45.0, 0.0), CFG,
+                                passes=100)
+        again, again_poses = move_runs(tour, poses, choices, translation, (45.0, 0.0), CFG,
+                                       passes=1)
+        assert (again, again_poses) == (tour, poses)
+        assert sorted(tour) == sorted(start) and tour[0] == 0
+        assert all(poses[v - 1] in choices[v - 1] for v in tour if v)
+
+        def cost(t: list[int], p: list[Pose]) -> float:
+            held = [(45.0, 0.0), *[p[v - 1].angles for v in t if v], (45.0, 0.0)]
+            return (sum(translation[a, b] for a, b in itertools.pairwise([*t, 0]))
+                    + _total(held[1:-1], (45.0, 0.0)))
+        assert cost(tour, poses) <= cost(start, given) + 1e-9
+
+
+def test_the_local_searches_stop_at_their_deadline_with_the_tour_they_have() -> None:
+    """A deadline already past: neither search moves anything (the tour comes back as it
+    was given); without one the same tour gets cheaper."""
+    import time
+
+    from planner.probe.orientations import improve
+
+    start, given, choices, translation = _random_runs(7)
+    past = time.monotonic() - 1.0
+    tour, poses = improve(start, given, choices, translation, (45.0, 0.0), CFG, past)
+    assert (tour, poses) == (start, given)
+    moved, _ = improve(start, given, choices, translation, (45.0, 0.0), CFG)
+    assert moved != start
+
+
+def test_the_palette_takes_the_covers_then_the_orientations_the_fixed_rule_gives_most() -> None:
+    """Capped one above the covers' size, the palette holds every cover orientation and,
+    of the fixed rule's, the one it gives three MPs, not the one it gives one."""
+    from planner.machine import head_frame
+    from planner.points import MPSet
+    from planner.probe.orientations import COVER_LIMITS, orientation_palette
+    from tests.scenes import mp
+
+    normals = [(0.0, 0.0, 1.0), (0.0, 0.6, 0.8), (0.0, -0.6, 0.8), (0.6, 0.0, 0.8)]
+    mps = MPSet([mp(f"M{k}", (10.0 * k, 0.0, 0.0), n) for k, n in enumerate(normals)])
+    frame = head_frame(CFG.machine, mps.normals)
+    grid = index_grid(CFG.probe)
+    dirs = frame.stylus(grid)
+    covers = {(float(a), float(b)) for g in COVER_LIMITS
+              for a, b in grid[cone_cover(mps.normals, dirs, g * CFG.probe.max_touch_angle)]}
+    popular, lonely = (52.5, 90.0), (52.5, -90.0)
+    assert popular not in covers and lonely not in covers
+    fixed = [Pose(popular, 0.0)] * 3 + [Pose(lonely, 0.0)]
+    capped = PlanConfig(orientation_palette_size=len(covers) + 1)
+    got = {tuple(a) for a in orientation_palette(mps, fixed, capped, frame).tolist()}
+    assert got == covers | {popular}
+    whole = {tuple(a) for a in orientation_palette(mps, fixed, CFG, frame).tolist()}
+    assert whole == covers | {popular, lonely}

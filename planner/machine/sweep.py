@@ -75,6 +75,22 @@ class AssemblySweep:
         self.frame = frame
         self.resolution = resolution
         self.reach = config.probe.stylus_length + config.probe.body_length
+        self._last: tuple[bytes, FloatArray, list[Part]] | None = None
+
+    def _placed(self, tip: FloatArray, stylus: FloatArray) -> dict[str, Part]:
+        """The parts with the tip at ``tip``, by name. With the stylus of the call before
+        they are that placement shifted (the assembly is rigid: an MP's measuring moves and
+        a leg's pieces keep one stylus, and placing anew took a quarter of their checks)."""
+        s = np.asarray(stylus, dtype=np.float64)
+        key = s.tobytes()
+        if self._last is None or self._last[0] != key:
+            parts = place_parts(tip, s, self.frame, self.config)
+            self._last = (key, np.array(tip, dtype=np.float64), parts)
+            return {p.name: p for p in parts}
+        _, at, parts = self._last
+        shift = np.asarray(tip, dtype=np.float64) - at
+        return {p.name: Part(p.name, p.shape, p.centre + shift, p.rotation, p.radius,
+                             p.length, p.clearance) for p in parts}
 
     def _free(self, part: Part, grow: float) -> bool:
         obj = fcl.CollisionObject(grown_solid(part, grow),
@@ -120,7 +136,7 @@ class AssemblySweep:
             clearance of parts that enter a feature).
         """
         # a translation moves every part rigidly: place once, then shift the centres
-        start = {p.name: p for p in place_parts(a, stylus, self.frame, self.config)}
+        start = self._placed(a, stylus)
         keep = self.bvh.keep_out
         if keep is not None:  # the tip too keeps off the keep-out (the node test ignores it)
             tip = start["tip"]

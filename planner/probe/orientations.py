@@ -16,6 +16,7 @@ index grid; neither is a packaged algorithm with this cost model.
 from __future__ import annotations
 
 import itertools
+import time
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -33,6 +34,7 @@ from planner.parallel import map_in_workers
 from planner.points import MPSet
 from planner.probe.head import direction_of, index_grid, rotation_time
 from planner.probe.pose import Pose, ProbeShape, in_travel, measuring_moves_free
+from planner.probe.touches import measuring_path
 from planner.tolerances import tol
 
 
@@ -93,9 +95,14 @@ class Candidates:
 
 def orientation_palette(mps: MPSet, fixed: Sequence[Pose], config: PlanConfig,
                         frame: HeadFrame) -> FloatArray:
-    """The orientations every MP's candidates are drawn from: those the fixed rule gives
-    some MP (each is free somewhere) and those of greedy touch-cone covers at
-    :data:`COVER_LIMITS` of the touch limit.
+    """The orientations every MP's candidates are drawn from: those of greedy touch-cone
+    covers at :data:`COVER_LIMITS` of the touch limit, then those the fixed rule gives some
+    MP (each is free somewhere), the ones it gives most MPs first, to at most
+    ``config.orientation_palette_size`` in all.
+
+    A whole body's fixed rule uses hundreds of orientations (447 at 4,996 DrivAer MPs against
+    52 and 80 on the example), most for one MP or a few; checking every MP in all of them
+    took most of the plan's time, and an orientation few MPs take groups few.
 
     Returns
     -------
@@ -105,10 +112,15 @@ def orientation_palette(mps: MPSet, fixed: Sequence[Pose], config: PlanConfig,
     probe = config.probe
     grid = index_grid(probe)
     dirs = frame.stylus(grid)
-    picked = {(float(a), float(b)) for g in COVER_LIMITS
-              for a, b in grid[cone_cover(mps.normals, dirs, g * probe.max_touch_angle)]}
-    picked |= {p.angles for p in fixed if p.angles is not None}
-    return np.array(sorted(picked), dtype=np.float64).reshape(-1, 2)
+    picked: dict[tuple[float, float], None] = {}  # insertion-ordered: covers first
+    for g in COVER_LIMITS:
+        for a, b in grid[cone_cover(mps.normals, dirs, g * probe.max_touch_angle)]:
+            picked[(float(a), float(b))] = None
+    used = Counter(p.angles for p in fixed if p.angles is not None)
+    for angles, _ in sorted(used.items(), key=lambda item: (-item[1], item[0])):
+        picked[angles] = None
+    kept = list(picked)[:config.orientation_palette_size]
+    return np.array(sorted(kept), dtype=np.float64).reshape(-1, 2)
 
 
 def orientation_candidates(approach: FloatArray, mps: MPSet, fixed: Sequence[Pose],
@@ -173,6 +185,7 @@ def _candidate_chunk(state: Mapping[str, Any], chunk: IntArray) -> list[list[Pos
             out.append([])
             continue
         cosines = -dirs @ mps.normals[i]
+        path = measuring_path(mps[i], config)  # the same moves in every orientation
         found = [pose]
         for g in np.flatnonzero(cosines >= limit).tolist():
             angles = (float(palette[g, 0]), float(palette[g, 1]))
@@ -182,7 +195,7 @@ def _candidate_chunk(state: Mapping[str, Any], chunk: IntArray) -> list[list[Pos
                 continue
             if bvh.any_collides(shape.place(q, dirs[g])):
                 continue
-            if measuring_moves_free(mps[i], dirs[g], sweep, config):
+            if measuring_moves_free(mps[i], dirs[g], sweep, config, path):
                 touch = float(np.degrees(np.arccos(min(float(cosines[g]), 1.0))))
                 found.append(Pose(angles, touch))
         out.append(with_held_b(found, b_values))
@@ -248,15 +261,19 @@ def least_rotation(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, 
     member[0, index[home_angles]] = True
     for i, c in enumerate(choices):
         member[i + 1, [index[p.angles] for p in c if p.angles is not None]] = True
-    # from each node, the least rotation to every orientation: (n + 1, P)
-    start = np.where(member[:, :, None], between[None], np.inf).min(axis=1)
-    # to each distinct candidate set (MPs with like normals share theirs): a few hundred
-    # sets at 5,000 MPs, where a loop over every target took minutes
+    # a pair's least rotation depends only on the two candidate sets, and MPs with like
+    # normals share theirs: the table is over distinct sets (a few thousand at 5,000 MPs),
+    # each step a set's rows only (one (n, P, P) array took 1.6 GB and a loop over every
+    # MP's targets minutes)
     sets, which = np.unique(member, axis=0, return_inverse=True)
-    to_set = np.empty((len(member), len(sets)))
-    for u, row in enumerate(sets):  # a loop over sets keeps memory at (n + 1, P)
-        to_set[:, u] = start[:, row].min(axis=1) if row.any() else np.inf
-    out: FloatArray = to_set[:, np.ravel(which)]
+    start = np.array([between[row].min(axis=0) if row.any() else np.full(len(keys), np.inf)
+                      for row in sets])  # (S, P): from each set, the least to every angle
+    table = np.full((len(sets), len(sets)), np.inf)
+    for u, row in enumerate(sets):
+        if row.any():
+            table[:, u] = start[:, row].min(axis=1)
+    which = np.ravel(which)
+    out: FloatArray = table[which[:, None], which[None, :]]
     np.fill_diagonal(out, 0.0)
     return out
 
@@ -310,11 +327,14 @@ def pose_cost(poses: Sequence[Pose], config: PlanConfig) -> float:
 
 def improve(tour: Sequence[int], chosen: Sequence[Pose], choices: Sequence[Sequence[Pose]],
             translation: FloatArray, home_angles: tuple[float, float],
-            config: PlanConfig) -> tuple[list[int], list[Pose]]:
+            config: PlanConfig, deadline: float | None = None
+            ) -> tuple[list[int], list[Pose]]:
     """:func:`move_runs`, then :func:`reinsert`: runs, then single MPs, moved to better
     places and orientations (parameters and returns as theirs)."""
-    order, poses = move_runs(tour, chosen, choices, translation, home_angles, config)
-    return reinsert(order, poses, choices, translation, home_angles, config)
+    order, poses = move_runs(tour, chosen, choices, translation, home_angles, config,
+                             deadline=deadline)
+    return reinsert(order, poses, choices, translation, home_angles, config,
+                    deadline=deadline)
 
 
 def direction_cost(poses: Sequence[Pose], config: PlanConfig) -> float:
@@ -397,7 +417,8 @@ NEAR_PLACES = 40
 def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
              choices: Sequence[Sequence[Pose]], translation: FloatArray,
              home_angles: tuple[float, float], config: PlanConfig,
-             passes: int = 10) -> tuple[list[int], list[Pose]]:
+             passes: int = 10, deadline: float | None = None
+             ) -> tuple[list[int], list[Pose]]:
     """A local search that moves MPs and changes their orientation in one step: each MP in
     turn is taken out of the tour and put back where, in whichever of its candidates, the
     tour's time (translation plus rotation) plus its touch cost grows least; it moves when
@@ -421,6 +442,8 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
     config : PlanConfig
     passes : int
         Most passes.
+    deadline : float, optional
+        ``time.monotonic()`` at which the search stops where it is (its moves so far kept).
 
     Returns
     -------
@@ -454,24 +477,32 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
     nearest = nodes[np.argpartition(both, places - 1, axis=1)[:, :places]]
     near = {int(v): nearest[k] for k, v in enumerate(nodes) if v}
     where = np.zeros(len(poses) + 1, dtype=np.int64)
+    line = np.array(order, dtype=np.int64)  # the tour as an array: no list copies per MP
     for _ in range(passes):
         moved = False
-        where[order] = np.arange(len(order))
-        for v in [w for w in order if w != 0]:
-            k = order.index(v)
-            a, b = order[k - 1], order[(k + 1) % len(order)]
+        where[line] = np.arange(len(line))
+        for v in [int(w) for w in line if w != 0]:
+            if deadline is not None and time.monotonic() > deadline:
+                break
+            size = len(line)
+            k = int(where[v])
+            a, b = int(line[k - 1]), int(line[(k + 1) % size])
             pose = poses[v - 1]
             mine = direction_of(pose.angles)
             # the direction v alone uses goes with it; a direction no other MP uses comes
             here = (translation[a, v] + translation[v, b] - translation[a, b]
                     + rot[at[a], at[v]] + rot[at[v], at[b]] - rot[at[a], at[b]]
                     + touch_cost(pose, config) + weight * (used[mine] == 1))
-            rest = order[:k] + order[k + 1:]
-            at_rest = where[near[v]]
-            at_rest -= at_rest > k  # their places in rest
-            gaps = np.unique(np.concatenate([at_rest, at_rest - 1]) % len(rest))
-            rest_nodes = np.array(rest)
-            p_nodes, q_nodes = rest_nodes[gaps], rest_nodes[(gaps + 1) % len(rest)]
+            # the gaps beside each near node once v is out, by the place of the node
+            # before the gap (the place after v's skips it)
+            mid = where[near[v]]
+            mid = mid[mid != k]
+            before = (mid - 1) % size
+            before = np.where(before == k, (before - 1) % size, before)
+            p_at = np.unique(np.concatenate([mid, before]))
+            q_at = (p_at + 1) % size
+            q_at = np.where(q_at == k, (q_at + 1) % size, q_at)
+            p_nodes, q_nodes = line[p_at], line[q_at]
             cand, lean = cands[v], touches[v]
             if weight:
                 lean = lean + weight * np.array([used[d] - (d == mine) == 0
@@ -486,9 +517,10 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
             row, pick = divmod(best, len(cand))
             if not cost[row, pick] < here - tol.time:
                 continue
-            gap = int(gaps[row])
-            order = [*rest[:gap + 1], v, *rest[gap + 1:]]
-            where[order] = np.arange(len(order))
+            gap = int(p_at[row]) - (int(p_at[row]) > k)  # the node before, in the tour without v
+            rest = np.delete(line, k)
+            line = np.concatenate([rest[:gap + 1], [v], rest[gap + 1:]])
+            where[line] = np.arange(len(line))
             poses[v - 1] = choices[v - 1][pick]
             at[v] = cand[pick]
             used[mine] -= 1
@@ -496,6 +528,7 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
             moved = True
         if not moved:
             break
+    order = line.tolist()
     start = order.index(0)
     return order[start:] + order[:start], poses
 
@@ -503,7 +536,8 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
 def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
               choices: Sequence[Sequence[Pose]], translation: FloatArray,
               home_angles: tuple[float, float], config: PlanConfig,
-              passes: int = 10) -> tuple[list[int], list[Pose]]:
+              passes: int = 10, deadline: float | None = None
+              ) -> tuple[list[int], list[Pose]]:
     """A local search over runs (maximal stretches of the tour measured in one
     orientation): each run in turn is taken out and put back, forwards or reversed, in
     whichever orientation every MP of the run has among its candidates, where the tour's
@@ -528,10 +562,11 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
     turns = _Turns(choices, [home_angles, *(p.angles for p in poses if p.angles is not None)],
                    config)
     rot = turns.time
-
-    def turn(a: tuple[float, float], b: tuple[float, float]) -> float:
-        return float(rot[turns.index[a], turns.index[b]])
-
+    at = np.zeros(len(poses) + 1, dtype=np.int64)  # each node's orientation in the table
+    at[0] = turns.index[home_angles]
+    for v in order:
+        if v:
+            at[v] = turns.index[angles_of(v)]
     weight = config.direction_weight
     used = Counter(direction_of(angles_of(v)) for v in order if v)
     # per MP on the tour: its candidates by angles, and their touch costs
@@ -542,8 +577,10 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
         moved = False
         start = 1
         while start < len(order):
+            if deadline is not None and time.monotonic() > deadline:
+                break
             end = start
-            while end + 1 < len(order) and angles_of(order[end + 1]) == angles_of(order[start]):
+            while end + 1 < len(order) and at[order[end + 1]] == at[order[start]]:
                 end += 1
             run = order[start:end + 1]
             rest = order[:start] + order[end + 1:]
@@ -555,12 +592,13 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
             inner = sum(translation[u, w] for u, w in itertools.pairwise(run))
             flipped = sum(translation[w, u] for u, w in itertools.pairwise(run)) - inner
             here = (translation[a, run[0]] + translation[run[-1], b] - translation[a, b]
-                    + turn(angles_of(a), held) + turn(held, angles_of(b))
-                    - turn(angles_of(a), angles_of(b)) + lean)
+                    + rot[at[a], at[run[0]]] + rot[at[run[0]], at[b]] - rot[at[a], at[b]]
+                    + lean)
             shared = set.intersection(*(set(by_angles[v]) for v in run))
             best: tuple[float, int, tuple[float, float], bool] | None = None
-            p_nodes, q_nodes = np.array(rest), np.roll(np.array(rest), -1)
-            ap = turns.of([angles_of(v) for v in rest])
+            p_nodes = np.array(rest)
+            q_nodes = np.roll(p_nodes, -1)
+            ap = at[p_nodes]
             aq = np.roll(ap, -1)
             base = translation[p_nodes, q_nodes] + rot[ap, aq]
             for o in sorted(x for x in shared if x is not None):
@@ -586,10 +624,17 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
             order = [*rest[:k + 1], *piece, *rest[k + 1:]]
             for v in run:
                 poses[v - 1] = by_angles[v][o]
+                at[v] = turns.index[o]
             used[mine] -= len(run)
             used[direction_of(o)] += len(run)
             moved = True
-            start = 1  # the runs have changed: scan again from the start
+            # the scan goes on where the run was (what came after it is there now, or
+            # len(run) on when the run went in before it), from the start of the run
+            # that holds that place; the next pass sees the runs before it again
+            if k + 1 <= start:
+                start += len(run)
+            while 1 < start < len(order) and at[order[start - 1]] == at[order[start]]:
+                start -= 1
         if not moved:
             break
     home = order.index(0)

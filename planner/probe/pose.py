@@ -15,7 +15,7 @@ from planner.machine.model import PART_NAMES, HeadFrame, Part, head_frame, place
 from planner.machine.sweep import AssemblySweep, grown_solid
 from planner.points import MeasuringPoint, MPSet
 from planner.probe.head import index_grid
-from planner.probe.touches import feature_fit, measuring_path
+from planner.probe.touches import MeasuringPath, feature_fit, measuring_path
 from planner.tolerances import tol
 
 
@@ -103,11 +103,12 @@ def in_travel(pivots: FloatArray, machine: MachineConfig) -> npt.NDArray[np.bool
 
 
 def measuring_moves_free(mp: MeasuringPoint, stylus: FloatArray, sweep: AssemblySweep,
-                         config: PlanConfig) -> bool:
+                         config: PlanConfig, path: MeasuringPath | None = None) -> bool:
     """True when the assembly clears the body on every measuring move of ``mp``: touches
     stop where the ball meets the material; the stem keeps the touch clearance on touches
-    and retracts; tip and stem are not checked inside a feature."""
-    path = measuring_path(mp, config)
+    and retracts; tip and stem are not checked inside a feature. ``path``: the MP's
+    :func:`~planner.probe.touches.measuring_path`, when the caller has it already."""
+    path = path or measuring_path(mp, config)
     points, kinds = path.points, path.kinds
     radius = config.probe.tip_diameter / 2
     feature = mp.type.is_feature

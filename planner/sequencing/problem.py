@@ -64,9 +64,9 @@ class TourProblem:
         look costs a third of a second)."""
         return bool(np.array_equal(self.costs, self.costs.T))
 
-    @property
+    @cached_property
     def finite_max(self) -> float:
-        """The largest finite leg (0 without any)."""
+        """The largest finite leg (0 without any; looked at once, like :attr:`symmetric`)."""
         finite = self.costs[np.isfinite(self.costs)]
         return float(finite.max()) if len(finite) else 0.0
 
