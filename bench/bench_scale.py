@@ -30,6 +30,7 @@ import sys
 import threading
 import time
 from pathlib import Path
+from typing import IO
 
 DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
 HOME = (1490.0, 0.0, 2300.0)
@@ -62,11 +63,14 @@ def _memory_kib(pid: int) -> tuple[int, int]:
 
 
 class TreeMemory:
-    """Peak summed RSS and PSS of a process and its descendants, sampled in a thread."""
+    """Peak summed RSS and PSS of a process and its descendants, sampled in a thread, and
+    the peak RSS while each stage ran (``stage`` is set as the child reports them)."""
 
     def __init__(self, pid: int, every: float = 0.5) -> None:
         self.pid, self.every = pid, every
         self.rss_kib = self.pss_kib = 0
+        self.stage = "start"
+        self.by_stage: dict[str, int] = {}
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
         self._thread.start()
@@ -78,6 +82,7 @@ class TreeMemory:
                 r, s = _memory_kib(p)
                 rss, pss = rss + r, pss + s
             self.rss_kib, self.pss_kib = max(self.rss_kib, rss), max(self.pss_kib, pss)
+            self.by_stage[self.stage] = max(self.by_stage.get(self.stage, 0), rss)
             self._stop.wait(self.every)
 
     def stop(self) -> None:
@@ -181,9 +186,20 @@ def main() -> None:
         child = subprocess.Popen([sys.executable, __file__, "--one", str(count),
                                   "--time-limit", str(args.time_limit), "--matrix", args.matrix,
                                   "--orientations", args.orientations],
-                                 stdout=subprocess.PIPE, text=True)
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         memory = TreeMemory(child.pid)
-        out, _ = child.communicate()
+
+        def note_stages(stream: IO[str], memory: TreeMemory = memory) -> None:
+            for line in stream:  # "  [N MPs]   t s: stage": passed on, and the stage noted
+                print(line, end="", file=sys.stderr, flush=True)
+                if line.lstrip().startswith("[") and ": " in line:
+                    memory.stage = line.rsplit(": ", 1)[1].strip()
+
+        echo = threading.Thread(target=note_stages, args=(child.stderr,), daemon=True)
+        echo.start()
+        out: str = child.stdout.read() if child.stdout else ""
+        child.wait()
+        echo.join(5)
         memory.stop()
         if child.returncode:
             raise SystemExit(f"the plan of {count} MPs failed (exit {child.returncode})")
@@ -196,6 +212,8 @@ def main() -> None:
               f"{r['total_time']:.1f} s; verifier {r['moves']} moves, {r['contacts']} "
               f"contacts; peak memory of all processes: RSS {memory.rss_kib / 1024**2:.2f} "
               f"GiB, PSS {memory.pss_kib / 1024**2:.2f} GiB", flush=True)
+        print("  peak RSS of all processes by stage: " + ", ".join(
+            f"{k} {v / 1024**2:.2f} GiB" for k, v in memory.by_stage.items()), flush=True)
     if len(walls) > 1:
         small, large = min(walls), max(walls)
         print(f"wall {large} MPs / wall {small} MPs: {walls[large] / walls[small]:.2f}x")

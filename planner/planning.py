@@ -368,6 +368,10 @@ JOINT_BUDGET_SHARE = 2.0
 4 starts take about 1.1 times a 10 s budget (bench/README.md), so the limit binds only at
 scale: at 5,000 MPs one round's local search alone took minutes."""
 
+POLISH_BUDGET_SHARE = 0.5
+"""The realised polish's budget (:func:`polish_realised`), as a share of the sequencing
+budget: on the example its rounds take a few seconds; at 5,000 MPs each took tens."""
+
 JOINT_SOLVE_SHARE = 1 / 32
 """The share of the sequencing budget each of the joint search's solves gets. The solver
 reaches its tour on these matrices in a fraction of a second; starts are worth more than
@@ -940,8 +944,10 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback,
                                    progress=lambda f: report("legs", 0.9 * f))
     if config.orientations == "joint":
+        polish = (stop.seconds * POLISH_BUDGET_SHARE if isinstance(stop, MaxRuntime)
+                  else None)
         seq, moved = polish_realised(mps, legs, seq, candidates, config, workers, fallback,
-                                     budget)
+                                     polish)
         rounds += moved
     tm = legs.tm
     times["legs"] = time.perf_counter() - t

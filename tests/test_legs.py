@@ -168,3 +168,24 @@ def test_prefetch_reports_the_share_of_legs_realised() -> None:
     seen.clear()
     legs.prefetch(pairs, 1, seen.append)  # all cached: nothing to report
     assert seen == []
+
+
+def test_a_placement_shifted_from_the_last_equals_one_made_anew() -> None:
+    """Translations with one stylus reuse the last placement, shifted: every part is where
+    placing it anew puts it, and a new stylus is placed anew."""
+    from planner.machine.model import place_parts
+
+    config = PlanConfig()
+    sweep = _sweep(LOW_WALL, config)
+    down = np.array([0.0, 0.0, -1.0])
+    tilted = np.array([0.6, 0.0, -0.8])
+    for tip, stylus in [((10.0, 5.0, 200.0), down), ((-30.0, 2.0, 150.0), down),
+                        ((40.0, 0.0, 120.0), tilted), ((0.0, -10.0, 300.0), tilted)]:
+        got = sweep._placed(np.array(tip), stylus)
+        fresh = {p.name: p for p in place_parts(np.array(tip), stylus, sweep.frame, config)}
+        assert set(got) == set(fresh)
+        for name, part in fresh.items():
+            np.testing.assert_allclose(got[name].centre, part.centre, atol=1e-9)
+            np.testing.assert_array_equal(got[name].rotation, part.rotation)
+            assert (got[name].radius, got[name].length, got[name].clearance) == \
+                (part.radius, part.length, part.clearance)

@@ -286,6 +286,12 @@ def _random_runs(seed: int) -> tuple[list[int], list[Pose], list[list[Pose]], np
     return [0, *rng.permutation(np.arange(1, 41)).tolist()], given, choices, translation
 
 
+def _tour_time(tour: list[int], poses: list[Pose], translation: np.ndarray) -> float:
+    """Translation plus rotation time of ``tour`` from home (45, 0) and back."""
+    return (sum(translation[a, b] for a, b in itertools.pairwise([*tour, 0]))
+            + _total([poses[v - 1].angles for v in tour if v], (45.0, 0.0)))
+
+
 def test_the_run_search_ends_where_no_run_move_is_cheaper() -> None:
     """After a move the scan goes on from where the run was (no restart from the tour's
     start): on random tours it still ends in a local optimum, from which one more pass
@@ -301,12 +307,8 @@ def test_the_run_search_ends_where_no_run_move_is_cheaper() -> None:
         assert (again, again_poses) == (tour, poses)
         assert sorted(tour) == sorted(start) and tour[0] == 0
         assert all(poses[v - 1] in choices[v - 1] for v in tour if v)
-
-        def cost(t: list[int], p: list[Pose]) -> float:
-            held = [(45.0, 0.0), *[p[v - 1].angles for v in t if v], (45.0, 0.0)]
-            return (sum(translation[a, b] for a, b in itertools.pairwise([*t, 0]))
-                    + _total(held[1:-1], (45.0, 0.0)))
-        assert cost(tour, poses) <= cost(start, given) + 1e-9
+        assert (_tour_time(tour, poses, translation)
+                <= _tour_time(start, given, translation) + 1e-9)
 
 
 def test_the_local_searches_stop_at_their_deadline_with_the_tour_they_have() -> None:
@@ -347,3 +349,30 @@ def test_the_palette_takes_the_covers_then_the_orientations_the_fixed_rule_gives
     assert got == covers | {popular}
     whole = {tuple(a) for a in orientation_palette(mps, fixed, CFG, frame).tolist()}
     assert whole == covers | {popular, lonely}
+
+
+def test_a_spent_joint_budget_keeps_the_fixed_rules_tour(monkeypatch) -> None:
+    """With no time for the joint search (its share of the budget 0) the plan keeps the
+    fixed rule's orientations and tour, and says no round was kept; with its budget the
+    same scene's joint search finds the shared orientation."""
+    import planner.planning as planning
+    from planner.planning import plan
+    from planner.points import MPSet
+    from planner.sequencing import MaxRuntime
+    from tests.scenes import mp, sheet
+
+    s, c = np.sin(np.radians(25)), np.cos(np.radians(25))
+    mps = MPSet([mp(f"M{k}", (40.0 + 40 * k, 40.0 + 30 * (k % 2), 0.0),
+                    (0.0, s if k % 2 else -s, c)) for k in range(8)])
+    config = PlanConfig(home=(200.0, 100.0, 400.0))
+
+    def planned() -> dict:
+        return plan(sheet(400.0), mps, config, stop=MaxRuntime(0.5), workers=1).matrix_stats
+
+    with_time = planned()
+    monkeypatch.setattr(planning, "JOINT_BUDGET_SHARE", 0.0)
+    spent = planned()
+    assert spent["orientation_rounds_kept"] == 0
+    assert spent["tour_cost_joint_orientations"] == spent["tour_cost_fixed_orientations"]
+    assert with_time["orientation_rounds_kept"] >= 1
+    assert with_time["tour_cost_joint_orientations"] < with_time["tour_cost_fixed_orientations"]

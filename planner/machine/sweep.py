@@ -158,6 +158,29 @@ class AssemblySweep:
         place = {n: shifted(start[n]) for n in names}
         return self._sweep(place, names, dict.fromkeys(names, length))
 
+    def clear_along(self, points: FloatArray, stylus: FloatArray,
+                    parts: tuple[str, ...]) -> tuple[str, ...]:
+        """The parts of ``parts`` that keep their own clearance wherever the tip goes on the
+        polyline ``points`` with this stylus, each found by one check: the part placed at
+        the points' centre and grown by the farthest point's distance from it holds every
+        place the part takes on the way (the polyline lies in that ball). Parts near the
+        body fail it; their moves are swept one by one.
+
+        Parameters
+        ----------
+        points : (m, 3) float
+        stylus : (3,) float
+        parts : tuple of str
+
+        Returns
+        -------
+        tuple of str
+        """
+        centre = points.mean(axis=0)
+        reach = float(np.sqrt(((points - centre) ** 2).sum(axis=1).max()))
+        placed = self._placed(centre, stylus)
+        return tuple(n for n in parts if n in placed and self._free(placed[n], reach))
+
     def path_is_free(self, points: FloatArray, stylus: FloatArray) -> bool:
         """True when every leg of the tip polyline ``points`` is free for the assembly."""
         return all(self.translation_is_free(points[k], points[k + 1], stylus)

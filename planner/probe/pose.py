@@ -112,8 +112,13 @@ def measuring_moves_free(mp: MeasuringPoint, stylus: FloatArray, sweep: Assembly
     points, kinds = path.points, path.kinds
     radius = config.probe.tip_diameter / 2
     feature = mp.type.is_feature
-    parts = ("probe_body", "head", "ram") if feature else ("stem", "probe_body", "head", "ram")
+    parts: tuple[str, ...] = (("probe_body", "head", "ram") if feature
+                              else ("stem", "probe_body", "head", "ram"))
     touch = {"stem": config.machine.clearances.touch}
+    # the parts far from the body clear the whole path in one check (the stem's clearance
+    # changes on the touches: it is swept move by move)
+    far = sweep.clear_along(points, stylus, tuple(p for p in parts if p not in touch))
+    parts = tuple(p for p in parts if p not in far)
     start = points[0]
     for end, kind in zip(points[1:], kinds, strict=True):
         if kind == "touch":
