@@ -63,7 +63,9 @@ class SolverOptions(BaseModel):
     compare_seconds: float | None = Field(None, gt=0, le=600, description="also run every "
                                           "solver this long (Table 3 in the report)")
     bound_seconds: float = Field(30.0, gt=0, le=3600, description="time budget of the lower "
-                                 "bound (the plan's statistics say whether it converged)")
+                                 "bounds, half each for the tour's and the joint "
+                                 "orientations' (the plan's statistics say whether the "
+                                 "tour's converged)")
     params: AnySolverParams | None = Field(None, description="the named solver's parameters; "
                                            "missing ones default, unknown ones are refused")
 

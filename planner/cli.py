@@ -71,7 +71,9 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction[
                     help="head orientations: chosen with the sequence (joint, the default "
                     "configuration's), or each MP's closest free one (fixed)")
     pl.add_argument("--bound-time", type=float, default=30.0, metavar="S",
-                    help="time budget of the lower bound, s (the plan says when it ran out)")
+                    help="time budget of the lower bounds, s (half each for the tour's and, with "
+                         "joint orientations, the one over all candidates; the plan says "
+                         "when it ran out)")
     pl.add_argument("--compare", type=float, metavar="S",
                     help="also run every solver for S seconds (Table 3 in the report)")
     pl.add_argument("--cell", choices=list(CELL_PRESETS),

@@ -268,8 +268,10 @@ LAZY_ROUNDS = 48
 taken as A_inf."""
 
 LAZY_MIN_SECONDS = 5.0
-"""Solving time the rounds may take to find the legs a tour uses even when the budget is
-smaller (a budget of one short solve would otherwise leave the bounds untested)."""
+"""Time the first rounds may take, solving and computing legs, to find the legs a tour uses
+even when the budget is smaller (a budget of one short solve would otherwise leave the
+bounds untested); with a larger budget they take at most the budget, then the solver has
+the computed legs alone."""
 
 LAZY_WIDEN = 20
 """Near pairs computed around an end of a leg that came out dearer than its bound."""
@@ -296,8 +298,12 @@ def _lazy_solve(tm: TimeMatrix, nodes: IntArray, costs: FloatArray, solver: str,
     every leg the tour uses that was only bounded, and solves again until the tour uses
     computed legs only: first with short budgets (:data:`LAZY_SHARE`), then once with
     the rest of the budget, then short again until that tour, too, is all computed
-    (:data:`LAZY_ROUNDS` solves at most). A computed leg costs at least its bound, so a
-    tour of computed legs is one the solver would also have found on the full matrix.
+    (:data:`LAZY_ROUNDS` solves at most). A tour whose bounded legs all come out at their
+    bounds is such a tour once they are computed, at the cost the solver saw (at 5,000
+    MPs every round's tour took a few dozen new legs, nearly all straight: requiring a
+    tour without any took more rounds than the budget). A computed leg costs at least its
+    bound, so a tour of computed legs is one the solver would also have found on the full
+    matrix.
 
     Parameters
     ----------
@@ -318,6 +324,7 @@ def _lazy_solve(tm: TimeMatrix, nodes: IntArray, costs: FloatArray, solver: str,
     short_seconds = min(seconds, max(0.5, seconds * LAZY_SHARE)) if seconds else 0.0
     position = {int(v): k for k, v in enumerate(nodes)}
     phase, spent = "explore", 0.0  # then "full" (one solve), then "settle"
+    started = time.monotonic()  # the explore's limit counts its computes too
     exact: SolveResult | None = None  # the last tour of computed legs only
     for _ in range(LAZY_ROUNDS):
         # a criterion keeps its own clock: a new one for every solve
@@ -331,27 +338,34 @@ def _lazy_solve(tm: TimeMatrix, nodes: IntArray, costs: FloatArray, solver: str,
         exploring = phase == "explore"
         if phase == "full":
             phase = "settle"
-        if not pending:
-            if exploring and seconds is not None and spent < seconds:
-                exact, phase = result, "full"
+        if pending:
+            before = {p: costs[position[p[0]], position[p[1]]] for p in pending}
+            book.compute(pending)
+            tm.stats.lazy_rounds += 1
+            # an end whose leg came out dearer than its bound (a panel between, a cavity's
+            # wall) is where the bounds mislead: compute its other near pairs at once
+            dearer = [(i, j) for (i, j), bound in before.items()
+                      if book.translation[i, j] + tm.rotation[i, j] > bound + LAZY_SLACK]
+            more = book.around([v for p in dearer for v in p], LAZY_WIDEN)
+            more += book.between(dearer, LAZY_REGION)
+            book.compute(more)
+            for i, j in pending + [p for p in more if p[0] in position and p[1] in position]:
+                a, b = position[i], position[j]
+                costs[a, b] = book.translation[i, j] + tm.rotation[i, j]
+                costs[b, a] = book.translation[j, i] + tm.rotation[j, i]
+            # legs that came out at their bounds leave the tour as the solver priced it:
+            # computed now, it is a tour of computed legs (most bounded legs are straight)
+            if any(costs[position[i], position[j]] > bound + tol.time
+                   for (i, j), bound in before.items()):
+                took = max(spent, time.monotonic() - started)
+                if exploring and seconds is not None and took > max(seconds, LAZY_MIN_SECONDS):
+                    return exact  # the budget is gone and the bounds still mislead
                 continue
-            return result
-        if exploring and seconds is not None and spent > max(seconds, LAZY_MIN_SECONDS):
-            return exact  # the budget is gone and the bounds still mislead
-        before = {p: costs[position[p[0]], position[p[1]]] for p in pending}
-        book.compute(pending)
-        # an end whose leg came out dearer than its bound (a panel between, a cavity's
-        # wall) is where the bounds mislead: compute its other near pairs at once
-        dearer = [(i, j) for (i, j), bound in before.items()
-                  if book.translation[i, j] + tm.rotation[i, j] > bound + LAZY_SLACK]
-        more = book.around([v for p in dearer for v in p], LAZY_WIDEN)
-        more += book.between(dearer, LAZY_REGION)
-        book.compute(more)
-        tm.stats.lazy_rounds += 1
-        for i, j in pending + [p for p in more if p[0] in position and p[1] in position]:
-            a, b = position[i], position[j]
-            costs[a, b] = book.translation[i, j] + tm.rotation[i, j]
-            costs[b, a] = book.translation[j, i] + tm.rotation[j, i]
+            result = replace(result, cost=tour_cost(result.tour, costs))
+        if exploring and seconds is not None and spent < seconds:
+            exact, phase = result, "full"
+            continue
+        return result
     return exact
 
 
@@ -884,8 +898,10 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         Replay the optimised plan with the whole probe assembly (:func:`planner.verify.
         verify_plan`) and keep its report in the result.
     bound_seconds : float, optional
-        Time budget of each lower bound (None: until it converges); the statistics say
-        whether it converged (``lower_bound_complete``).
+        Time budget of the lower bounds (None: until they converge); with orientations
+        chosen with the sequence the tour's bound and the bound over every candidate
+        orientation get half each. The statistics say whether the tour's bound converged
+        (``lower_bound_complete``).
 
     Returns
     -------
@@ -954,6 +970,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     t = time.perf_counter()
     report("bound", 0.0)
     bounding = lambda f: report("bound", f)  # noqa: E731
+    if config.orientations == "joint" and bound_seconds is not None:
+        bound_seconds /= 2  # the other half for the joint bound
     bounds = _Bounds(tm, bound_seconds, bounding)
     seq = bounds.bounded(seq)
     times["bound"] = time.perf_counter() - t

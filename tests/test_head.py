@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
@@ -41,3 +43,19 @@ def test_rotation_time_is_angle_over_omega_plus_pause_and_zero_without_rotation(
     cfg = PlanConfig(angular_speed=2.0, rotation_pause=0.5)
     assert float(rotation_time((0, 0), (30, 170), cfg)) == pytest.approx((30 + 170) / 2 + 0.5)
     assert float(rotation_time((30, 170), (30, 170), cfg)) == 0.0
+
+
+@pytest.mark.parametrize("wraps", [False, True])
+def test_the_rotation_matrix_is_every_pairs_rotation_time(wraps: bool) -> None:
+    """Looked up over the distinct angles, every entry is the rotation time of its pair
+    computed directly (nodes without an orientation too), with and without a wrapping B."""
+    from planner.probe.head import rotation_matrix
+
+    config = PlanConfig(machine={"b_wraps": wraps})
+    rng = np.random.default_rng(5)
+    angles = np.column_stack([rng.choice([0.0, 7.5, 15.0, 45.0, 90.0], 200),
+                              rng.choice([-180.0, -97.5, 0.0, 90.0, 172.5], 200)])
+    angles[rng.choice(200, 15, replace=False)] = np.nan
+    got = rotation_matrix(angles, config)
+    for i, j in itertools.product(range(0, 200, 7), range(0, 200, 3)):
+        assert got[i, j] == float(rotation_time(angles[i], angles[j], config))

@@ -28,7 +28,7 @@ from planner.paths.candidates import LegBook, candidate_pairs
 from planner.paths.chunks import ChunkRunner, MatrixStats, run_pairs
 from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
 from planner.points import MPSet
-from planner.probe.head import rotation_time
+from planner.probe.head import rotation_matrix
 from planner.probe.pose import Pose, choose_poses
 
 Progress = Callable[[float], None]
@@ -258,8 +258,7 @@ def _lazy_matrix(checker: CollisionChecker, config: PlanConfig, points: FloatArr
     n = len(points)
     translation = np.full((n, n), np.inf)
     np.fill_diagonal(translation, 0.0)
-    rot = rotation_time(angles[:, None, :], angles[None, :, :], config)
-    rot = np.where(np.isnan(rot), np.inf, rot)
+    rot = rotation_matrix(angles, config)
     paths: dict[tuple[int, int], LocalPath] = {}
     book = LegBook(LocalPathSearch(checker, config), points, normals, usable, translation,
                    paths, stats, workers, chunk_runner)
@@ -337,8 +336,7 @@ def with_poses(tm: TimeMatrix, poses: list[Pose], config: PlanConfig) -> TimeMat
     translations, rotation times for the new angles."""
     angles = np.vstack([config.home_angles,
                         [p.angles if p.angles else (np.nan, np.nan) for p in poses]])
-    rot = rotation_time(angles[:, None, :], angles[None, :, :], config)
-    rot = np.where(np.isnan(rot), np.inf, rot)
+    rot = rotation_matrix(angles, config)
     times = tm.translation + rot
     np.fill_diagonal(times, 0.0)
     return replace(tm, times=times, rotation=rot, angles=angles, poses=list(poses))
@@ -375,8 +373,7 @@ def _assemble(points: FloatArray, normals: FloatArray, angles: FloatArray, poses
     np.fill_diagonal(trans, 0.0)
     for (i, j), path in paths.items():
         trans[i, j] = trans[j, i] = path.length / config.speed
-    rot = rotation_time(angles[:, None, :], angles[None, :, :], config)
-    rot = np.where(np.isnan(rot), np.inf, rot)
+    rot = rotation_matrix(angles, config)
     times = trans + rot
     np.fill_diagonal(times, 0.0)
     return TimeMatrix(times, trans, rot, points, normals, angles, poses, paths, stats)

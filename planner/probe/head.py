@@ -126,3 +126,33 @@ def rotation_time(from_angles: npt.ArrayLike, to_angles: npt.ArrayLike,
     moving = angle > tol.angle_deg
     result: FloatArray = np.where(moving, angle / config.angular_speed + config.rotation_pause, 0.0)
     return result
+
+
+def rotation_matrix(angles: FloatArray, config: PlanConfig) -> FloatArray:
+    """The :func:`rotation_time` between every two of ``angles``; 0 where either is NaN, as
+    :func:`rotation_time` gives (a node without an orientation joins no tour: its
+    translation is A_inf).
+
+    Looked up in a table over the distinct angles (a few hundred at 5,000 MPs): the
+    (N, N, 2) differences of the direct broadcast took over a gigabyte at 5,000 nodes.
+
+    Parameters
+    ----------
+    angles : (N, 2) float
+        (A, B) per node; NaN rows for nodes without an orientation.
+    config : PlanConfig
+
+    Returns
+    -------
+    (N, N) float
+    """
+    angles = np.asarray(angles, dtype=np.float64)
+    known = ~np.isnan(angles).any(axis=1)
+    keys, index = np.unique(angles[known], axis=0, return_inverse=True)
+    keys = keys.reshape(-1, 2)
+    table = np.zeros((len(keys) + 1, len(keys) + 1))  # the last row: no orientation
+    table[:-1, :-1] = rotation_time(keys[:, None, :], keys[None, :, :], config)
+    at = np.full(len(angles), len(keys), dtype=np.int64)
+    at[known] = np.ravel(index)
+    result: FloatArray = table[at[:, None], at[None, :]]
+    return result
