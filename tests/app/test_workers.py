@@ -84,14 +84,16 @@ def test_a_stage_that_stops_progressing_ends_its_worker_and_the_job_is_tried_aga
 
 
 def test_a_job_that_stalls_on_its_last_attempt_fails_naming_the_stage(tmp_path) -> None:
-    """With one attempt allowed, the stalled job fails with the stage and the limit."""
+    """With one attempt allowed, the stalled job fails with the stage and the limit. (The
+    limit leaves the body's preparation time between its reports: at 2 s a loaded
+    machine's worker pool start was taken for a stall.)"""
     s = Settings(data_dir=tmp_path, workers=1, seed_example=False, poll_seconds=0.1,
-                 stall_seconds=2, hang_stage="matrix", max_attempts=1)
+                 stall_seconds=5, hang_stage="matrix", max_attempts=1)
     with TestClient(create_app(s)) as client:
         job = _submit(client)
         got = _wait(client, job, {"succeeded", "failed"}, seconds=60)
         assert got["status"] == "failed"
-        assert "stage matrix made no progress" in got["error"] and "limit 2 s" in got["error"]
+        assert "stage matrix made no progress" in got["error"] and "limit 5 s" in got["error"]
 
 
 def _redis_up() -> bool:
