@@ -268,10 +268,10 @@ LAZY_ROUNDS = 48
 taken as A_inf."""
 
 LAZY_MIN_SECONDS = 5.0
-"""Time the first rounds may take, solving and computing legs, to find the legs a tour uses
-even when the budget is smaller (a budget of one short solve would otherwise leave the
-bounds untested); with a larger budget they take at most the budget, then the solver has
-the computed legs alone."""
+"""Solving time the first rounds may take to find the legs a tour uses even when the budget
+is smaller (a budget of one short solve would otherwise leave the bounds untested). A larger
+budget bounds their wall time, computing legs included; then the solver has the computed
+legs alone."""
 
 LAZY_WIDEN = 20
 """Near pairs computed around an end of a leg that came out dearer than its bound."""
@@ -357,7 +357,10 @@ def _lazy_solve(tm: TimeMatrix, nodes: IntArray, costs: FloatArray, solver: str,
             # computed now, it is a tour of computed legs (most bounded legs are straight)
             if any(costs[position[i], position[j]] > bound + tol.time
                    for (i, j), bound in before.items()):
-                took = max(spent, time.monotonic() - started)
+                # a budget above the floor is wall time, computes included; the floor
+                # is solving time (short solves' computes would end the rounds at once)
+                took = (time.monotonic() - started if seconds > LAZY_MIN_SECONDS
+                        else spent) if seconds is not None else 0.0
                 if exploring and seconds is not None and took > max(seconds, LAZY_MIN_SECONDS):
                     return exact  # the budget is gone and the bounds still mislead
                 continue
@@ -466,8 +469,11 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     for start in range(JOINT_STARTS):
         if spent():
             break
-        tour = sequence(optimistic, mps, solver, MaxRuntime(seconds), seed + start, params,
-                        bound=False)
+        try:
+            tour = sequence(optimistic, mps, solver, MaxRuntime(seconds), seed + start,
+                            params, bound=False)
+        except NoFiniteTourError:  # this start found no tour of computed legs: the next
+            continue
         current = np.inf
         for r in range(rounds):
             if spent():
@@ -478,8 +484,11 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
                 poses[v - 1] = candidates.poses[v - 1][k]
             moved = with_poses(tm, poses, config)
             keep(moved, tour, tour.tour)
-            again = sequence(moved, mps, solver, MaxRuntime(seconds), seed + start, params,
-                             bound=False)
+            try:
+                again = sequence(moved, mps, solver, MaxRuntime(seconds), seed + start,
+                                 params, bound=False)
+            except NoFiniteTourError:
+                break
             polished, order = polish(moved, again.tour)
             value = keep(polished, again, order)
             if report is not None:
