@@ -357,12 +357,12 @@ def _lazy_solve(tm: TimeMatrix, nodes: IntArray, costs: FloatArray, solver: str,
             # computed now, it is a tour of computed legs (most bounded legs are straight)
             if any(costs[position[i], position[j]] > bound + tol.time
                    for (i, j), bound in before.items()):
-                # a budget above the floor is wall time, computes included; the floor
-                # is solving time (short solves' computes would end the rounds at once)
-                took = (time.monotonic() - started if seconds > LAZY_MIN_SECONDS
-                        else spent) if seconds is not None else 0.0
-                if exploring and seconds is not None and took > max(seconds, LAZY_MIN_SECONDS):
-                    return exact  # the budget is gone and the bounds still mislead
+                if exploring and seconds is not None:
+                    # a budget above the floor is wall time, computes included; the floor
+                    # is solving time (short solves' computes would end the rounds at once)
+                    took = time.monotonic() - started if seconds > LAZY_MIN_SECONDS else spent
+                    if took > max(seconds, LAZY_MIN_SECONDS):
+                        return exact  # the budget is gone and the bounds still mislead
                 continue
             result = replace(result, cost=tour_cost(result.tour, costs))
         if exploring and seconds is not None and spent < seconds:
@@ -463,6 +463,7 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     least = least_rotation(candidates.poses, config.home_angles, config)
     # its rotation is the least one: a lazy matrix bounds and patches its legs with it
     optimistic = replace(tm, times=tm.translation + least, rotation=least)
+
     def spent() -> bool:
         return deadline is not None and time.monotonic() > deadline
 
