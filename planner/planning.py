@@ -223,10 +223,13 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
     """
     inaccessible = {mps[i].id: p.reason for i, p in enumerate(tm.poses) if not p.accessible}
     usable = np.flatnonzero(tm.accessible)
-    costs = tm.optimistic(usable, times)  # a lazy matrix's pairs not computed: bounds
     stop = stop or MaxRuntime(10.0)
     result = None
-    for _ in range(2):
+    for attempt in range(2):
+        costs = tm.optimistic(usable, times)  # a lazy matrix's pairs not computed: bounds
+        if attempt:  # the bounded legs kept leading to A_inf: the computed legs alone now
+            assert tm.book is not None
+            costs[~tm.book.known[np.ix_(usable, usable)]] = np.inf
         groups = TourProblem(costs).components()
         home_group = next(g for g in groups if 0 in g)
         for g in groups:
@@ -235,21 +238,22 @@ def sequence(tm: TimeMatrix, mps: MPSet, solver: str = "default",
                     inaccessible[mps[int(usable[k]) - 1].id] = (
                         "no chain of collision-free local paths joins it to home")
         nodes = usable[home_group]
-        problem = TourProblem(costs[np.ix_(home_group, home_group)])
+        problem = TourProblem(costs if len(home_group) == len(costs)  # it copies
+                              else costs[np.ix_(home_group, home_group)])
+        del costs  # (N, N) at 5,000 MPs is 200 MB: the problem holds its own copy
         if tm.book is None:
             result = solve(problem, solver, stop, seed, params)
             break
         result = _lazy_solve(tm, nodes, problem.costs, solver, stop, seed, params)
         if result is not None:
+            del problem  # (N, N): not two at once
             problem = TourProblem(tm.optimistic(nodes, times))
             break
-        # the bounded legs kept leading to A_inf: the computed legs alone from here
-        costs = np.where(tm.book.known[np.ix_(usable, usable)], tm.optimistic(usable, times),
-                         np.inf)
+    lazy_found = result is not None and tm.book is not None  # problem: the optimistic costs
     if result is None:
         result = solve(problem, solver, copy.deepcopy(stop), seed, params)
-    if tm.book is not None:  # the bound sees every pair not computed at its bound
-        bounded = TourProblem(tm.optimistic(nodes, times))
+    if tm.book is not None and bound:  # the bound sees every pair not computed at its bound
+        bounded = problem if lazy_found else TourProblem(tm.optimistic(nodes, times))
     if not result.is_feasible():
         t = result.tour
         legs = [(int(nodes[a]), int(nodes[b])) for a, b in zip(t, np.roll(t, -1), strict=True)
@@ -687,7 +691,7 @@ def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: C
         order, poses = improve(seq.tour, list(here.poses), candidates.poses, translation,
                                config.home_angles, config, deadline)
         trial_tm = with_poses(here, poses, config)
-        estimate = (tour_cost(order, translation + trial_tm.rotation)
+        estimate = (tour_cost(order, translation) + tour_cost(order, trial_tm.rotation)
                     + pose_cost([poses[v - 1] for v in order if v], config))
         if not estimate < objective(here, seq) - tol.time:
             break
@@ -941,7 +945,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         with _time_progress(lambda f: report("sequence", f), stop):
             seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
     orientation_stats: dict[str, float] = {}
-    fixed_tm = tm  # the fixed rule's poses: the hand-programmed baseline's tips
+    fixed_poses = tm.poses  # the fixed rule's: the hand-programmed baseline's tips
     frame = head_frame(config.machine, mps.normals)
     if config.orientations == "joint":
         report("orientations", 0.0)
@@ -961,12 +965,14 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
                              "orientation_rounds_kept": len(history) - 1,
                              "tour_cost_fixed_orientations": fixed_cost,
                              "tour_cost_joint_orientations": seq.result.cost}
+    # the fixed rule's matrix is dropped here: its (N, N) times and rotations are 400 MB at
+    # 5,000 MPs, and only its poses are read from now on
     legs = LegPlanner(tm, checker, config, frame)
     times["sequence"] = time.perf_counter() - t
     t = time.perf_counter()
     report("legs", 0.0)
     seq = run_direction(seq, legs, workers)
-    fallback = fixed_tm.poses if tm is not fixed_tm else None
+    fallback = fixed_poses if tm.poses is not fixed_poses else None
     seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback,
                                    progress=lambda f: report("legs", 0.9 * f))
     if config.orientations == "joint":
@@ -1046,7 +1052,10 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
                                         bounding)
         times["bound"] += time.perf_counter() - t
     t = time.perf_counter()
-    base = baseline_plan(fixed_tm, mps, checker, config, body.bounds, seq.inaccessible,
+    # the baseline reads the nodes, the local paths and the poses alone: the present
+    # matrix's (the same book and translation) with the fixed rule's poses
+    base = baseline_plan(replace(tm, poses=list(fixed_poses)), mps, checker, config,
+                         body.bounds, seq.inaccessible,
                          seq.tour)
     times["assemble"] += time.perf_counter() - t
     report("done", 1.0)

@@ -376,3 +376,30 @@ def test_a_spent_joint_budget_keeps_the_fixed_rules_tour(monkeypatch) -> None:
     assert spent["tour_cost_joint_orientations"] == spent["tour_cost_fixed_orientations"]
     assert with_time["orientation_rounds_kept"] >= 1
     assert with_time["tour_cost_joint_orientations"] < with_time["tour_cost_fixed_orientations"]
+
+
+def test_the_nearest_on_tour_are_each_nodes_cheapest_there_and_back_across_blocks(
+        monkeypatch) -> None:
+    import planner.probe.orientations as orientations
+
+    monkeypatch.setattr(orientations, "NEAR_BLOCK", 7)  # several blocks, the last one short
+    rng = np.random.default_rng(3)
+    translation = rng.uniform(1.0, 100.0, (40, 40))
+    np.fill_diagonal(translation, 0.0)  # each node nearest itself unless left out
+    translation[5, 9] = translation[9, 5] = np.inf  # no local path either way
+    nodes = rng.permutation(40)[:30]  # not every node, not in index order
+    nearest = orientations.nearest_on_tour(translation, nodes, 4)
+    assert nearest.shape == (30, 4)
+    for k, v in enumerate(nodes):
+        others = [int(w) for w in nodes if w != v]
+        ranked = sorted(others, key=lambda w: translation[v, w] + translation[w, v])
+        assert set(nearest[k].tolist()) == set(ranked[:4])
+
+
+def test_a_tour_shorter_than_the_places_gives_every_other_node_and_itself_last() -> None:
+    from planner.probe.orientations import nearest_on_tour
+
+    translation = np.array([[0.0, 1.0, 5.0], [1.0, 0.0, 2.0], [5.0, 2.0, 0.0]])
+    nearest = nearest_on_tour(translation, np.array([0, 1, 2]), 40)
+    assert nearest.shape == (3, 3)
+    assert nearest[:, -1].tolist() == [0, 1, 2]  # itself, at inf, after both others

@@ -414,6 +414,41 @@ NEAR_PLACES = 40
 """Nodes an MP is tried next to in :func:`reinsert`: its nearest on the tour."""
 
 
+NEAR_BLOCK = 256
+"""Rows of the tour's translation :func:`nearest_on_tour` takes at a time (at 5,000 nodes the
+whole (n, n) sum and its partition took 0.6 GB at once)."""
+
+
+def nearest_on_tour(translation: FloatArray, nodes: IntArray, places: int) -> IntArray:
+    """Each node's nearest other nodes of ``nodes`` by translation both ways (there and
+    back summed), in blocks of :data:`NEAR_BLOCK` rows.
+
+    Parameters
+    ----------
+    translation : (N, N) float
+        Translation time between nodes (inf where no local path).
+    nodes : (n,) int
+        The nodes, distinct.
+    places : int
+        How many each; at most ``n`` (a node counts itself last, at inf).
+
+    Returns
+    -------
+    (n, min(places, n)) int
+        Row k: nodes nearest ``nodes[k]``, in no particular order (a partition, not a
+        sort).
+    """
+    places = min(places, len(nodes))
+    nearest = np.empty((len(nodes), places), dtype=np.int64)
+    for lo in range(0, len(nodes), NEAR_BLOCK):
+        rows = nodes[lo:lo + NEAR_BLOCK]
+        both = translation[np.ix_(rows, nodes)] + translation[np.ix_(nodes, rows)].T
+        both[np.arange(len(rows)), np.arange(lo, lo + len(rows))] = np.inf  # not itself
+        nearest[lo:lo + len(rows)] = nodes[np.argpartition(both, places - 1,
+                                                           axis=1)[:, :places]]
+    return nearest
+
+
 def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
              choices: Sequence[Sequence[Pose]], translation: FloatArray,
              home_angles: tuple[float, float], config: PlanConfig,
@@ -469,12 +504,9 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
                for v in order if v}
     directions = {v: [direction_of(c.angles) for c in choices[v - 1]] for v in order if v}
     nodes = np.array(order)
-    # per MP, its NEAR_PLACES nearest nodes on the tour (both ways): it is tried next to
-    # those only (a place among far nodes costs more translation than any turn it saves)
-    both = translation[np.ix_(nodes, nodes)] + translation[np.ix_(nodes, nodes)].T
-    np.fill_diagonal(both, np.inf)
-    places = min(NEAR_PLACES, len(nodes))  # a partition, not a sort: order is not used
-    nearest = nodes[np.argpartition(both, places - 1, axis=1)[:, :places]]
+    # per MP, its NEAR_PLACES nearest nodes on the tour: it is tried next to those only (a
+    # place among far nodes costs more translation than any turn it saves)
+    nearest = nearest_on_tour(translation, nodes, NEAR_PLACES)
     near = {int(v): nearest[k] for k, v in enumerate(nodes) if v}
     where = np.zeros(len(poses) + 1, dtype=np.int64)
     line = np.array(order, dtype=np.int64)  # the tour as an array: no list copies per MP
