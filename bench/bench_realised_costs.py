@@ -48,7 +48,7 @@ def main() -> None:
     legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
     seq = sequence(tm, mps, "default", MaxRuntime(args.time_limit), bound=False)
     t = time.perf_counter()
-    safe, _, _ = safe_sequence(tm, mps, legs, seq, workers)
+    safe, _ = safe_sequence(tm, mps, legs, seq, workers)
     print(f"{args.kind}: tour on the tip-only matrix {_cost(safe.tour, tm.times):.1f} s, "
           f"realised {safe.result.cost:.1f} s, {len(safe.tour) - 1} MPs "
           f"({time.perf_counter() - t:.1f} s to realise)")
@@ -60,7 +60,7 @@ def main() -> None:
                          bound=False)
         known = len(legs._cache)
         t = time.perf_counter()
-        real, _, _ = safe_sequence(tm, mps, legs, again, workers)
+        real, _ = safe_sequence(tm, mps, legs, again, workers)
         print(f"  round {r + 1}: tour on the updated matrix {_cost(again.tour, times):.1f} s, "
               f"realised {real.result.cost:.1f} s, {len(real.tour) - 1} MPs, "
               f"{len(legs._cache) - known} legs realised ({time.perf_counter() - t:.1f} s)")

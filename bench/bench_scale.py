@@ -71,16 +71,20 @@ class TreeMemory:
         self.rss_kib = self.pss_kib = 0
         self.stage = "start"
         self.by_stage: dict[str, int] = {}
+        self.at_peak: tuple[int, int] = (0, 0)  # (the plan's process, the rest) RSS, KiB
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
         self._thread.start()
 
     def _run(self) -> None:
         while not self._stop.is_set():
-            rss = pss = 0
+            rss = pss = own = 0
             for p in _descendants(self.pid):
                 r, s = _memory_kib(p)
                 rss, pss = rss + r, pss + s
+                own = r if p == self.pid else own
+            if rss > self.rss_kib:
+                self.at_peak = (own, rss - own)
             self.rss_kib, self.pss_kib = max(self.rss_kib, rss), max(self.pss_kib, pss)
             self.by_stage[self.stage] = max(self.by_stage.get(self.stage, 0), rss)
             self._stop.wait(self.every)
@@ -214,6 +218,8 @@ def main() -> None:
               f"GiB, PSS {memory.pss_kib / 1024**2:.2f} GiB", flush=True)
         print("  peak RSS of all processes by stage: " + ", ".join(
             f"{k} {v / 1024**2:.2f} GiB" for k, v in memory.by_stage.items()), flush=True)
+        print(f"  at the peak: the plan's process {memory.at_peak[0] / 1024**2:.2f} GiB, its "
+              f"workers and fork server {memory.at_peak[1] / 1024**2:.2f} GiB", flush=True)
     if len(walls) > 1:
         small, large = min(walls), max(walls)
         print(f"wall {large} MPs / wall {small} MPs: {walls[large] / walls[small]:.2f}x")

@@ -445,28 +445,29 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
 
     deadline = None if budget is None else time.monotonic() + budget
 
-    def polish(m: TimeMatrix, tour: list[int]) -> tuple[TimeMatrix, list[int]]:
-        order, polished = improve(tour, list(m.poses), candidates.poses, tm.translation,
+    def polish(poses: list[Pose], tour: list[int]) -> tuple[TimeMatrix, list[int]]:
+        order, polished = improve(tour, poses, candidates.poses, tm.translation,
                                   config.home_angles, config, deadline)
-        return with_poses(m, polished, config), order
+        return with_poses(tm, polished, config), order
 
     history = [objective(tm, seq.tour)]
-    best_tm, best = tm, seq
+    # the best tour's poses, not its matrix: at 5,000 MPs each matrix's times and rotations
+    # are 400 MB, and with_poses gives the same matrix again (the translation is shared)
+    best_poses: list[Pose] | None = None
+    best = seq
 
     def keep(m: TimeMatrix, s: Sequencing, tour: list[int]) -> float:
         """Record ``tour`` on ``m`` when it beats the best so far; its objective."""
-        nonlocal best_tm, best
+        nonlocal best_poses, best
         value = objective(m, tour)
         if value < history[-1] - tol.time:
-            best_tm = m
+            best_poses = m.poses
             best = replace(s, tour=tour, result=replace(s.result, cost=tour_cost(tour, m.times)))
             history.append(value)
         return value
 
     rounds = config.orientation_rounds
     least = least_rotation(candidates.poses, config.home_angles, config)
-    # its rotation is the least one: a lazy matrix bounds and patches its legs with it
-    optimistic = replace(tm, times=tm.translation + least, rotation=least)
 
     def spent() -> bool:
         return deadline is not None and time.monotonic() > deadline
@@ -474,11 +475,16 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     for start in range(JOINT_STARTS):
         if spent():
             break
+        # its rotation is the least one: a lazy matrix bounds and patches its legs with it
+        # (its times are made for each start's solve alone: 200 MB at 5,000 MPs)
+        optimistic = replace(tm, times=tm.translation + least, rotation=least)
         try:
             tour = sequence(optimistic, mps, solver, MaxRuntime(seconds), seed + start,
                             params, bound=False)
         except NoFiniteTourError:  # this start found no tour of computed legs: the next
             continue
+        finally:
+            del optimistic
         current = np.inf
         for r in range(rounds):
             if spent():
@@ -494,14 +500,16 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
                                  params, bound=False)
             except NoFiniteTourError:
                 break
-            polished, order = polish(moved, again.tour)
+            del moved  # one round's matrix at a time
+            polished, order = polish(poses, again.tour)
             value = keep(polished, again, order)
+            del polished
             if report is not None:
                 report((start * rounds + r + 1) / (JOINT_STARTS * rounds))
             if not value < current - tol.time:
                 break
             current, tour = value, replace(again, tour=order)
-    return best_tm, best, history
+    return (tm if best_poses is None else with_poses(tm, best_poses, config)), best, history
 
 
 INSERT_TRIES = 60
@@ -518,7 +526,7 @@ MOVES_PER_MP = 5
 def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
                   workers: int = 1, fallback: Sequence[Pose] | None = None,
                   progress: Callable[[float], None] | None = None
-                  ) -> tuple[Sequencing, FloatArray, int]:
+                  ) -> tuple[Sequencing, int]:
     """Realise every leg of the tour with the whole assembly and move MPs off unsafe ones.
 
     An MP at the end of a leg that no safe route realises is taken out and put back where
@@ -537,12 +545,10 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
     Sequencing
         The safe tour (its result's cost is the realised time, its left-outs include the
         MPs no safe leg reaches).
-    times : (N, N) float
-        The matrix with the realised legs' times (A_inf for unsafe ones).
     moved : int
         MPs moved or left out.
     """
-    times = tm.times.copy()
+    realised: dict[tuple[int, int], float] = {}  # each leg's time as last realised (inf: unsafe)
     tour = list(seq.tour)
     legs.prefetch(itertools.pairwise([*tour, 0]), workers, progress)
 
@@ -561,7 +567,6 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
         poses[node - 1] = fallback[node - 1]
         tm = with_poses(tm, poses, legs.config)
         legs.repose(tm)
-        times[node, :], times[:, node] = tm.times[node, :], tm.times[:, node]
         return True
 
     dropped: dict[str, str] = {}
@@ -571,7 +576,7 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
 
     def safe(i: int, j: int) -> bool:
         leg = legs.leg(i, j)
-        times[i, j] = np.inf if leg is None else leg.time
+        realised[i, j] = np.inf if leg is None else leg.time
         return leg is not None
 
     def insert(node: int, places: int = INSERT_TRIES) -> bool:
@@ -620,10 +625,10 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
     for mp_id, why in list(dropped.items()):
         if why.endswith("keep meeting unsafe neighbours") and insert(index[mp_id]):
             del dropped[mp_id]
-    cost = float(sum(times[i, j] for i, j in itertools.pairwise([*tour, 0])))
+    cost = float(sum(realised[i, j] for i, j in itertools.pairwise([*tour, 0])))
     result = replace(seq.result, cost=cost)
     return replace(seq, tour=tour, result=result,
-                   inaccessible={**seq.inaccessible, **dropped}), times, moved
+                   inaccessible={**seq.inaccessible, **dropped}), moved
 
 
 def _realised_translation(legs: LegPlanner) -> FloatArray:
@@ -696,7 +701,7 @@ def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: C
         if not estimate < objective(here, seq) - tol.time:
             break
         legs.repose(trial_tm)
-        trial, _, moved = safe_sequence(trial_tm, mps, legs, replace(seq, tour=order),
+        trial, moved = safe_sequence(trial_tm, mps, legs, replace(seq, tour=order),
                                         workers, fallback)
         if (len(trial.inaccessible) > len(seq.inaccessible)
                 or not objective(legs.tm, trial) < objective(here, seq) - tol.time):
@@ -973,7 +978,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     report("legs", 0.0)
     seq = run_direction(seq, legs, workers)
     fallback = fixed_poses if tm.poses is not fixed_poses else None
-    seq, _, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback,
+    seq, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback,
                                    progress=lambda f: report("legs", 0.9 * f))
     if config.orientations == "joint":
         polish = (stop.seconds * POLISH_BUDGET_SHARE if isinstance(stop, MaxRuntime)
@@ -1035,7 +1040,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         repairs += 1
         t = time.perf_counter()
         seq = take_back_contacts(check.contacts, seq, mps, legs)
-        seq, _, moved = safe_sequence(tm, mps, legs, seq, workers, fallback)
+        seq, moved = safe_sequence(tm, mps, legs, seq, workers, fallback)
         tm = legs.tm
         rounds += moved
         times["legs"] += time.perf_counter() - t
