@@ -210,6 +210,9 @@ class _Bar:
         self.bar: tqdm[None] | None = None
 
     def __call__(self, stage: str, fraction: float) -> None:
+        if stage == "done":  # the plan's last report ends the last stage; no stage of its own
+            self.close()
+            return
         if stage != self.stage:
             self.close()
             self.stage, self.started = stage, time.perf_counter()

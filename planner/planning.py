@@ -52,6 +52,7 @@ from planner.sequencing import (
     StoppingCriterion,
     TourProblem,
     lower_bound,
+    passed,
     solve,
     tour_bound,
     tour_cost,
@@ -469,11 +470,8 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     rounds = config.orientation_rounds
     least = least_rotation(candidates.poses, config.home_angles, config)
 
-    def spent() -> bool:
-        return deadline is not None and time.monotonic() > deadline
-
     for start in range(JOINT_STARTS):
-        if spent():
+        if passed(deadline):
             break
         # its rotation is the least one: a lazy matrix bounds and patches its legs with it
         # (its times are made for each start's solve alone: 200 MB at 5,000 MPs)
@@ -487,7 +485,7 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
             del optimistic
         current = np.inf
         for r in range(rounds):
-            if spent():
+            if passed(deadline):
                 break
             poses = list(tm.poses)
             picks = assign_orientations(tour.tour, candidates.poses, config.home_angles, config)
@@ -689,7 +687,7 @@ def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: C
     moved_total = 0
     deadline = None if budget is None else time.monotonic() + budget
     for _ in range(POLISH_ROUNDS):
-        if deadline is not None and time.monotonic() > deadline:
+        if passed(deadline):
             break
         here = legs.tm
         translation = _realised_translation(legs)

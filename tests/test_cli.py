@@ -152,6 +152,7 @@ def test_progress_into_a_log_is_a_line_per_stage_not_a_redraw_per_report() -> No
     for stage in ("matrix", "sequence"):
         for k in range(1000):
             bar(stage, k / 1000)
+    bar("done", 1.0)  # the plan's last report: it closes the stage, it starts none
     bar.close()
     lines = log.getvalue().splitlines()
     assert len(lines) == 4 and lines[0] == "matrix ..." and lines[2] == "sequence ..."

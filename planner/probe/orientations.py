@@ -16,7 +16,6 @@ index grid; neither is a packaged algorithm with this cost model.
 from __future__ import annotations
 
 import itertools
-import time
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -35,6 +34,7 @@ from planner.points import MPSet
 from planner.probe.head import direction_of, index_grid, rotation_time
 from planner.probe.pose import Pose, ProbeShape, in_travel, measuring_moves_free
 from planner.probe.touches import measuring_path
+from planner.sequencing.stop import passed
 from planner.tolerances import tol
 
 
@@ -252,12 +252,9 @@ def least_rotation(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, 
     (n + 1, n + 1) float
         Home first; inf to and from MPs without candidates; 0 on the diagonal.
     """
-    keys = sorted({p.angles for c in choices for p in c if p.angles is not None}
-                  | {home_angles})
-    index = {a: k for k, a in enumerate(keys)}
-    angles = np.array(keys, dtype=np.float64)
-    between = rotation_time(angles[:, None, :], angles[None, :, :], config)  # (P, P)
-    member = np.zeros((len(choices) + 1, len(keys)), dtype=bool)
+    turns = _Turns(choices, [home_angles], config)
+    between, index = turns.time, turns.index  # (P, P) over the distinct angles
+    member = np.zeros((len(choices) + 1, len(index)), dtype=bool)
     member[0, index[home_angles]] = True
     for i, c in enumerate(choices):
         member[i + 1, [index[p.angles] for p in c if p.angles is not None]] = True
@@ -266,7 +263,7 @@ def least_rotation(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, 
     # each step a set's rows only (one (n, P, P) array took 1.6 GB and a loop over every
     # MP's targets minutes)
     sets, which = np.unique(member, axis=0, return_inverse=True)
-    start = np.array([between[row].min(axis=0) if row.any() else np.full(len(keys), np.inf)
+    start = np.array([between[row].min(axis=0) if row.any() else np.full(len(index), np.inf)
                       for row in sets])  # (S, P): from each set, the least to every angle
     table = np.full((len(sets), len(sets)), np.inf)
     for u, row in enumerate(sets):
@@ -514,7 +511,7 @@ def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
         moved = False
         where[line] = np.arange(len(line))
         for v in [int(w) for w in line if w != 0]:
-            if deadline is not None and time.monotonic() > deadline:
+            if passed(deadline):
                 break
             size = len(line)
             k = int(where[v])
@@ -609,7 +606,7 @@ def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
         moved = False
         start = 1
         while start < len(order):
-            if deadline is not None and time.monotonic() > deadline:
+            if passed(deadline):
                 break
             end = start
             while end + 1 < len(order) and at[order[end + 1]] == at[order[start]]:

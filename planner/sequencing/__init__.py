@@ -24,6 +24,7 @@ from planner.sequencing.stop import (
     MaxRuntime,
     NoImprovement,
     StoppingCriterion,
+    passed,
 )
 
 __all__ = [
@@ -46,6 +47,7 @@ __all__ = [
     "StoppingCriterion",
     "TourProblem",
     "lower_bound",
+    "passed",
     "solve",
     "solver_name",
     "solver_params",

@@ -12,6 +12,17 @@ class StoppingCriterion(Protocol):
     def __call__(self, best_cost: float) -> bool: ...
 
 
+def passed(deadline: float | None) -> bool:
+    """True once ``time.monotonic()`` is past ``deadline`` (None: no deadline, never).
+
+    Examples
+    --------
+    >>> passed(None), passed(0.0)
+    (False, True)
+    """
+    return deadline is not None and time.monotonic() > deadline
+
+
 class MaxRuntime:
     """Stop after ``seconds`` of wall-clock time from the first call.
 
