@@ -210,7 +210,8 @@ class _Bar:
         self.bar: tqdm[None] | None = None
 
     def __call__(self, stage: str, fraction: float) -> None:
-        if stage == "done":  # the plan's last report ends the last stage; no stage of its own
+        if stage == "done" or stage.endswith(" done"):  # a plan's (a cell machine's) last
+            # report ends its last stage; it is no stage of its own
             self.close()
             return
         if stage != self.stage:

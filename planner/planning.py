@@ -694,7 +694,8 @@ def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: C
         order, poses = improve(seq.tour, list(here.poses), candidates.poses, translation,
                                config.home_angles, config, deadline)
         trial_tm = with_poses(here, poses, config)
-        estimate = (tour_cost(order, translation) + tour_cost(order, trial_tm.rotation)
+        legs_at = np.array(order), np.roll(order, -1)  # leg by leg, without an (N, N) sum
+        estimate = (float((translation[legs_at] + trial_tm.rotation[legs_at]).sum())
                     + pose_cost([poses[v - 1] for v in order if v], config))
         if not estimate < objective(here, seq) - tol.time:
             break
@@ -968,8 +969,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
                              "orientation_rounds_kept": len(history) - 1,
                              "tour_cost_fixed_orientations": fixed_cost,
                              "tour_cost_joint_orientations": seq.result.cost}
-    # the fixed rule's matrix is dropped here: its (N, N) times and rotations are 400 MB at
-    # 5,000 MPs, and only its poses are read from now on
+    # no second reference to the fixed rule's matrix is kept (its (N, N) times and rotations
+    # are 400 MB at 5,000 MPs): only its poses are read from here on
     legs = LegPlanner(tm, checker, config, frame)
     times["sequence"] = time.perf_counter() - t
     t = time.perf_counter()

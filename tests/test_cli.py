@@ -158,6 +158,15 @@ def test_progress_into_a_log_is_a_line_per_stage_not_a_redraw_per_report() -> No
     assert len(lines) == 4 and lines[0] == "matrix ..." and lines[2] == "sequence ..."
     assert lines[1].startswith("matrix done in ") and lines[3].startswith("sequence done in ")
 
+    cell = io.StringIO()  # a cell names each machine's stages, its last report too
+    bar = _Bar(cell)
+    for stage in ("A legs", "A done", "B legs", "B done", "done"):
+        bar(stage, 0.5)
+    bar.close()
+    lines = cell.getvalue().splitlines()
+    assert [line.split(" in ")[0] for line in lines] == [
+        "A legs ...", "A legs done", "B legs ...", "B legs done"]
+
     class Terminal(io.StringIO):
         def isatty(self) -> bool:
             return True

@@ -147,7 +147,9 @@ def baseline_plan(tm: TimeMatrix, mps: MPSet, checker: CollisionChecker, config:
     Parameters
     ----------
     tm : TimeMatrix
-        With the fixed rule's poses (one per MP, the tip closest to its normal).
+        With the fixed rule's poses (one per MP, the tip closest to its normal). Only its
+        nodes, local paths and poses are read: the plan passes the present matrix with the
+        fixed rule's poses put in, whose times, rotations and angles are the chosen poses'.
     mps : MPSet
     checker : CollisionChecker
     config : PlanConfig

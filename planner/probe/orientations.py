@@ -427,13 +427,14 @@ def nearest_on_tour(translation: FloatArray, nodes: IntArray, places: int) -> In
     nodes : (n,) int
         The nodes, distinct.
     places : int
-        How many each; at most ``n`` (a node counts itself last, at inf).
+        How many each (``n`` when larger).
 
     Returns
     -------
     (n, min(places, n)) int
         Row k: nodes nearest ``nodes[k]``, in no particular order (a partition, not a
-        sort).
+        sort). A node counts itself at inf, as far as the nodes it has no local path to or
+        from: it is among its own nearest only when fewer than ``places`` others are finite.
     """
     places = min(places, len(nodes))
     nearest = np.empty((len(nodes), places), dtype=np.int64)
