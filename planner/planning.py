@@ -701,7 +701,7 @@ def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: C
             break
         legs.repose(trial_tm)
         trial, moved = safe_sequence(trial_tm, mps, legs, replace(seq, tour=order),
-                                        workers, fallback)
+                                     workers, fallback)
         if (len(trial.inaccessible) > len(seq.inaccessible)
                 or not objective(legs.tm, trial) < objective(here, seq) - tol.time):
             legs.repose(here)
@@ -949,7 +949,9 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         with _time_progress(lambda f: report("sequence", f), stop):
             seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
     orientation_stats: dict[str, float] = {}
-    fixed_poses = tm.poses  # the fixed rule's: the hand-programmed baseline's tips
+    # the fixed rule's poses (the hand-programmed baseline's tips), not its matrix: its
+    # (N, N) times and rotations are 400 MB at 5,000 MPs, and only the poses are read later
+    fixed_poses = tm.poses
     frame = head_frame(config.machine, mps.normals)
     if config.orientations == "joint":
         report("orientations", 0.0)
@@ -969,8 +971,6 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
                              "orientation_rounds_kept": len(history) - 1,
                              "tour_cost_fixed_orientations": fixed_cost,
                              "tour_cost_joint_orientations": seq.result.cost}
-    # no second reference to the fixed rule's matrix is kept (its (N, N) times and rotations
-    # are 400 MB at 5,000 MPs): only its poses are read from here on
     legs = LegPlanner(tm, checker, config, frame)
     times["sequence"] = time.perf_counter() - t
     t = time.perf_counter()
@@ -978,7 +978,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     seq = run_direction(seq, legs, workers)
     fallback = fixed_poses if tm.poses is not fixed_poses else None
     seq, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback,
-                                   progress=lambda f: report("legs", 0.9 * f))
+                                progress=lambda f: report("legs", 0.9 * f))
     if config.orientations == "joint":
         polish = (stop.seconds * POLISH_BUDGET_SHARE if isinstance(stop, MaxRuntime)
                   else None)
@@ -1059,8 +1059,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     # the baseline reads the nodes, the local paths and the poses alone: the present
     # matrix's (the same book and translation) with the fixed rule's poses
     base = baseline_plan(replace(tm, poses=list(fixed_poses)), mps, checker, config,
-                         body.bounds, seq.inaccessible,
-                         seq.tour)
+                         body.bounds, seq.inaccessible, seq.tour)
     times["assemble"] += time.perf_counter() - t
     report("done", 1.0)
     stats = {k: v for k, v in vars(tm.stats).items()}
