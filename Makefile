@@ -1,15 +1,34 @@
 # Two commands do all set-up: `make serve` (the service, example loaded) and `make test`.
+# Both install from requirements.lock (every package at the version CI tested); `make lock`
+# refreshes it.
 VENV ?= .venv
 PY := $(VENV)/bin/python
 PYTHON ?= python3
+LOCK := requirements.lock
 
-.PHONY: serve test bench example web clean
+.PHONY: serve test bench example web lock clean
 
-$(VENV)/.installed: pyproject.toml
-	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e ".[service,dev]"
+# The environment is made anew whenever the lock or pyproject.toml changes (venv --clear), so
+# nothing an older lock installed stays behind. pip and setuptools come from the lock too, and
+# the editable build uses them (no build isolation: an isolated build would take the newest
+# setuptools of the day).
+$(VENV)/.installed: pyproject.toml $(LOCK)
+	$(PYTHON) -m venv --clear $(VENV)
+	$(PY) -m pip install -q -c $(LOCK) pip setuptools
+	$(PY) -m pip install -q -c $(LOCK) --no-build-isolation -e ".[service,dev]"
 	touch $@
+
+# The newest versions within pyproject.toml's ranges, for Python 3.11 and later on any platform
+# (uv's universal resolution; pip installs the result as constraints). uv runs from a venv of
+# its own, so a lock that no longer installs can still be refreshed. pip and setuptools are
+# the installer and the build backend ([build-system] in pyproject.toml).
+lock:
+	rm -rf $(VENV)-lock && $(PYTHON) -m venv $(VENV)-lock
+	$(VENV)-lock/bin/python -m pip install -q uv
+	printf '%s\n' pip 'setuptools>=68' | $(VENV)-lock/bin/uv pip compile --quiet --upgrade \
+	  --universal --python-version 3.11 --extra service --extra dev \
+	  --custom-compile-command "make lock" -o $(LOCK) pyproject.toml -
+	rm -rf $(VENV)-lock
 
 # The 3D view's bundle (three.js) is built here when npm is available; without it the view
 # page cannot load and its browser test skips.
@@ -35,4 +54,4 @@ example: $(VENV)/.installed
 	$(VENV)/bin/probepath example -o examples/out
 
 clean:
-	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) $(VENV)-lock .pytest_cache .mypy_cache .ruff_cache
