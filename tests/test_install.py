@@ -15,6 +15,8 @@ import httpx
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+# the versions CI tested: the wheel's own requirements are ranges, the environment is locked
+LOCK = ROOT / "requirements.lock"
 
 
 def _run(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
@@ -31,13 +33,15 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
     source = tmp_path / "source"
     shutil.copytree(ROOT, source, ignore=shutil.ignore_patterns(
         ".venv", "build", "*.egg-info", "data", "node_modules", "__pycache__", ".*_cache", ".git"))
-    built = _run(sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", tmp_path / "whl",
-                 source, cwd=tmp_path)
+    # as the Dockerfile builds it: with the locked setuptools of this environment
+    built = _run(sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation",
+                 "-w", tmp_path / "whl", source, cwd=tmp_path)
     assert built.returncode == 0, built.stderr
     wheel = next((tmp_path / "whl").glob("probepath-*.whl"))
     venv.create(tmp_path / "venv", with_pip=True)
     bin_dir = tmp_path / "venv" / "bin"
-    installed = _run(bin_dir / "python", "-m", "pip", "install", "-q", wheel, cwd=tmp_path)
+    installed = _run(bin_dir / "python", "-m", "pip", "install", "-q", "-c", LOCK, wheel,
+                     cwd=tmp_path)
     if installed.returncode != 0 and ("No matching distribution" in installed.stderr
                                       or "NewConnectionError" in installed.stderr):
         pytest.skip(f"the package registry cannot be reached: {installed.stderr[-300:]}")
@@ -59,7 +63,7 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
 
     # the same wheel with the service extra runs the service from an empty folder: its
     # migrations and the view's bundle are inside it, and it plans the example
-    extra = _run(bin_dir / "python", "-m", "pip", "install", "-q", f"{wheel}[service]",
+    extra = _run(bin_dir / "python", "-m", "pip", "install", "-q", "-c", LOCK, f"{wheel}[service]",
                  cwd=tmp_path)
     assert extra.returncode == 0, extra.stderr
     port = _free_port()

@@ -42,11 +42,11 @@ def point_segment_distance(points: FloatArray, a: FloatArray, b: FloatArray) -> 
     dd = float(d @ d)
     rel = points - a
     if dd <= tol.zero_length**2:
-        result: FloatArray = np.linalg.norm(rel, axis=1)
-        return result
+        at_point: FloatArray = np.linalg.norm(rel, axis=1)
+        return at_point
     t = np.clip(rel @ d / dd, 0.0, 1.0)
-    result = np.linalg.norm(rel - t[:, None] * d, axis=1)
-    return result
+    along: FloatArray = np.linalg.norm(rel - t[:, None] * d, axis=1)
+    return along
 
 
 class NodeClearance:

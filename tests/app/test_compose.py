@@ -39,3 +39,17 @@ def test_compose_is_valid_and_names_only_known_settings() -> None:
     assert services["migrate"]["command"] == ["probepath", "migrate"]
     for name in ("api", "postgres", "redis"):
         assert "healthcheck" in services[name]
+
+
+def test_the_image_installs_from_the_lock_without_build_isolation() -> None:
+    """Every pip step of the Dockerfile applies requirements.lock, the lock is copied where the
+    service stage reads it, and the wheel is built with the locked setuptools (an isolated build
+    would take the newest of the day)."""
+    text = (ROOT / "Dockerfile").read_text().replace("\\\n", " ")
+    steps = [part.strip() for line in text.splitlines() if line.startswith("RUN ")
+             for part in line.removeprefix("RUN ").split("&&") if part.strip().startswith("pip ")]
+    assert len(steps) == 3, steps
+    for step in steps:
+        assert "-c requirements.lock" in step or "-c /wheels/requirements.lock" in step, step
+    assert "--no-build-isolation" in next(step for step in steps if step.startswith("pip wheel"))
+    assert "COPY requirements.lock /wheels/" in text
