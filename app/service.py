@@ -214,12 +214,12 @@ def read_mp_upload(filename: str, data: bytes, type_from_label: bool,
 def csv_template() -> str:
     """A CSV with the columns and one example row per MP type."""
     rows = [",".join((*CSV_COLUMNS, *OPTIONAL_COLUMNS)),
-            "S001,surface,1200,-850,900,0,-1,0,,,,,,,0.5",
-            "T001,trim,1250,-850,950,0,0,1,,,,,,,",
-            "H001,hole,1300,-850,700,0,-1,0,10,,,,,,0.1",
-            "M001,thread,1320,-850,700,0,-1,0,6.8,,,,,,",
-            "C001,circular_slot,1400,-850,700,0,-1,0,,8,16,1,0,0,",
-            "Q001,square_slot,1450,-850,700,0,-1,0,,8,20,0,0,1,"]
+            "S001,surface,1200,-850,900,0,-1,0,,,,,,,0.5,",
+            "T001,trim,1250,-850,950,0,0,1,,,,,,,,",
+            "H001,hole,1300,-850,700,0,-1,0,10,,,,,,0.1,",
+            "M001,thread,1320,-850,700,0,-1,0,6.8,,,,,,,1.5",
+            "C001,circular_slot,1400,-850,700,0,-1,0,,8,16,1,0,0,,",
+            "Q001,square_slot,1450,-850,700,0,-1,0,,8,20,0,0,1,,"]
     return "\n".join(rows) + "\n"
 
 

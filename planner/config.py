@@ -306,9 +306,18 @@ class PlanConfig(_Model):
     home_angles: tuple[float, float] = Field((0.0, 0.0), description="head (A, B) at home")
     collision_mode: CollisionMode = CollisionMode.BOTH
     touch_depth: float = Field(2.0, ge=0, description="tip centre below the surface for "
-                               "hole/slot touches, at most sheet_thickness")
-    sheet_thickness: float = Field(2.0, gt=0, description="material at holes and slots: "
-                                   "touches go no deeper")
+                               "hole/slot touches, at most half the sheet (mid-wall)")
+    sheet_thickness: float = Field(1.0, gt=0, description="the sheet holes and slots are cut "
+                                   "in, mm (an MP's own thickness wins): its rims and wall "
+                                   "are modelled, touches are at mid-wall at most")
+    feature_max_tilt: float | None = Field(
+        None, gt=0, le=90, description="holes and slots: the most the stylus may lean from "
+        "the feature's axis, deg (beyond what clears the rim; default: probe.max_touch_angle)")
+    openings: Literal["modelled", "ignored"] = Field(
+        "modelled", description="modelled: every part keeps its clearance from the rims and "
+        "walls of holes and slots; ignored: tip and stem are not checked inside them (the "
+        "rule before the openings were modelled, kept only to measure what the model "
+        "changes: its touches can strike a rim)")
     feature_margin: float = Field(0.5, ge=0, description="pre-hit points stay this far short "
                                   "of a hole's axis or a slot's centre line")
     min_approach: float = Field(0.5, gt=0, description="shortest approach distance inside a "

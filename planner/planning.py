@@ -34,6 +34,7 @@ from planner.paths.matrix import (
     with_via_points,
 )
 from planner.points import MPSet
+from planner.probe.feature_clearance import feature_report, worst_features
 from planner.probe.orientations import (
     Candidates,
     assign_orientations,
@@ -96,6 +97,9 @@ class PlanResult:
     :class:`planner.verify.Verification`); empty when it was not run."""
     machine: dict[str, Any] = field(default_factory=dict)
     """The machine model the plan is for (see :func:`planner.machine.describe_machine`)."""
+    features: list[dict[str, Any]] = field(default_factory=list)
+    """Each measured hole, thread and slot: its tilt and least rim distance (see
+    :func:`planner.probe.feature_clearance.feature_report`)."""
 
     @property
     def gap(self) -> float:
@@ -140,6 +144,9 @@ class PlanResult:
             lines.append(f"verifier: {v['moves']} moves replayed with the whole probe, "
                          f"{len(v['contacts'])} with a contact; least distance (mm) "
                          + ", ".join(f"{p} {d:.1f}" for p, d in least.items()))
+        worst = worst_features(self.features)
+        if worst:
+            lines.append(worst)
         lines.append("stages: " + ", ".join(f"{k} {v:.1f} s" for k, v in
                                             self.stage_seconds.items()))
         return "\n".join(lines)
@@ -169,7 +176,8 @@ class PlanResult:
                 "solver": self.solver, "tour_cost": self.tour_cost,
                 "lower_bound": self.lower_bound, "stage_seconds": self.stage_seconds,
                 "matrix_stats": self.matrix_stats, "solver_comparison": self.solver_comparison,
-                "verification": self.verification, "machine": self.machine}
+                "verification": self.verification, "machine": self.machine,
+                "features": self.features}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> PlanResult:
@@ -178,7 +186,7 @@ class PlanResult:
                    data["solver"], data["tour_cost"], data["lower_bound"],
                    dict(data["stage_seconds"]), dict(data["matrix_stats"]),
                    list(data.get("solver_comparison", [])), dict(data.get("verification", {})),
-                   dict(data.get("machine", {})))
+                   dict(data.get("machine", {})), list(data.get("features", [])))
 
     def save(self, path: str | Path) -> None:
         """Write the result as JSON."""
@@ -1072,5 +1080,11 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
         stats["lower_bound_seconds"] = bounds.last.seconds
     # what the tip-only matrix says the final tour costs, beside what its realised legs cost
     stats["tour_cost_on_matrix"] = tour_cost(seq.tour, tm.times)
+    index = {mp.id: i for i, mp in enumerate(mps)}
+    styli = {k: frame.stylus(np.asarray(tm.poses[index[k]].angles)) for k in optimised.sequence
+             if mps[index[k]].type.is_feature}
+    features = feature_report(mps, optimised.sequence, styli, config,
+                              verification.get("rim_distance") if verification else None)
     return PlanResult(optimised, base, solver, seq.result.cost, seq.bound, times, stats,
-                      comparison, verification, describe_machine(config, mps.normals))
+                      comparison, verification, describe_machine(config, mps.normals),
+                      features)

@@ -72,6 +72,9 @@ class MeasuringPoint(BaseModel):
     az: float | None = Field(default=None, allow_inf_nan=False)
     tolerance: float | None = Field(default=None, gt=0, allow_inf_nan=False,
                                     description="symmetric tolerance (mm) for the report")
+    thickness: float | None = Field(default=None, gt=0, allow_inf_nan=False,
+                                    description="the sheet a hole or slot is cut in (mm); "
+                                                "default: the plan's sheet_thickness")
 
     @model_validator(mode="before")
     @classmethod

@@ -30,6 +30,9 @@ class Tolerances:
     relative : float
         Relative change below which a value counts as unchanged (a lower bound that
         stopped improving, an angle just below a grid angle in grid steps).
+    clearance : float
+        mm: a part that keeps its clearance to within this keeps it (the pre-hit points of
+        the smallest holes keep exactly ``min_approach`` from the wall).
     fraction : float
         A position within this fraction of a size counts as on it: an angle within this
         fraction of the index step above a range's end is in the range, a point within
@@ -45,6 +48,7 @@ class Tolerances:
     time: float = 1e-9
     relative: float = 1e-9
     fraction: float = 1e-6
+    clearance: float = 1e-9
 
 
 tol = Tolerances()

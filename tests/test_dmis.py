@@ -128,3 +128,34 @@ def test_every_sensor_is_followed_by_its_stylus_direction_and_the_header_names_t
         assert lines[k + 1].startswith("$$ stylus direction ")
         got = [float(x) for x in lines[k + 1].removeprefix("$$ stylus direction ").split(",")]
         np.testing.assert_allclose(got, expected, atol=1e-6)
+
+
+def test_the_header_documents_the_openings_and_each_features_sheet(planned) -> None:
+    """The $$ header names the openings' model, the default sheet, the clearances inside a
+    feature and the stem's zone; each hole's and slot's FEAT is preceded by its own sheet
+    and touch depth (an MP's thickness where it has one, else the plan's, the depth at
+    mid-wall); with openings ignored the header says so and names no zone."""
+    import re
+
+    p, mps = planned
+    thick = MPSet([mp_.model_copy(update={"thickness": 1.6}) if mp_.id == "H" else mp_
+                   for mp_ in mps])
+    lines = write_dmis(p, thick, CFG).splitlines()
+    assert "$$ openings modelled, sheet 1 mm below the surface along -n" in lines
+    assert "$$ in a feature tip and stem keep 0.5 mm from rims and wall, probe body 3" in lines
+    assert ("$$ stem zone (depth + 1.25 + 0.5 + 1) / cos(tilt) mm from the tip centre"
+            in lines)
+    sheets = {}
+    for k, line in enumerate(lines):
+        got = re.match(r"F\(([^)]+)\)=FEAT/(CIRCLE|CPARLN)", line)
+        if got:
+            before = lines[k - 2] if lines[k - 1].startswith("TEXT/OPER") else lines[k - 1]
+            sheet = re.fullmatch(r"\$\$ sheet ([\d.]+) mm, touch depth ([\d.]+) mm", before)
+            assert sheet, before
+            sheets[got.group(1)] = (float(sheet.group(1)), float(sheet.group(2)))
+    labels = labels_for(thick.ids)
+    assert sheets[labels["H"]] == (1.6, 0.8)
+    assert {sheets[labels[k]] for k in ("M", "Q", "C")} == {(1.0, 0.5)}
+    ignored = write_dmis(p, mps, CFG.model_copy(update={"openings": "ignored"})).splitlines()
+    assert "$$ openings ignored, sheet 1 mm below the surface along -n" in ignored
+    assert not any(line.startswith("$$ stem zone") for line in ignored)

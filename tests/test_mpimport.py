@@ -81,3 +81,25 @@ def test_json_list_or_api_shape() -> None:
     assert read_json_points(bad).problems[0].where == "points[0]"
     with pytest.raises(InputError, match="JSON"):
         read_json_points("{nope")
+
+
+def test_a_features_sheet_thickness_and_a_tolerance_survive_the_csv(tmp_path: Path) -> None:
+    """The optional columns are written when some MP has them and read back; a thickness
+    of zero is refused naming the field."""
+    from planner.io.mps import read_mps_csv, write_mps_csv
+    from planner.points import MPSet
+
+    text = ("id,type,x,y,z,i,j,k,diameter,tolerance,thickness\n"
+            "H1,hole,0,0,0,0,0,1,10,0.1,1.6\nS1,surface,5,0,0,0,0,1,,,\n")
+    mps = read_csv_text(text).mpset()
+    assert mps[0].thickness == 1.6 and mps[0].tolerance == 0.1 and mps[1].thickness is None
+    write_mps_csv(mps, tmp_path / "back.csv")
+    header = (tmp_path / "back.csv").read_text().splitlines()[0]
+    assert header.endswith(",tolerance,thickness")
+    back = read_mps_csv(tmp_path / "back.csv")
+    assert [p.thickness for p in back] == [1.6, None]
+    plain = tmp_path / "plain.csv"
+    write_mps_csv(MPSet([mps[1]]), plain)
+    assert "thickness" not in plain.read_text().splitlines()[0]
+    bad = read_csv_text(text.replace(",1.6\n", ",0\n"))
+    assert [(p.field, "greater than 0" in p.reason) for p in bad.problems] == [("thickness", True)]

@@ -81,7 +81,7 @@ def test_touches_follow_the_mp_types() -> None:
     assert path.kinds.count("touch") == 1 and np.allclose(path.points[1], by_id["A"].position)
     path = measuring_path(by_id["H"], CFG)
     touches = path.points[1:][np.array(path.kinds) == "touch"]
-    centre = by_id["H"].position - CFG.touch_depth * by_id["H"].normal
+    centre = by_id["H"].position - path.depth * by_id["H"].normal
     assert len(touches) == CFG.hole_touches
     assert np.allclose(np.linalg.norm(touches - centre, axis=1), 5.0)
     assert measuring_path(by_id["Q"], CFG).kinds.count("touch") == 6

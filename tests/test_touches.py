@@ -31,7 +31,7 @@ def test_slot_touch_vectors_are_perpendicular_to_the_walls(kind: str) -> None:
     mp = _slot(kind)
     axis = np.array([1.0, 1.0, 0.0]) / np.sqrt(2)
     across = np.cross(mp.normal, axis)
-    centre = mp.position - CFG.touch_depth * mp.normal
+    centre = mp.position - measuring_path(mp, CFG).depth * mp.normal
     path = measuring_path(mp, CFG)
     sides, ends = path.touches[:4], path.touches[4:]
     for t in sides:
@@ -51,7 +51,7 @@ def test_hole_pre_hit_points_fit_inside_the_hole_on_their_own_side() -> None:
     where the stem would reach the far wall), and the approach is what is left."""
     mp = _hole(6.8)
     path = measuring_path(mp, CFG)
-    centre = mp.position - CFG.touch_depth * mp.normal
+    centre = mp.position - measuring_path(mp, CFG).depth * mp.normal
     assert path.approach == pytest.approx(3.4 - RADIUS - CFG.feature_margin)
     for t in path.touches:
         assert (t.prehit - centre) @ (t.point - centre) > 0  # on the touch's side
@@ -69,14 +69,19 @@ def test_a_hole_too_small_for_the_tip_says_so() -> None:
                        CFG) == ""
 
 
-def test_touches_go_no_deeper_than_the_sheet() -> None:
-    """With a 1 mm sheet the tip centre measures 1 mm below the surface, not touch_depth."""
+def test_touches_go_no_deeper_than_the_middle_of_the_wall() -> None:
+    """With a 1 mm sheet the tip centre measures 0.5 mm below the surface (the ball's
+    equator meets the wall between its rims), not touch_depth; an MP's own thickness wins;
+    a 6 mm sheet lets touch_depth (2 mm) stand."""
     thin = CFG.model_copy(update={"sheet_thickness": 1.0, "touch_depth": 3.0})
     mp = _hole(12.0)
     path = measuring_path(mp, thin)
-    assert path.depth == 1.0
+    assert path.depth == 0.5
     depths = [(mp.position - p) @ mp.normal for p in path.points]
-    assert max(depths) == pytest.approx(1.0)
+    assert max(depths) == pytest.approx(0.5)
+    own = mp.model_copy(update={"thickness": 1.6})
+    assert measuring_path(own, thin).depth == pytest.approx(0.8)
+    assert measuring_path(mp, CFG.model_copy(update={"sheet_thickness": 6.0})).depth == 2.0
 
 
 def test_the_approach_point_must_leave_the_ball_room_to_touch() -> None:

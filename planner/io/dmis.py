@@ -17,7 +17,8 @@ from planner.config import PlanConfig
 from planner.machine.model import head_frame, place_parts
 from planner.paths.assembly import Plan
 from planner.points import MeasuringPoint, MPSet, MPType
-from planner.probe.touches import measuring_path
+from planner.probe.feature_clearance import ZONE_MARGIN
+from planner.probe.touches import measuring_path, sheet_thickness
 
 MAX_LINE = 80
 
@@ -152,6 +153,16 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
         w.lines.append(f"$$ part {part.name}: {part.shape}, radius {part.radius:.6g}, "
                        f"length {part.length:.6g}, clearance {part.clearance:.6g}")
     w.lines.append("$$ APPRCH, RETRCT: from the ball at contact to the pre-hit point")
+    c = config.machine.clearances
+    w.lines.append(f"$$ openings {config.openings}, sheet {config.sheet_thickness:.6g} mm "
+                   "below the surface along -n")
+    w.lines.append("$$ a hole's or slot's own sheet and touch depth: $$ sheet before its FEAT")
+    if config.openings == "modelled":
+        w.lines.append(f"$$ in a feature tip and stem keep {c.touch:.6g} mm from rims and wall, "
+                       f"probe body {c.probe_body:.6g}")
+        w.lines.append(f"$$ stem zone (depth + {probe.stylus_diameter / 2:.6g} + {c.touch:.6g} + "
+                       f"{ZONE_MARGIN:.6g}) / cos(tilt) mm from the tip centre")
+        w.lines.append("$$   checked against the opening there, against the mesh beyond")
     w.approach_distance(config.safety_distance - probe.tip_diameter / 2)
     orientations = [config.home_angles]
     for m in plan.moves:
@@ -186,6 +197,9 @@ def _feature(w: _Writer, mp: MeasuringPoint, label: str, config: PlanConfig,
     path = measuring_path(mp, config)
     w.approach_distance(path.approach)
     n = mp.normal
+    if mp.type.is_feature:
+        w.lines.append(f"$$ sheet {sheet_thickness(mp, config):.6g} mm, touch depth "
+                       f"{path.depth:.6g} mm")
     pos = mp.position
     if mp.type in (MPType.SURFACE, MPType.TRIM):
         w.add(f"F({label})=FEAT/POINT,CART,{w.vec(pos)},{w.vec(n, 2)}")

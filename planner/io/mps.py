@@ -20,8 +20,9 @@ from planner.points import MeasuringPoint, MPSet, MPType
 
 CSV_COLUMNS = ("id", "type", "x", "y", "z", "i", "j", "k",
                "diameter", "width", "length", "ax", "ay", "az")
-OPTIONAL_COLUMNS = ("tolerance",)
-"""Columns of the MP CSV file, in order."""
+OPTIONAL_COLUMNS = ("tolerance", "thickness")
+"""Columns of the MP CSV file, in order; then the optional ones (a symmetric tolerance, a
+hole's or slot's own sheet thickness), written when some MP has them."""
 
 DES_CODES = {"S": MPType.SURFACE, "T": MPType.TRIM, "X": MPType.HOLE, "V": MPType.SQUARE_SLOT,
              "Q": MPType.SQUARE_SLOT}
@@ -214,18 +215,22 @@ def read_mp_file(filename: str, data: bytes, type_from_label: bool = False) -> I
 
 
 def write_mps_csv(mps: Iterable[MeasuringPoint], path: str | Path) -> None:
-    """Write MPs to a CSV file with the columns of :data:`CSV_COLUMNS`.
+    """Write MPs to a CSV file with the columns of :data:`CSV_COLUMNS` (and those of
+    :data:`OPTIONAL_COLUMNS` that some MP has).
 
     Parameters
     ----------
     mps : iterable of MeasuringPoint
     path : str or Path
     """
+    points = list(mps)
+    columns = CSV_COLUMNS + tuple(c for c in OPTIONAL_COLUMNS
+                                  if any(getattr(p, c) is not None for p in points))
     with open(path, "w", newline="", encoding="utf-8") as fh:
         writer = csv.writer(fh)
-        writer.writerow(CSV_COLUMNS)
-        for p in mps:
-            writer.writerow([_cell(getattr(p, c)) for c in CSV_COLUMNS])
+        writer.writerow(columns)
+        for p in points:
+            writer.writerow([_cell(getattr(p, c)) for c in columns])
 
 
 def _cell(value: object) -> str:

@@ -216,6 +216,18 @@ def place_parts(tip: FloatArray, stylus: FloatArray, frame: HeadFrame,
     return parts
 
 
+def without_tip_end(part: Part, cut: float) -> Part | None:
+    """A cylinder of the stylus (its axis towards the tip) less its first ``cut`` mm from
+    the tip's end, or None when nothing of it is left."""
+    if cut <= 0:
+        return part
+    if cut >= part.length:
+        return None
+    axis = part.rotation[:, 2]
+    return Part(part.name, part.shape, part.centre - 0.5 * cut * axis, part.rotation,
+                part.radius, part.length - cut, part.clearance)
+
+
 def farthest_along(part: Part, n: FloatArray) -> float:
     """The largest ``n . x`` over the part's surface (n a unit vector), mm; its clearance
     not included."""

@@ -26,6 +26,7 @@ from planner.machine.model import (
     pivot,
     place_parts,
     reach_from_pivot,
+    without_tip_end,
 )
 
 SLENDER = ("stem", "probe_body")
@@ -122,7 +123,8 @@ class AssemblySweep:
 
     def translation_is_free(self, a: FloatArray, b: FloatArray, stylus: FloatArray,
                             parts: tuple[str, ...] = TRAVEL_PARTS,
-                            clearances: dict[str, float] | None = None) -> bool:
+                            clearances: dict[str, float] | None = None,
+                            trims: dict[str, float] | None = None) -> bool:
         """True when the parts keep their clearances while the tip moves from a to b.
 
         Parameters
@@ -134,6 +136,9 @@ class AssemblySweep:
         clearances : dict, optional
             Part name to the clearance it keeps on this move instead of its own (the touch
             clearance of parts that enter a feature).
+        trims : dict, optional
+            Part name to the mm of it, from its end towards the tip, not swept (the stem's
+            part inside a feature's opening, which the feature's own model checks).
         """
         # a translation moves every part rigidly: place once, then shift the centres
         start = self._placed(a, stylus)
@@ -146,6 +151,13 @@ class AssemblySweep:
         for name, c in (clearances or {}).items():
             if name in start:
                 start[name] = replace(start[name], clearance=c)
+        for name, cut in (trims or {}).items():
+            if name in start:
+                kept = without_tip_end(start[name], cut)
+                if kept is None:
+                    del start[name]
+                else:
+                    start[name] = kept
         names = tuple(n for n in CHECK_ORDER if n in parts and n in start)
         travel = b - a
         length = float(np.linalg.norm(travel))

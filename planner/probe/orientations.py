@@ -33,7 +33,7 @@ from planner.parallel import map_in_workers
 from planner.points import MPSet
 from planner.probe.head import direction_of, index_grid, rotation_time
 from planner.probe.pose import Pose, ProbeShape, in_travel, measuring_moves_free
-from planner.probe.touches import measuring_path
+from planner.probe.touches import measuring_path, touch_cone
 from planner.sequencing.stop import passed
 from planner.tolerances import tol
 
@@ -174,7 +174,6 @@ def _candidate_chunk(state: Mapping[str, Any], chunk: IntArray) -> list[list[Pos
     dirs = frame.stylus(palette)
     shape = ProbeShape(config, frame)
     sweep = AssemblySweep(bvh, config, frame)
-    limit = np.cos(np.radians(probe.max_touch_angle)) - tol.cosine
     reach = probe.stylus_length + probe.body_length
     b_values = sorted({float(b) for a, b in palette if abs(a) > tol.angle_deg})
     out: list[list[Pose]] = []
@@ -186,6 +185,7 @@ def _candidate_chunk(state: Mapping[str, Any], chunk: IntArray) -> list[list[Pos
             continue
         cosines = -dirs @ mps.normals[i]
         path = measuring_path(mps[i], config)  # the same moves in every orientation
+        limit = np.cos(np.radians(touch_cone(mps[i], config))) - tol.cosine
         found = [pose]
         for g in np.flatnonzero(cosines >= limit).tolist():
             angles = (float(palette[g, 0]), float(palette[g, 1]))

@@ -14,8 +14,15 @@ from planner.geometry.bvh import BodyBVH
 from planner.machine.model import PART_NAMES, HeadFrame, Part, head_frame, place_parts
 from planner.machine.sweep import AssemblySweep, grown_solid
 from planner.points import MeasuringPoint, MPSet
+from planner.probe.feature_clearance import feature_clearance, stem_zone
 from planner.probe.head import index_grid
-from planner.probe.touches import MeasuringPath, feature_fit, measuring_path
+from planner.probe.touches import (
+    MeasuringPath,
+    feature_fit,
+    feature_name,
+    measuring_path,
+    touch_cone,
+)
 from planner.tolerances import tol
 
 
@@ -103,18 +110,41 @@ def in_travel(pivots: FloatArray, machine: MachineConfig) -> npt.NDArray[np.bool
 
 
 def measuring_moves_free(mp: MeasuringPoint, stylus: FloatArray, sweep: AssemblySweep,
-                         config: PlanConfig, path: MeasuringPath | None = None) -> bool:
+                         config: PlanConfig, path: MeasuringPath | None = None,
+                         opening_checked: bool = False) -> bool:
     """True when the assembly clears the body on every measuring move of ``mp``: touches
     stop where the ball meets the material; the stem keeps the touch clearance on touches
-    and retracts; tip and stem are not checked inside a feature. ``path``: the MP's
-    :func:`~planner.probe.touches.measuring_path`, when the caller has it already."""
+    and retracts.
+
+    Inside a hole or slot the opening is modelled (:func:`feature_clearance`): tip, stem
+    and probe body keep their clearance from its rims and wall, and the stem meets the
+    body's mesh only beyond :func:`stem_zone` (the mesh need not cut the opening). With
+    ``openings = "ignored"`` tip and stem are not checked inside a feature.
+
+    Parameters
+    ----------
+    mp : MeasuringPoint
+    stylus : (3,) float
+    sweep : AssemblySweep
+    config : PlanConfig
+    path : MeasuringPath, optional
+        The MP's :func:`~planner.probe.touches.measuring_path`, when the caller has it.
+    opening_checked : bool
+        The caller has found the opening clear already.
+    """
     path = path or measuring_path(mp, config)
     points, kinds = path.points, path.kinds
     radius = config.probe.tip_diameter / 2
     feature = mp.type.is_feature
-    parts: tuple[str, ...] = (("probe_body", "head", "ram") if feature
+    modelled = feature and config.openings == "modelled"
+    if modelled and not opening_checked and not feature_clearance(mp, stylus, config,
+                                                                  path).clear:
+        return False
+    parts: tuple[str, ...] = (("probe_body", "head", "ram") if feature and not modelled
                               else ("stem", "probe_body", "head", "ram"))
     touch = {"stem": config.machine.clearances.touch}
+    covered = float(np.sqrt(max(radius ** 2 - (config.probe.stylus_diameter / 2) ** 2, 0.0)))
+    trims = {"stem": stem_zone(mp, stylus, config) - covered} if modelled else None
     # the parts far from the body clear the whole path in one check (the stem's clearance
     # changes on the touches: it is swept move by move)
     far = sweep.clear_along(points, stylus, tuple(p for p in parts if p not in touch))
@@ -124,8 +154,8 @@ def measuring_moves_free(mp: MeasuringPoint, stylus: FloatArray, sweep: Assembly
         if kind == "touch":
             travel = end - start
             end = end - radius * travel / max(float(np.linalg.norm(travel)), radius)
-        lowered = touch if kind in ("touch", "retract") else None
-        if not sweep.translation_is_free(start, end, stylus, parts, lowered):
+        lowered = touch if kind in ("touch", "retract") or modelled else None
+        if not sweep.translation_is_free(start, end, stylus, parts, lowered, trims):
             return False
         start = end
     return True
@@ -167,40 +197,61 @@ def choose_poses(approach: FloatArray, normals: FloatArray, config: PlanConfig,
     dirs = frame.stylus(grid)
     shape = ProbeShape(config, frame)
     sweep = AssemblySweep(bvh, config, frame)
-    limit = np.cos(np.radians(probe.max_touch_angle))
     reach = probe.stylus_length + probe.body_length
     cosines = -normals @ dirs.T
     poses = []
     for i in range(len(approach)):
-        misfit = feature_fit(mps[i], config) if mps is not None else ""
+        mp = mps[i] if mps is not None else None
+        misfit = feature_fit(mp, config) if mp is not None else ""
         if misfit:
             poses.append(Pose(None, float("nan"), misfit))
             continue
+        cone = touch_cone(mp, config) if mp is not None else probe.max_touch_angle
         order = np.argsort(-cosines[i], kind="stable")
-        within = order[cosines[i, order] >= limit - tol.cosine]
+        within = order[cosines[i, order] >= np.cos(np.radians(cone)) - tol.cosine]
         if len(within) == 0:
             best = float(np.degrees(np.arccos(np.clip(cosines[i, order[0]], -1, 1))))
             poses.append(Pose(None, float("nan"),
-                              f"no head orientation within {probe.max_touch_angle:g} deg of the "
+                              f"no head orientation within {cone:g} deg of the "
                               f"normal (closest {best:.1f} deg)"))
             continue
         reachable = within[in_travel(approach[i] - reach * dirs[within], config.machine)]
         if len(reachable) == 0:
             poses.append(Pose(None, float("nan"),
                               f"out of the machine's travel: the head's pivot would be outside "
-                              f"it in all {len(within)} orientations within "
-                              f"{probe.max_touch_angle:g} deg"))
+                              f"it in all {len(within)} orientations within {cone:g} deg"))
             continue
-        pose = None
-        for g in reachable:
-            if bvh.any_collides(shape.place(approach[i], dirs[g])):
-                continue
-            if mps is None or measuring_moves_free(mps[i], dirs[g], sweep, config):
-                angle = float(np.degrees(np.arccos(np.clip(cosines[i, g], -1, 1))))
-                pose = Pose((float(grid[g, 0]), float(grid[g, 1])), angle)
-                break
-        poses.append(pose or Pose(None, float("nan"),
-                                  f"the probe collides with the body in all {len(reachable)} "
-                                  f"head orientations (at the approach point or on the "
-                                  f"measuring moves) within {probe.max_touch_angle:g} deg"))
+        poses.append(_first_free(i, reachable, approach, dirs, grid, cosines, mp, config,
+                                 bvh, shape, sweep, cone))
     return poses
+
+
+def _first_free(i: int, reachable: npt.NDArray[np.intp], approach: FloatArray,
+                dirs: FloatArray, grid: FloatArray, cosines: FloatArray,
+                mp: MeasuringPoint | None, config: PlanConfig, bvh: BodyBVH,
+                shape: ProbeShape, sweep: AssemblySweep, cone: float) -> Pose:
+    """MP i's first orientation of ``reachable`` (closest first) that clears the body at
+    the approach point, the feature's opening and the body on its measuring moves, or why
+    none does."""
+    modelled = mp is not None and mp.type.is_feature and config.openings == "modelled"
+    path = measuring_path(mp, config) if mp is not None else None
+    opening_clear = 0
+    for g in reachable:
+        if modelled:
+            assert mp is not None
+            if not feature_clearance(mp, dirs[g], config, path).clear:
+                continue
+            opening_clear += 1
+        if bvh.any_collides(shape.place(approach[i], dirs[g])):
+            continue
+        if mp is None or measuring_moves_free(mp, dirs[g], sweep, config, path,
+                                              opening_checked=modelled):
+            angle = float(np.degrees(np.arccos(np.clip(cosines[i, g], -1, 1))))
+            return Pose((float(grid[g, 0]), float(grid[g, 1])), angle)
+    if modelled and opening_clear == 0:
+        assert mp is not None
+        return Pose(None, float("nan"), f"no orientation clears the rim of the "
+                                        f"{feature_name(mp)} within {cone:g} deg")
+    return Pose(None, float("nan"), f"the probe collides with the body in all {len(reachable)} "
+                                    f"head orientations (at the approach point or on the "
+                                    f"measuring moves) within {cone:g} deg")

@@ -76,10 +76,42 @@ class MeasuringPath:
     depth: float
 
 
-def feature_depth(config: PlanConfig) -> float:
-    """Tip-centre depth below the surface for hole and slot touches: ``touch_depth``, never
-    deeper than ``sheet_thickness``."""
-    return min(config.touch_depth, config.sheet_thickness)
+def sheet_thickness(mp: MeasuringPoint, config: PlanConfig) -> float:
+    """The sheet ``mp``'s hole or slot is cut in: its own ``thickness``, else the plan's
+    ``sheet_thickness``, mm."""
+    return mp.thickness if mp.thickness is not None else config.sheet_thickness
+
+
+def feature_depth(mp: MeasuringPoint, config: PlanConfig) -> float:
+    """Tip-centre depth below the surface for a hole's or slot's touches: ``touch_depth``,
+    never below the middle of the wall (the ball's equator meets the wall between the rims,
+    as a programmer touches sheet metal)."""
+    return min(config.touch_depth, 0.5 * sheet_thickness(mp, config))
+
+
+def feature_name(mp: MeasuringPoint) -> str:
+    """A hole's or slot's size and kind in words, as a reason names it.
+
+    Examples
+    --------
+    >>> feature_name(MeasuringPoint(id="H", type="thread", x=0, y=0, z=0, i=0, j=0, k=1,
+    ...                             diameter=8.5))
+    '8.5 mm thread'
+    """
+    kind = mp.type.value.replace("_", " ")
+    if mp.type.needs_diameter:
+        return f"{mp.diameter:g} mm {kind}"
+    return f"{mp.width:g} x {mp.length:g} mm {kind}"
+
+
+def touch_cone(mp: MeasuringPoint, config: PlanConfig) -> float:
+    """The most the stylus may lean from -n to measure ``mp``, deg: ``probe.max_touch_angle``,
+    for holes and slots at most ``feature_max_tilt`` (what clears the rim is decided by
+    :mod:`planner.probe.feature_clearance`)."""
+    cone = config.probe.max_touch_angle
+    if mp.type.is_feature and config.feature_max_tilt is not None:
+        cone = min(cone, config.feature_max_tilt)
+    return cone
 
 
 def _half_opening(mp: MeasuringPoint) -> float | None:
@@ -187,7 +219,7 @@ def measuring_path(mp: MeasuringPoint, config: PlanConfig) -> MeasuringPath:
         touch = Touch(mp.position, n, q)
         return MeasuringPath(np.array([q, mp.position, q]), ["touch", "retract"], [touch],
                              approach, 0.0)
-    depth = feature_depth(config)
+    depth = feature_depth(mp, config)
     centre = mp.position - depth * n
     touches = _wall_touches(mp, config, centre, approach)
     points = [q, centre]

@@ -10,6 +10,7 @@ from planner.geometry.body import Body
 from planner.paths.assembly import Summary
 from planner.planning import PlanResult
 from planner.points import MPSet
+from planner.probe.feature_clearance import worst_features
 from planner.report.pictures import VIEWS, View, render
 
 STYLE = """body { font-family: sans-serif; margin: 2em; color: #222; }
@@ -94,6 +95,7 @@ Solver <b>{esc(result.solver)}</b>: tour {result.tour_cost:,.1f} s, lower bound
 {result.lower_bound:,.1f} s, gap {100 * result.gap:.2f}%. Stages: {stages}.</p>
 <p>Frame: machine coordinates, {esc(body.frame)}.</p>
 {_verification(result)}
+{_features(result)}
 <h2>Inspection time against hand programming (Table 4)</h2>
 <p>The baseline is a competent hand program of the same MPs: each MP's closest free tip,
 MPs grouped by tip, groups in order of the quickest turn, each swept nearest-neighbour,
@@ -107,6 +109,22 @@ Baseline {esc(result.baseline.summary.touch_line())}.<br>
 <h2>MPs left out</h2>
 <table><tr><th>MP</th><th>reason</th></tr>{left_rows or '<tr><td colspan="2">none</td></tr>'}
 </table>"""
+
+
+def _features(result: PlanResult) -> str:
+    """The holes and slots nearest their rims: the five with the least stem distance."""
+    if not result.features:
+        return ""
+    esc = html.escape
+    worst = sorted(result.features, key=lambda f: f["rim_distance"])[:5]
+    rows = "".join(
+        f"<tr><td>{esc(f['mp'])}</td><td>{esc(f['size'])}</td><td>{f['thickness']:g}</td>"
+        f"<td>{f['tilt']:.1f}</td><td>{f['rim_distance']:.2f}</td>"
+        f"<td>{f.get('verified_rim_distance', float('nan')):.2f}</td></tr>" for f in worst)
+    return (f"<h2>Holes and slots</h2><p>{esc(worst_features(result.features))}.</p>"
+            "<table><tr><th>MP</th><th>feature</th><th>sheet (mm)</th><th>tilt from the axis "
+            "(deg)</th><th>stem from the rims (mm)</th><th>verifier (mm)</th></tr>"
+            f"{rows}</table>")
 
 
 def _verification(result: PlanResult) -> str:

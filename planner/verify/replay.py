@@ -41,10 +41,16 @@ from planner.machine.model import (
 )
 from planner.parallel import map_in_workers
 from planner.paths.assembly import Move, Plan
-from planner.points import MPSet, MPType
+from planner.points import MeasuringPoint, MPSet, MPType
+from planner.probe.feature_clearance import ZONE_MARGIN
+from planner.verify.openings import Sheet
 
 MIN_STEP = 0.05
 """mm: the shortest advance; a clearance is certified to within this."""
+
+RIM_TOLERANCE = 1e-6
+"""mm: a part inside a feature that keeps its clearance from the opening to within this
+keeps it (the smallest holes' pre-hit points keep exactly min_approach from the wall)."""
 
 @dataclass(frozen=True)
 class Contact:
@@ -64,10 +70,10 @@ class Contact:
         What it should keep, mm.
     tip : (x, y, z)
         Where the tip centre was.
-    against : {"body", "keep-out"}
-        What it came too close to: the body, or the plane of the machine's keep-out (in a
-        cell, the other machine's side); ``distance`` is then to that plane, negative when
-        the part reaches across it.
+    against : {"body", "keep-out", "opening"}
+        What it came too close to: the body, the plane of the machine's keep-out (in a
+        cell, the other machine's side; ``distance`` is then to that plane, negative when
+        the part reaches across it), or the rims and wall of the hole or slot it measures.
     """
 
     move: int
@@ -98,6 +104,10 @@ class Verification:
     keep_out_distance : dict
         Part name to the least distance it kept from the keep-out's plane on any move,
         every part on every move (mm; empty without a keep-out).
+    rim_distance : dict
+        Hole, thread and slot MP id to the least distance the stem kept from the rims and
+        wall of its opening on the MP's measuring moves (mm; certified to within
+        :data:`planner.verify.openings.EPS`; empty with ``openings = "ignored"``).
     """
 
     moves: int = 0
@@ -106,6 +116,7 @@ class Verification:
     exempt: list[str] = field(default_factory=list)
     seconds: float = 0.0
     keep_out_distance: dict[str, float] = field(default_factory=dict)
+    rim_distance: dict[str, float] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -118,7 +129,8 @@ class Verification:
                 "contacts": [{**vars(c), "tip": list(c.tip)} for c in self.contacts],
                 "min_distance": self.min_distance, "exempt": self.exempt,
                 "seconds": self.seconds, "min_step": MIN_STEP,
-                "keep_out_distance": self.keep_out_distance}
+                "keep_out_distance": self.keep_out_distance,
+                "rim_distance": self.rim_distance}
 
     def summary(self) -> str:
         """A few lines: contacts by move kind and part, least distance of each part."""
@@ -134,6 +146,10 @@ class Verification:
             lines.append(f"  {part:10s} least distance {least:8.2f} mm")
         for part, d in self.keep_out_distance.items():
             lines.append(f"  {part:10s} least distance from the keep-out plane {d:8.2f} mm")
+        if self.rim_distance:
+            worst = sorted(self.rim_distance.items(), key=lambda item: item[1])[:5]
+            lines.append(f"  stem from the rims of {len(self.rim_distance)} holes and slots, "
+                         "the least: " + ", ".join(f"{mp} {d:.2f} mm" for mp, d in worst))
         return "\n".join(lines)
 
 
@@ -225,12 +241,20 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
     """
     t0 = time.perf_counter()
     frame = head_frame(config.machine, mps.normals)
+    modelled = config.openings == "modelled"
+    sheets = {mp.id: _sheet(mp, config) for mp in mps if mp.type.is_feature} if modelled else {}
     state = {"scene": _Scene(body, config), "frame": frame, "moves": plan.moves,
-             "types": {mp.id: mp.type for mp in mps}, "starts": _starts(plan, config, frame)}
+             "types": {mp.id: mp.type for mp in mps}, "starts": _starts(plan, config, frame),
+             "sheets": sheets}
+    inside = (["tip and stem inside holes, threads and slots against the body's mesh (it need "
+               "not cut the opening): the stem beyond its first (depth + stem radius + touch "
+               f"clearance + {ZONE_MARGIN:g} mm) / cos(tilt) from the tip centre meets the "
+               "mesh, and tip, stem and probe body keep their clearance from the opening's "
+               "own model (its rims and wall in the sheet)"] if modelled else
+              ["tip and stem on the measuring moves of holes, threads and slots (they enter "
+               "the feature, which the mesh need not model; openings = ignored)"])
     report = Verification(exempt=[
-        "the tip on touch and retract moves (it meets the material by design)",
-        "tip and stem on the measuring moves of holes, threads and slots (they enter the "
-        "feature, which the mesh need not model)"])
+        "the tip on touch and retract moves (it meets the material by design)", *inside])
     n = len(plan.moves)
     pieces = max(1, min(n, 4 * workers)) if workers > 1 else 1
     bounds = np.linspace(0, n, pieces + 1).round().astype(int)
@@ -245,6 +269,8 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
                 _record(report, name, kind, d)
         for name, d in part.keep_out_distance.items():
             report.keep_out_distance[name] = min(report.keep_out_distance.get(name, np.inf), d)
+        for mp_id, d in part.rim_distance.items():
+            report.rim_distance[mp_id] = min(report.rim_distance.get(mp_id, np.inf), d)
     report.seconds = time.perf_counter() - t0
     return report
 
@@ -286,13 +312,46 @@ def _replay(state: Mapping[str, Any], stretch: tuple[int, int]) -> Verification:
             _rotate(scene, report, k, move, tip, angles,
                     np.asarray(move.angles, dtype=np.float64), frame)
             continue
-        active = _active_parts(move, types.get(move.mp or ""))
-        lowered = {"stem"} if move.kind in ("touch", "retract") else set()
+        measuring = move.kind in ("position", "touch", "retract")
+        sheet = state["sheets"].get(move.mp or "") if measuring else None
+        active = _active_parts(move, types.get(move.mp or ""), sheet is not None)
+        lowered = {"stem"} if move.kind in ("touch", "retract") or sheet is not None else set()
         end = (state["starts"][k + 1][0] if k + 1 < len(state["moves"])
                else np.asarray(move.end, dtype=np.float64))
-        _translate(scene, report, k, move, tip, end, frame.stylus(angles), frame, active,
-                   lowered, config.machine.clearances.touch)
+        stylus = frame.stylus(angles)
+        inside = None
+        if sheet is not None:
+            inside = _Inside(sheet, _zone(sheet, stylus, config),
+                             ("stem", "probe_body") if move.kind != "position"
+                             else ("tip", "stem", "probe_body"))
+        _translate(scene, report, k, move, tip, end, stylus, frame, active, lowered,
+                   config.machine.clearances.touch, inside)
     return report
+
+
+@dataclass(frozen=True)
+class _Inside:
+    """A move inside a hole or slot: its sheet, the stem's first mm left to the sheet's
+    model, and the parts measured against the sheet."""
+
+    sheet: Sheet
+    zone: float
+    parts: tuple[str, ...]
+
+
+def _sheet(mp: MeasuringPoint, config: PlanConfig) -> Sheet:
+    return Sheet.around(mp, mp.thickness if mp.thickness is not None else config.sheet_thickness)
+
+
+def _zone(sheet: Sheet, stylus: FloatArray, config: PlanConfig) -> float:
+    """The stem's first mm from the tip centre checked against the sheet, not the mesh: as
+    the plan's ``$$`` header documents it, (depth + stem radius + touch clearance + margin)
+    over the cosine of the stylus's lean from the feature's axis, the depth mid-wall at
+    most."""
+    depth = min(config.touch_depth, sheet.thickness / 2)
+    cos = max(float(-stylus @ sheet.axes[2]), 1e-6)
+    return (depth + config.probe.stylus_diameter / 2 + config.machine.clearances.touch
+            + ZONE_MARGIN) / cos
 
 
 def _contact_point(start: FloatArray, target: FloatArray, radius: float) -> FloatArray:
@@ -306,9 +365,14 @@ def _contact_point(start: FloatArray, target: FloatArray, radius: float) -> Floa
     return result
 
 
-def _active_parts(move: Move, mp_type: MPType | None) -> tuple[str, ...]:
-    if move.kind in ("position", "touch", "retract") and mp_type is not None and mp_type.is_feature:
-        return tuple(p for p in PART_NAMES if p not in ("tip", "stem"))
+def _active_parts(move: Move, mp_type: MPType | None, modelled: bool) -> tuple[str, ...]:
+    """The parts measured against the body's mesh on ``move``."""
+    feature = mp_type is not None and mp_type.is_feature
+    if move.kind in ("position", "touch", "retract") and feature:
+        # the mesh need not cut the opening: the tip never meets it there, the stem beyond
+        # its zone when the opening is modelled
+        skip = ("tip",) if modelled else ("tip", "stem")
+        return tuple(p for p in PART_NAMES if p not in skip)
     if move.kind in ("touch", "retract"):
         return tuple(p for p in PART_NAMES if p != "tip")
     return PART_NAMES
@@ -322,12 +386,14 @@ def _record(report: Verification, part: str, kind: str, d: float) -> None:
 def _advance(scene: _Scene, report: Verification, k: int, move: Move,
              place: Callable[[float], list[Part]], bound: Callable[[str], float],
              tip_at: Callable[[float], FloatArray],
-             against_body: Collection[str] = PART_NAMES) -> None:
+             against_body: Collection[str] = PART_NAMES, inside: _Inside | None = None,
+             touch: float = 0.0) -> None:
     """Walk u from 0 to 1, re-measuring each part when its margin runs out.
 
     ``bound(part)`` is how far (mm) a point of the part moves at most per unit of u;
     ``place(u)`` every part at u. The parts in ``against_body`` are measured from the body;
-    every part from the keep-out's plane (no exemption: no part may reach across).
+    every part from the keep-out's plane (no exemption: no part may reach across); inside
+    a hole or slot, ``inside.parts`` from its sheet too (tip and stem keeping ``touch``).
     """
     due: dict[str, float] = {}
     u = 0.0
@@ -337,22 +403,23 @@ def _advance(scene: _Scene, report: Verification, k: int, move: Move,
             if due.get(part.name, 0.0) > u and u < 1.0:  # the end pose is always measured
                 continue
             margin = np.inf
-            for against, d in (("body", scene.distance(part) if part.name in against_body
-                                else np.inf), ("keep-out", scene.plane_distance(part))):
-                if not np.isfinite(d):
-                    continue
+            for against, d, keep in _measures(scene, part, against_body, inside, touch):
                 if against == "body":
                     _record(report, part.name, move.kind, d)
-                else:
+                elif against == "keep-out":
                     report.keep_out_distance[part.name] = min(
                         report.keep_out_distance.get(part.name, np.inf), d)
-                if d - part.clearance < 0:
+                elif part.name == "stem" and move.mp is not None:
+                    report.rim_distance[move.mp] = min(report.rim_distance.get(move.mp, np.inf),
+                                                       d)
+                slack = RIM_TOLERANCE if against == "opening" else 0.0
+                if d - keep < -slack:
                     t = tip_at(u)
                     report.contacts.append(Contact(
-                        k, move.kind, move.mp, part.name, d, part.clearance,
+                        k, move.kind, move.mp, part.name, d, keep,
                         (float(t[0]), float(t[1]), float(t[2])), against))
                     return
-                margin = min(margin, d - part.clearance)
+                margin = min(margin, d - keep)
             per_u = bound(part.name)
             due[part.name] = (u + max(margin, MIN_STEP) / per_u
                               if per_u > 0 and np.isfinite(margin) else np.inf)
@@ -361,21 +428,56 @@ def _advance(scene: _Scene, report: Verification, k: int, move: Move,
         u = min(1.0, min((due[p.name] for p in parts), default=1.0))
 
 
+def _measures(scene: _Scene, part: Part, against_body: Collection[str], inside: _Inside | None,
+              touch: float) -> list[tuple[str, float, float]]:
+    """(against, distance, clearance kept) of every finite distance the part is measured
+    by in this pose."""
+    out = []
+    if part.name in against_body:
+        body_part: Part | None = part
+        if inside is not None and part.name == "stem":
+            body_part = _beyond(part, inside.zone, scene.config)
+        if body_part is not None:
+            out.append(("body", scene.distance(body_part), part.clearance))
+    plane = scene.plane_distance(part)
+    if np.isfinite(plane):
+        out.append(("keep-out", plane, part.clearance))
+    if inside is not None and part.name in inside.parts:
+        keep = touch if part.name in ("tip", "stem") else part.clearance
+        out.append(("opening", inside.sheet.part_distance(part), keep))
+    return out
+
+
+def _beyond(stem: Part, zone: float, config: PlanConfig) -> Part | None:
+    """The stem less what lies within ``zone`` of the tip centre (None when that is all of
+    it): the part the body's mesh measures inside a feature."""
+    radius = config.probe.tip_diameter / 2
+    starts = float(np.sqrt(max(radius ** 2 - stem.radius ** 2, 0.0)))  # where it leaves the ball
+    cut = zone - starts
+    if cut <= 0:
+        return stem
+    if cut >= stem.length:
+        return None
+    toward_tip = stem.rotation[:, 2]
+    return replace(stem, centre=stem.centre - toward_tip * cut / 2, length=stem.length - cut)
+
+
 def _translate(scene: _Scene, report: Verification, k: int, move: Move, a: FloatArray,
                b: FloatArray, stylus: FloatArray, frame: HeadFrame, active: tuple[str, ...],
-               lowered: set[str], touch: float) -> None:
+               lowered: set[str], touch: float, inside: _Inside | None = None) -> None:
     travel = float(np.linalg.norm(b - a))
     # a translation moves every part rigidly: place them once, then shift their centres
+    wanted = set(active) | set(inside.parts if inside is not None else ())
     start = [p if p.name not in lowered else replace(p, clearance=touch)
              for p in place_parts(a, stylus, frame, scene.config)
-             if p.name in active or scene.plane is not None]
+             if p.name in wanted or scene.plane is not None]
 
     def place(u: float) -> list[Part]:
         shift = u * (b - a)
         return [replace(p, centre=p.centre + shift) for p in start]
 
     _advance(scene, report, k, move, place, lambda name: travel, lambda u: a + u * (b - a),
-             active)
+             active, inside, touch)
 
 
 def _rotate(scene: _Scene, report: Verification, k: int, move: Move, tip: FloatArray,
