@@ -38,16 +38,11 @@ BEFORE = {"openings": "ignored", "sheet_thickness": 4.0}
 
 
 def styli(result: PlanResult, mps: MPSet, config: PlanConfig) -> dict[str, np.ndarray]:
-    """Each measured MP's stylus direction, as the program's moves turn the head."""
+    """Each measured MP's stylus direction: the head's angles on its measuring moves."""
     frame = head_frame(config.machine, mps.normals)
-    angles = config.home_angles
-    out: dict[str, np.ndarray] = {}
-    for move in result.plan.moves:
-        if move.kind == "rotate" and move.angles is not None:
-            angles = move.angles
-        elif move.mp is not None and move.mp not in out:
-            out[move.mp] = frame.stylus(np.asarray(angles))
-    return out
+    return {m.mp: frame.stylus(np.asarray(m.angles)) for m in result.plan.moves
+            if m.kind in ("position", "touch", "retract") and m.mp is not None
+            and m.angles is not None}
 
 
 def report(label: str, result: PlanResult, body: Body, mps: MPSet, config: PlanConfig,

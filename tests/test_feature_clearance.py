@@ -209,3 +209,36 @@ def test_the_verifier_ignores_the_openings_only_when_told() -> None:
     body = combine(rectangle((900, 900, -500), (50, 0, 0), (0, 50, 0)))
     found = verify_plan(plan, MPSet([mp]), body, config)
     assert found.ok and not found.rim_distance
+
+
+def test_a_plan_reports_each_features_tilt_and_rim_distance_as_the_verifier_measured() -> None:
+    """Through the planner on a pocketed plate: every measured hole and slot is in
+    plan.json's features with its tilt and the stem's least rim distance, which the
+    verifier's own model confirms to within its certificate; the summary and the report
+    name the nearest; the DMIS program's header names the sheet."""
+    from planner.io.dmis import write_dmis
+    from planner.planning import PlanResult, plan
+    from planner.report.html import report_html
+    from planner.sequencing import MaxIterations
+    from tests.scenes import mp as record
+    from tests.scenes import wall_and_pocket
+
+    mps = MPSet([{**record("H", (40, -30, 0), (0, 0, 1), "hole"), "diameter": 10},
+                 {**record("M", (60, 30, 0), (0, 0, 1), "thread"), "diameter": 6.8},
+                 {**record("C", (140, 30, 0), (0, 0, 1), "circular_slot"), "width": 8,
+                  "length": 16, "ax": 0, "ay": 1, "az": 0},
+                 record("A", (50, 0, 0), (0, 0, 1))])
+    config = PlanConfig(home=(100.0, 0.0, 300.0))
+    result = plan(wall_and_pocket(), mps, config, stop=MaxIterations(20), workers=1)
+    assert {f["mp"] for f in result.features} == {"H", "M", "C"}
+    for f in result.features:
+        assert 0.0 <= f["tilt"] <= 45.0 and f["thickness"] == 1.0
+        assert f["rim_distance"] >= config.machine.clearances.touch - 1e-9
+        assert f["verified_rim_distance"] == pytest.approx(f["rim_distance"], abs=2e-3)
+    again = PlanResult.from_dict(result.to_dict())
+    assert again.features == result.features
+    nearest = min(result.features, key=lambda f: f["rim_distance"])["mp"]
+    assert "holes and slots: 3 measured" in result.summary()
+    assert nearest in result.summary().split("holes and slots:")[1]
+    assert "Holes and slots" in report_html(result, wall_and_pocket(), mps)
+    assert "$$ sheet 1 mm, touch depth 0.5 mm" in write_dmis(result.plan, mps, config)

@@ -127,3 +127,14 @@ def test_drivaer_side_on_a_horizontal_arm_is_measured_and_replays_clean() -> Non
     assert result.plan.summary.measured >= 0.95 * len(mps), result.plan.summary.inaccessible
     assert result.verification["contacts"] == []
     assert result.machine["kind"] == "horizontal_arm"
+    # holes and slots: none taken back by the verifier (the pose check saw the same rims),
+    # and every measured one keeps the stem off its rims in the verifier's own model
+    features = {mp.id for mp in mps if mp.type.is_feature}
+    taken_back = [k for k, why in result.plan.summary.inaccessible.items()
+                  if k in features and why.startswith("the verifier")]
+    assert taken_back == []
+    measured = features & set(result.plan.sequence)
+    rims = result.verification["rim_distance"]
+    assert measured and set(rims) == measured
+    assert min(rims.values()) >= config.machine.clearances.touch - 1e-3
+    assert {f["mp"] for f in result.features} == measured
