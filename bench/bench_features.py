@@ -11,7 +11,8 @@ contact against an opening). Prints per scene and build: MPs measured, holes and
 measured (and the rim's reasons for those left out), the inspection time, the mean and
 largest tilt from the feature axis, the least rim distance and the rim contacts. The
 DrivAer scene needs ../shared/data (skipped without it). Run:
-``.venv/bin/python bench/bench_features.py [--time-limit 10] [--scenes example,drivaer]``.
+``.venv/bin/python bench/bench_features.py [--time-limit 10] [--scenes example,drivaer]
+[--builds before,after]``.
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ from planner.verify import verify_plan
 
 DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
 BEFORE = {"openings": "ignored", "sheet_thickness": 4.0}
+BUILDS = ["before", "after"]
 
 
 def styli(result: PlanResult, mps: MPSet, config: PlanConfig) -> dict[str, np.ndarray]:
@@ -62,7 +64,8 @@ def report(label: str, result: PlanResult, body: Body, mps: MPSet, config: PlanC
     rims = collections.Counter(why.split(" within")[0] for k, why in s.inaccessible.items()
                                if types[k].is_feature and "rim" in why)
     print(f"  {label:6s} {s.measured} MPs measured, holes and slots {len(features)} of {total}; "
-          f"inspection {s.total_time:.1f} s; wall {wall:.1f} s")
+          f"inspection {s.total_time:.1f} s ({s.rotations} rotations, {s.rotation_time:.1f} s "
+          f"turning); wall {wall:.1f} s")
     print(f"         tilt from the axis {np.mean(tilts):.1f} deg mean, {max(tilts):.1f} max; "
           f"least rim distance (stem) {least['rim_distance']:.2f} mm ({least['mp']}, "
           f"{least['tilt']:.1f} deg); replay with the rims: {len(rim_moves)} moves with a "
@@ -76,6 +79,8 @@ def run(name: str, body: Body, mps: MPSet, base: PlanConfig, seconds: float) -> 
     print(f"{name}: {len(mps)} MPs, {sum(1 for mp in mps if mp.type.is_feature)} holes and "
           f"slots, {base.machine.kind.value}")
     for label, config in (("before", base.model_copy(update=BEFORE)), ("after", base)):
+        if label not in BUILDS:
+            continue
         t = time.perf_counter()
         result = plan(body, mps, config, stop=MaxRuntime(seconds))
         report(label, result, body, mps, config, time.perf_counter() - t)
@@ -85,7 +90,9 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--time-limit", type=float, default=10.0)
     ap.add_argument("--scenes", default="example,drivaer")
+    ap.add_argument("--builds", default="before,after")
     args = ap.parse_args()
+    BUILDS[:] = args.builds.split(",")
     scenes = args.scenes.split(",")
     if "example" in scenes:
         body, mps = example()

@@ -242,3 +242,16 @@ def test_a_plan_reports_each_features_tilt_and_rim_distance_as_the_verifier_meas
     assert nearest in result.summary().split("holes and slots:")[1]
     assert "Holes and slots" in report_html(result, wall_and_pocket(), mps)
     assert "$$ sheet 1 mm, touch depth 0.5 mm" in write_dmis(result.plan, mps, config)
+
+
+def test_the_verifiers_sheet_is_within_its_certificate_where_a_stem_grazes_a_rim() -> None:
+    """A long axis through the rim's edge (true distance 0): the branch and bound returns a
+    distance reached no more than EPS above it, which is why the replay asks the clearance
+    of the distance less EPS."""
+    from planner.verify.openings import EPS
+
+    sheet = Sheet(np.zeros(3), np.eye(3), 5.0, 0.0, False, 1.5)
+    a = np.array([-35.838782253983275, 0, -40.838782253983275])
+    b = np.array([31.62184304295729, 0, 26.62184304295729])
+    assert Opening(np.zeros(3), np.eye(3), 5.0, 0.0, False, 1.5).segment_distance(a, b) == 0.0
+    assert 0.0 <= sheet.axis_distance(a, b) <= EPS

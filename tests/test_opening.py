@@ -133,3 +133,13 @@ def test_segment_segment_distance_of_parallel_and_crossing_segments() -> None:
                                     np.array([0.0, -1, 0]), np.array([0.0, 1, 0])) == 0.0
     assert segment_segment_distance(z, np.array([1.0, 0, 0]), np.array([3.0, 0, 0]),
                                     np.array([5.0, 0, 0])) == pytest.approx(2.0)
+
+
+def test_a_segment_nearly_along_a_slots_straight_rim_is_not_farther_than_its_middle() -> None:
+    """A 40 mm segment microns above a square slot's side and all but parallel to it (the
+    case where a e - b^2 cancels): its distance is no more than its middle point's."""
+    slot = Opening(np.zeros(3), FRAME, 4.0, 25.0, True, THICKNESS)
+    a = np.array([-20.0, 3.9998611088532066, 4.08857362245366e-06])
+    b = np.array([20.0, 3.9999959114263772, 0.00013889114679333067])
+    middle = float(slot.distance(((a + b) / 2)[None])[0])
+    assert slot.segment_distance(a, b) <= middle + 1e-12

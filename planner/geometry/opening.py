@@ -277,7 +277,9 @@ def segment_segment_distances(p0: FloatArray, p1: FloatArray, q0: FloatArray,
 
     The squared distance is a convex quadratic over the unit square of the two segments'
     parameters: its minimum is the unconstrained one when that lies inside, else on an edge
-    (one parameter at 0 or 1, the other clamped to its own best).
+    (one parameter at 0 or 1, the other clamped to its own best). The unconstrained one is
+    taken through cross products (|d1 x d2|^2 rather than a e - b^2, which cancels for
+    nearly parallel segments, such as a stem along a slot's straight rim).
     """
     d1, d2, r = p1 - p0, q1 - q0, p0 - q0
     a, e, b = (d1 * d1).sum(axis=1), (d2 * d2).sum(axis=1), (d1 * d2).sum(axis=1)
@@ -288,10 +290,12 @@ def segment_segment_distances(p0: FloatArray, p1: FloatArray, q0: FloatArray,
         return result
 
     with np.errstate(divide="ignore", invalid="ignore"):
-        det = a * e - b * b
-        inside = det > 1e-12 * np.maximum(a * e, 1e-300)
-        s_in = np.where(inside, (b * f - c * e) / np.where(inside, det, 1.0), 0.0)
-        t_in = np.where(inside, (a * f - b * c) / np.where(inside, det, 1.0), 0.0)
+        normal = np.cross(d1, d2)
+        det = (normal * normal).sum(axis=1)
+        inside = det > 1e-30 * np.maximum(a * e, 1e-300)
+        safe = np.where(inside, det, 1.0)
+        s_in = np.where(inside, (np.cross(-r, d2) * normal).sum(axis=1) / safe, 0.0)
+        t_in = np.where(inside, (np.cross(-r, d1) * normal).sum(axis=1) / safe, 0.0)
         inside &= (s_in >= 0) & (s_in <= 1) & (t_in >= 0) & (t_in <= 1)
         best = np.where(inside, at(s_in, t_in), np.inf)
         for s_end in (0.0, 1.0):

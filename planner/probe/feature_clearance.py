@@ -33,9 +33,9 @@ ZONE_MARGIN = 1.0
 """mm: how far above the surface's tangent plane at a feature the stem's grown surface is
 where the mesh takes over (room for the mesh's uncut opening on a curved panel)."""
 
-EXACT_WITHIN = 10.0
-"""mm: distances from an opening's material are exact below this (a part farther away is
-reported as at least this far)."""
+EXACT_BEYOND = 10.0
+"""mm: a part's distance from an opening's material is exact up to this beyond the largest
+radius plus clearance of the parts measured (farther, a lower bound at least that far)."""
 
 FEATURE_PARTS = ("tip", "stem", "probe_body")
 """The parts measured against a feature's opening (the head and the ram stay far above it
@@ -52,8 +52,8 @@ class FeatureClearance:
         The stylus's lean from the feature's axis (-n), deg.
     distance : dict
         Part name to the least distance of its surface from the material over the MP's
-        measuring moves (the tip's touches and retracts excepted), mm: exact below
-        :data:`EXACT_WITHIN`, else at least that.
+        measuring moves (the tip's touches and retracts excepted), mm: exact up to
+        :data:`EXACT_BEYOND` beyond what any part must keep, a lower bound farther.
     margin : float
         The least of distance minus the part's clearance there, mm.
     """
@@ -148,8 +148,9 @@ def feature_clearance(mp: MeasuringPoint, stylus: FloatArray, config: PlanConfig
     part = np.array(owner)
     radii = np.array([radius] + [v[2] for v in axes.values()])
     kept = np.array([c.touch] + [v[3] for v in axes.values()])
-    distance = opening.segment_distances(np.array(starts), np.array(ends),
-                                         EXACT_WITHIN) - radii[part]
+    # exact wherever a part could come within its clearance, and a little beyond
+    exact = float((radii + kept).max()) + EXACT_BEYOND
+    distance = opening.segment_distances(np.array(starts), np.array(ends), exact) - radii[part]
     least = np.full(len(FEATURE_PARTS), np.inf)
     np.minimum.at(least, part, distance)
     margin = float((distance - kept[part]).min())

@@ -72,6 +72,11 @@ cover at the full limit gives the fewest orientations, the tighter ones orientat
 suit MPs the wide cover serves only at the cone's edge (where the pose is often blocked)."""
 
 
+FEATURE_COVER = 16.0
+"""deg: the cone of the holes' and slots' own cover in the palette, within what clears a rim
+(about 20 deg with the defaults' 1 mm sheet, less in thicker ones)."""
+
+
 @dataclass(frozen=True)
 class Candidates:
     """Per MP, the orientations it may be measured in, the fixed rule's first.
@@ -96,7 +101,8 @@ class Candidates:
 def orientation_palette(mps: MPSet, fixed: Sequence[Pose], config: PlanConfig,
                         frame: HeadFrame) -> FloatArray:
     """The orientations every MP's candidates are drawn from: those of greedy touch-cone
-    covers at :data:`COVER_LIMITS` of the touch limit, then those the fixed rule gives some
+    covers at :data:`COVER_LIMITS` of the touch limit and of one over the holes and slots at
+    :data:`FEATURE_COVER`, then those the fixed rule gives some
     MP (each is free somewhere), the ones it gives most MPs first, to at most
     ``config.orientation_palette_size`` in all.
 
@@ -115,6 +121,13 @@ def orientation_palette(mps: MPSet, fixed: Sequence[Pose], config: PlanConfig,
     picked: dict[tuple[float, float], None] = {}  # insertion-ordered: covers first
     for g in COVER_LIMITS:
         for a, b in grid[cone_cover(mps.normals, dirs, g * probe.max_touch_angle)]:
+            picked[(float(a), float(b))] = None
+    # holes and slots take a stylus near their axis (what clears the rim): a cover of
+    # their own, so groups of them share an orientation they can all use
+    features = np.array([mp.type.is_feature for mp in mps], dtype=bool)
+    if features.any():
+        cone = min(FEATURE_COVER, *(touch_cone(mp, config) for mp in mps if mp.type.is_feature))
+        for a, b in grid[cone_cover(mps.normals[features], dirs, cone)]:
             picked[(float(a), float(b))] = None
     used = Counter(p.angles for p in fixed if p.angles is not None)
     for angles, _ in sorted(used.items(), key=lambda item: (-item[1], item[0])):

@@ -95,7 +95,7 @@ class Sheet:
         lo = np.arange(pieces) / pieces
         width = np.full(pieces, 1.0 / pieces)
         best = float(self.point_distance(np.array([a, b])).min())
-        while len(lo):
+        while len(lo) and best > 0:
             mid = lo + width / 2
             d = self.point_distance(a + mid[:, None] * (b - a))
             best = min(best, float(d.min()))
@@ -107,7 +107,8 @@ class Sheet:
 
     def part_distance(self, part: Part) -> float:
         """How far the part's surface keeps from the material, mm (a cylinder taken as the
-        capsule around it: never farther than the cylinder is)."""
+        capsule around it: never farther than the cylinder is; along an axis a distance
+        reached, the least at most :data:`EPS` less)."""
         if part.shape == "sphere":
             return float(self.point_distance(part.centre[None])[0]) - part.radius
         axis = part.rotation[:, 2] * part.length / 2

@@ -43,7 +43,7 @@ from planner.parallel import map_in_workers
 from planner.paths.assembly import Move, Plan
 from planner.points import MeasuringPoint, MPSet, MPType
 from planner.probe.feature_clearance import ZONE_MARGIN
-from planner.verify.openings import Sheet
+from planner.verify.openings import EPS, Sheet
 
 MIN_STEP = 0.05
 """mm: the shortest advance; a clearance is certified to within this."""
@@ -443,7 +443,10 @@ def _measures(scene: _Scene, part: Part, against_body: Collection[str], inside: 
     if np.isfinite(plane):
         out.append(("keep-out", plane, part.clearance))
     if inside is not None and part.name in inside.parts:
-        keep = touch if part.name in ("tip", "stem") else part.clearance
+        # the sheet's distance along an axis is one reached, the least up to EPS less: the
+        # clearance is asked of that lower bound
+        keep = (touch if part.name in ("tip", "stem") else part.clearance) + (
+            EPS if part.shape != "sphere" else 0.0)
         out.append(("opening", inside.sheet.part_distance(part), keep))
     return out
 
