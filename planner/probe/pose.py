@@ -248,10 +248,15 @@ def _first_free(i: int, reachable: npt.NDArray[np.intp], approach: FloatArray,
                                               opening_checked=modelled):
             angle = float(np.degrees(np.arccos(np.clip(cosines[i, g], -1, 1))))
             return Pose((float(grid[g, 0]), float(grid[g, 1])), angle)
-    if modelled and opening_clear == 0:
+    if modelled:
         assert mp is not None
-        return Pose(None, float("nan"), f"no orientation clears the rim of the "
-                                        f"{feature_name(mp)} within {cone:g} deg")
+        if opening_clear == 0:
+            return Pose(None, float("nan"), f"no orientation clears the rim of the "
+                                            f"{feature_name(mp)} within {cone:g} deg")
+        return Pose(None, float("nan"), f"the probe collides with the body in all "
+                                        f"{opening_clear} head orientations that clear the rim "
+                                        f"of the {feature_name(mp)} (of {len(reachable)} within "
+                                        f"{cone:g} deg)")
     return Pose(None, float("nan"), f"the probe collides with the body in all {len(reachable)} "
                                     f"head orientations (at the approach point or on the "
                                     f"measuring moves) within {cone:g} deg")
