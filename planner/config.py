@@ -314,10 +314,11 @@ class PlanConfig(_Model):
         None, gt=0, le=90, description="holes and slots: the most the stylus may lean from "
         "the feature's axis, deg (beyond what clears the rim; default: probe.max_touch_angle)")
     openings: Literal["modelled", "ignored"] = Field(
-        "modelled", description="modelled: every part keeps its clearance from the rims and "
-        "walls of holes and slots; ignored: tip and stem are not checked inside them (the "
-        "rule before the openings were modelled, kept only to measure what the model "
-        "changes: its touches can strike a rim)")
+        "modelled", description="modelled: tip and stem keep the touch clearance, the probe "
+        "body its own, from the rims and walls of holes and slots; ignored: tip and stem are "
+        "not checked inside them, as before the openings were modelled (touches at today's "
+        "depth; sheet_thickness 4 gives the old 2 mm), kept only to measure what the model "
+        "changes: its touches can strike a rim")
     feature_margin: float = Field(0.5, ge=0, description="pre-hit points stay this far short "
                                   "of a hole's axis or a slot's centre line")
     min_approach: float = Field(0.5, gt=0, description="shortest approach distance inside a "

@@ -787,7 +787,8 @@ def take_back_contacts(contacts: list[Contact], seq: Sequencing, mps: MPSet,
         if c.kind in MEASURING_KINDS and c.mp is not None:
             if node in tour:
                 tour.remove(node)
-                what = "body" if c.against == "body" else "keep-out's plane"
+                what = {"body": "body", "opening": "rims and wall of its opening"}.get(
+                    c.against, "keep-out's plane")
                 dropped[c.mp] = (f"the verifier found the {c.part} {c.distance:.2f} mm from the "
                                  f"{what} (clearance {c.clearance:g} mm) on a {c.kind} move")
         elif node in previous:

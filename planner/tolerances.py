@@ -33,6 +33,10 @@ class Tolerances:
     clearance : float
         mm: a part that keeps its clearance to within this keeps it (the pre-hit points of
         the smallest holes keep exactly ``min_approach`` from the wall).
+    opening_certificate : float
+        mm: the verifier certifies a stem's or probe body's distance from a hole's or slot's
+        sheet to within this, and asks its clearance of the distance less this; the planner
+        asks as much more of those parts, so that what it finds clear replays clear.
     fraction : float
         A position within this fraction of a size counts as on it: an angle within this
         fraction of the index step above a range's end is in the range, a point within
@@ -49,6 +53,7 @@ class Tolerances:
     relative: float = 1e-9
     fraction: float = 1e-6
     clearance: float = 1e-9
+    opening_certificate: float = 1e-3
 
 
 tol = Tolerances()

@@ -142,9 +142,11 @@ def test_the_header_documents_the_openings_and_each_features_sheet(planned) -> N
                    for mp_ in mps])
     lines = write_dmis(p, thick, CFG).splitlines()
     assert "$$ openings modelled, sheet 1 mm below the surface along -n" in lines
-    assert "$$ in a feature tip and stem keep 0.5 mm from rims and wall, probe body 3" in lines
-    assert ("$$ stem zone (depth + 1.25 + 0.5 + 1) / cos(tilt) mm from the tip centre"
-            in lines)
+    at = lines.index("$$ in a feature tip and stem keep 0.5 mm from rims and wall")
+    assert lines[at + 1:at + 4] == [
+        "$$   the probe body 3 mm",
+        "$$ stem zone (depth + 1.25 + 0.5 + 1) / cos(tilt) mm from the tip",
+        "$$   checked against the opening there, against the mesh beyond"]
     sheets = {}
     for k, line in enumerate(lines):
         got = re.match(r"F\(([^)]+)\)=FEAT/(CIRCLE|CPARLN)", line)
@@ -158,4 +160,4 @@ def test_the_header_documents_the_openings_and_each_features_sheet(planned) -> N
     assert {sheets[labels[k]] for k in ("M", "Q", "C")} == {(1.0, 0.5)}
     ignored = write_dmis(p, mps, CFG.model_copy(update={"openings": "ignored"})).splitlines()
     assert "$$ openings ignored, sheet 1 mm below the surface along -n" in ignored
-    assert not any(line.startswith("$$ stem zone") for line in ignored)
+    assert not any(line.startswith(("$$ stem zone", "$$ in a feature")) for line in ignored)

@@ -255,3 +255,24 @@ def test_the_verifiers_sheet_is_within_its_certificate_where_a_stem_grazes_a_rim
     b = np.array([31.62184304295729, 0, 26.62184304295729])
     assert Opening(np.zeros(3), np.eye(3), 5.0, 0.0, False, 1.5).segment_distance(a, b) == 0.0
     assert 0.0 <= sheet.axis_distance(a, b) <= EPS
+
+
+def test_what_the_pose_check_finds_clear_replays_clear_at_the_edge_of_the_cone() -> None:
+    """A 12 mm hole, the stylus leaning 19.9 to 20.5 deg in 0.02 deg steps (where its stem's
+    margin runs out): every lean the planner accepts, the verifier replays without a contact,
+    and at least one lean is accepted and one refused (the band is crossed)."""
+    body = combine(rectangle((900, 900, -500), (50, 0, 0), (0, 50, 0)))
+    hole = MeasuringPoint(id="H12", type="hole", x=0, y=0, z=0, i=0, j=0, k=1, diameter=12.0)
+    config = PlanConfig()
+    frame = head_frame(config.machine, hole.normal[None])
+    verdicts = []
+    for lean in np.arange(19.9, 20.5, 0.02):
+        angles = (float(lean), 0.0)
+        accepted = feature_clearance(hole, frame.stylus(angles), config).clear
+        if accepted:
+            plan, home = _one_feature_plan(hole, config)
+            replay = verify_plan(plan, MPSet([hole]), body, config.model_copy(
+                update={"home": home, "home_angles": angles}))
+            assert replay.ok, (lean, replay.contacts[:1])
+        verdicts.append(accepted)
+    assert any(verdicts) and not all(verdicts)

@@ -32,7 +32,8 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
     # built from a copy: setuptools' build/ folder in the tree could hold modules since removed
     source = tmp_path / "source"
     shutil.copytree(ROOT, source, ignore=shutil.ignore_patterns(
-        ".venv", "build", "*.egg-info", "data", "node_modules", "__pycache__", ".*_cache", ".git"))
+        ".venv", ".venv-lock", "build", "*.egg-info", "data", "node_modules", "__pycache__",
+        ".*_cache", ".git"))
     # as the Dockerfile builds it: with the locked setuptools of this environment
     built = _run(sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation",
                  "-w", tmp_path / "whl", source, cwd=tmp_path)

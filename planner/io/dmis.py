@@ -158,10 +158,10 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
                    "below the surface along -n")
     w.lines.append("$$ a hole's or slot's own sheet and touch depth: $$ sheet before its FEAT")
     if config.openings == "modelled":
-        w.lines.append(f"$$ in a feature tip and stem keep {c.touch:.6g} mm from rims and wall, "
-                       f"probe body {c.probe_body:.6g}")
-        w.lines.append(f"$$ stem zone (depth + {probe.stylus_diameter / 2:.6g} + {c.touch:.6g} + "
-                       f"{ZONE_MARGIN:.6g}) / cos(tilt) mm from the tip centre")
+        w.lines.append(f"$$ in a feature tip and stem keep {c.touch:.4g} mm from rims and wall")
+        w.lines.append(f"$$   the probe body {c.probe_body:.4g} mm")
+        w.lines.append(f"$$ stem zone (depth + {probe.stylus_diameter / 2:.4g} + {c.touch:.4g} + "
+                       f"{ZONE_MARGIN:.4g}) / cos(tilt) mm from the tip")
         w.lines.append("$$   checked against the opening there, against the mesh beyond")
     w.approach_distance(config.safety_distance - probe.tip_diameter / 2)
     orientations = [config.home_angles]

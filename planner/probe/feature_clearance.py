@@ -55,7 +55,8 @@ class FeatureClearance:
         measuring moves (the tip's touches and retracts excepted), mm: exact up to
         :data:`EXACT_BEYOND` beyond what any part must keep, a lower bound farther.
     margin : float
-        The least of distance minus the part's clearance there, mm.
+        The least of distance minus the part's clearance there (for stem and probe body
+        also ``tol.opening_certificate``, which the verifier asks), mm.
     """
 
     tilt: float
@@ -153,7 +154,10 @@ def feature_clearance(mp: MeasuringPoint, stylus: FloatArray, config: PlanConfig
     distance = opening.segment_distances(np.array(starts), np.array(ends), exact) - radii[part]
     least = np.full(len(FEATURE_PARTS), np.inf)
     np.minimum.at(least, part, distance)
-    margin = float((distance - kept[part]).min())
+    # stem and probe body: what the verifier's certificate needs on top (it asks their
+    # clearance of a distance up to that much below the one it reached)
+    extra = np.where(part > 0, tol.opening_certificate, 0.0)
+    margin = float((distance - kept[part] - extra).min())
     tilt = float(np.degrees(np.arccos(np.clip(-s @ mp.normal, -1.0, 1.0))))
     return FeatureClearance(tilt, dict(zip(FEATURE_PARTS, least.tolist(), strict=True)), margin)
 

@@ -125,7 +125,7 @@ def orientation_palette(mps: MPSet, fixed: Sequence[Pose], config: PlanConfig,
     # holes and slots take a stylus near their axis (what clears the rim): a cover of
     # their own, so groups of them share an orientation they can all use
     features = np.array([mp.type.is_feature for mp in mps], dtype=bool)
-    if features.any():
+    if features.any() and config.openings == "modelled":
         cone = min(FEATURE_COVER, *(touch_cone(mp, config) for mp in mps if mp.type.is_feature))
         for a, b in grid[cone_cover(mps.normals[features], dirs, cone)]:
             picked[(float(a), float(b))] = None

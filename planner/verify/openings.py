@@ -23,8 +23,9 @@ import numpy as np
 from planner.arrays import FloatArray
 from planner.machine.model import Part
 from planner.points import MeasuringPoint
+from planner.tolerances import tol
 
-EPS = 1e-3
+EPS = tol.opening_certificate
 """mm: a segment's least distance from a sheet is certified to within this."""
 
 
