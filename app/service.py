@@ -168,11 +168,13 @@ def submit_job(session: Session, request: JobCreate, key: str | None,
     if mp_set.body_id != request.body_id:
         raise Invalid(f"MP set {mp_set.id!r} belongs to another body", "mp_set_id")
     try:
-        PlanConfig.from_dict(request.config)
+        config = PlanConfig.from_dict(request.config)
     except InputError as exc:
         raise Invalid(str(exc), exc.field) from exc
+    # every field as resolved now, not only those the request gave: a later release's
+    # defaults must not change what a stored job's program and plan mean
     values = {"id": new_id(), "tenant": tenant, "body_id": request.body_id,
-              "mp_set_id": request.mp_set_id, "config": request.config,
+              "mp_set_id": request.mp_set_id, "config": config.model_dump(mode="json"),
               "solver": request.solver.model_dump(), "idempotency_key": key,
               "status": "queued", "stage": "queued", "progress": 0.0, "cancel_requested": 0,
               "attempts": 0, "created_at": now()}

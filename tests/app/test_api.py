@@ -400,3 +400,29 @@ def test_every_request_body_has_a_byte_limit(tmp_path) -> None:
         assert r.status_code == 413 and r.json()["field"] == "body"
         r = client.post("/api/v1/jobs", json={"body_id": "b", "mp_set_id": "m"})
         assert r.status_code == 404  # read, then refused for what it says
+
+
+def test_a_job_keeps_its_whole_configuration_as_resolved_when_it_was_made(
+        client: TestClient, settings: Settings) -> None:
+    """The stored job holds every field of the plan configuration, not only those the request
+    gave (home), so a later release's defaults cannot change its program or plan: the sheet,
+    the openings model and the touch depth are there with today's values, and they load back
+    to the same configuration."""
+    from sqlalchemy import create_engine, text
+
+    from planner.config import PlanConfig
+
+    body = upload_body(client)
+    job = _job(client, body, add_mps(client, body))
+    engine = create_engine(settings.sqlalchemy_url)
+    try:
+        with engine.connect() as c:
+            raw = c.execute(text("SELECT config FROM jobs WHERE id = :id"),
+                            {"id": job["id"]}).scalar_one()
+    finally:
+        engine.dispose()
+    stored = json.loads(raw) if isinstance(raw, str) else raw
+    assert stored["home"] == [100.0, 0.0, 300.0]
+    assert (stored["sheet_thickness"], stored["openings"], stored["touch_depth"]) == (
+        1.0, "modelled", 2.0)
+    assert PlanConfig.from_dict(stored) == PlanConfig(home=(100.0, 0.0, 300.0))
