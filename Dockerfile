@@ -1,6 +1,7 @@
 # The service from the wheel, as docker-compose.yml runs it (web and worker share the image).
 # The view's bundle is committed in app/static, so building needs no node. Both stages install
-# from requirements.lock: the versions CI tested, the build backend included.
+# from requirements.lock: the versions CI tested, the build backend included. The image reads
+# STEP files (the cad extra).
 FROM python:3.11-slim AS build
 WORKDIR /src
 COPY . .
@@ -11,7 +12,7 @@ FROM python:3.11-slim
 RUN useradd --create-home probepath
 COPY --from=build /wheels /wheels
 COPY requirements.lock /wheels/
-RUN pip install --no-cache-dir -c /wheels/requirements.lock "$(ls /wheels/probepath-*.whl)[service]" \
+RUN pip install --no-cache-dir -c /wheels/requirements.lock "$(ls /wheels/probepath-*.whl)[service,cad]" \
  && rm -rf /wheels
 USER probepath
 WORKDIR /home/probepath

@@ -26,7 +26,7 @@ lock:
 	rm -rf $(VENV)-lock && $(PYTHON) -m venv $(VENV)-lock
 	$(VENV)-lock/bin/python -m pip install -q uv
 	printf '%s\n' pip 'setuptools>=68' | $(VENV)-lock/bin/uv pip compile --quiet --upgrade \
-	  --universal --python-version 3.11 --extra service --extra dev \
+	  --universal --python-version 3.11 --extra service --extra cad --extra dev \
 	  --custom-compile-command "make lock" -o $(LOCK) pyproject.toml -
 	rm -rf $(VENV)-lock
 

@@ -23,7 +23,8 @@ from planner.cell import cell_report_html, machine_program, plan_cell
 from planner.config import CELL_PRESETS, CellConfig, CollisionMode, PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.example import write_example
-from planner.geometry.body import UNIT_SCALE, UP_AXES, Body, load_body
+from planner.geometry.body import TESSELLATION, UNIT_SCALE, UP_AXES, load_body
+from planner.geometry.scene import FixturePart, Scene, Table, check_scene, load_fixture_part
 from planner.io.dmis import write_dmis
 from planner.io.mps import read_mps_file
 from planner.paths.matrix import build_time_matrix, prepare
@@ -114,6 +115,19 @@ def _inputs(p: argparse.ArgumentParser) -> None:
     p.add_argument("--transform", type=_matrix_argument, metavar="JSON",
                    help="rigid 4x4 transform into the machine frame, as JSON (after --up; its "
                    "translation in --units)")
+    p.add_argument("--fixture", nargs="+", action="append", metavar="FILE [KEY=VALUE]",
+                   help="a fixture part (mesh or STEP file), repeatable; after the file, any "
+                   "of name=NAME (default: the file's name), units=, up=, transform=JSON (each "
+                   "default: the body's)")
+    p.add_argument("--table-z", type=float, metavar="Z",
+                   help="the top of the table or floor plate the body stands over, mm in the "
+                   "machine frame")
+    p.add_argument("--table-extent", type=float, nargs=4,
+                   metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
+                   help="the table's extent, mm (default: a floor plate reaching everywhere)")
+    p.add_argument("--tessellation", type=float, default=TESSELLATION, metavar="MM",
+                   help=f"STEP files: the largest distance of a triangle from the exact "
+                   f"surface (default {TESSELLATION:g} mm)")
     p.add_argument("--config", type=Path, help="plan configuration (JSON or TOML)")
     p.add_argument("--workers", type=int, help="processes for the matrix (default: all cores)")
 
@@ -166,10 +180,54 @@ def _example(args: argparse.Namespace) -> int:
     return 0
 
 
-def _load(args: argparse.Namespace) -> tuple[PlanConfig, Body, MPSet]:
+def _load(args: argparse.Namespace) -> tuple[PlanConfig, Scene, MPSet]:
     config = PlanConfig.from_file(args.config) if args.config else PlanConfig()
-    body = load_body(args.body, units=args.units, transform=args.transform, up=args.up)
-    return config, body, read_mps_file(args.mps)
+    body = load_body(args.body, units=args.units, transform=args.transform, up=args.up,
+                     tessellation=args.tessellation)
+    parts = tuple(_fixture_part(spec, args) for spec in args.fixture or [])
+    table = None
+    if args.table_z is not None:
+        extent = args.table_extent
+        table = Table(args.table_z, None if extent is None else (extent[0], extent[1]),
+                      None if extent is None else (extent[2], extent[3]))
+    elif args.table_extent is not None:
+        raise InputError("table_extent", "give the table's top with --table-z too")
+    scene = Scene(body, parts, table)
+    check_scene(scene)
+    return config, scene, read_mps_file(args.mps)
+
+
+FIXTURE_KEYS = ("name", "units", "up", "transform")
+
+
+def _fixture_part(spec: list[str], args: argparse.Namespace) -> FixturePart:
+    """One ``--fixture FILE [KEY=VALUE ...]``: the file, read with the body's units, up axis
+    and transform unless the keys say otherwise."""
+    path, options = Path(spec[0]), {}
+    for item in spec[1:]:
+        key, sep, value = item.partition("=")
+        if not sep or key not in FIXTURE_KEYS:
+            raise InputError(f"fixture {path.name}", f"{item!r} is not one of "
+                             f"{', '.join(k + '=' for k in FIXTURE_KEYS)}")
+        options[key] = value
+    transform = args.transform
+    if "transform" in options:
+        try:
+            transform = _matrix_argument(options["transform"])
+        except argparse.ArgumentTypeError as exc:
+            raise InputError(f"fixture {path.name}", f"transform: {exc}") from exc
+    units, up = options.get("units", args.units), options.get("up", args.up)
+    if units not in UNIT_SCALE:
+        raise InputError(f"fixture {path.name}", f"unknown unit {units!r}; use one of "
+                                                 f"{sorted(UNIT_SCALE)}")
+    if up not in UP_AXES:
+        raise InputError(f"fixture {path.name}", f"unknown up axis {up!r}; use one of "
+                                                 f"{list(UP_AXES)}")
+    if not path.is_file():
+        raise InputError(f"fixture {path.name}", f"no such file: {path}")
+    return load_fixture_part(path, options.get("name"), units=units,  # type: ignore[arg-type]
+                             transform=transform, up=up,
+                             tessellation=args.tessellation)
 
 
 def _matrix(args: argparse.Namespace) -> int:
@@ -185,7 +243,8 @@ def _matrix(args: argparse.Namespace) -> int:
     bar.close()
     t2 = time.perf_counter()
     summary = {
-        "mps": len(mps), "nodes": checker.node_count, "triangles": len(body.faces),
+        "mps": len(mps), "nodes": checker.node_count, "triangles": len(body.body.faces),
+        "fixture_parts": len(body.fixture),
         "inaccessible": {mps[i].id: p.reason for i, p in enumerate(tm.poses) if not p.accessible},
         "finite_entries": int(np.isfinite(tm.times).sum()),
         "prepare_seconds": round(t1 - t0, 2), "matrix_seconds": round(t2 - t1, 2),
@@ -255,7 +314,8 @@ def _plan(args: argparse.Namespace) -> int:
     bar.close()
     args.outdir.mkdir(parents=True, exist_ok=True)
     result.save(args.outdir / "plan.json")
-    (args.outdir / "program.dms").write_text(write_dmis(result.plan, mps, config),
+    (args.outdir / "program.dms").write_text(write_dmis(result.plan, mps, config,
+                                                        scene=result.scene),
                                              encoding="utf-8")
     (args.outdir / "report.html").write_text(report_html(result, body, mps), encoding="utf-8")
     text = result.summary()
@@ -265,7 +325,7 @@ def _plan(args: argparse.Namespace) -> int:
     return 0
 
 
-def _plan_cell(args: argparse.Namespace, config: PlanConfig, body: Body, mps: MPSet,
+def _plan_cell(args: argparse.Namespace, config: PlanConfig, body: Scene, mps: MPSet,
                params: SolverParams | None) -> int:
     bar = _Bar()
     result = plan_cell(body, mps, config, solver=args.solver, stop=MaxRuntime(args.time_limit),

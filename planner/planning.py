@@ -19,6 +19,7 @@ from planner.config import PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
+from planner.geometry.scene import Scene, as_scene
 from planner.machine import describe_machine, head_frame
 from planner.parallel import worker_count
 from planner.paths.assembly import Plan, Summary, assemble, save_json
@@ -100,6 +101,9 @@ class PlanResult:
     features: list[dict[str, Any]] = field(default_factory=list)
     """Each measured hole, thread and slot: its tilt and least rim distance (see
     :func:`planner.probe.feature_clearance.feature_report`)."""
+    scene: dict[str, Any] = field(default_factory=dict)
+    """The fixture parts (name, file digest, triangles, box) and the table the plan was made
+    among (see :meth:`planner.geometry.scene.Scene.summary`); empty for a bare body."""
 
     @property
     def gap(self) -> float:
@@ -177,7 +181,7 @@ class PlanResult:
                 "lower_bound": self.lower_bound, "stage_seconds": self.stage_seconds,
                 "matrix_stats": self.matrix_stats, "solver_comparison": self.solver_comparison,
                 "verification": self.verification, "machine": self.machine,
-                "features": self.features}
+                "features": self.features, "scene": self.scene}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> PlanResult:
@@ -186,7 +190,8 @@ class PlanResult:
                    data["solver"], data["tour_cost"], data["lower_bound"],
                    dict(data["stage_seconds"]), dict(data["matrix_stats"]),
                    list(data.get("solver_comparison", [])), dict(data.get("verification", {})),
-                   dict(data.get("machine", {})), list(data.get("features", [])))
+                   dict(data.get("machine", {})), list(data.get("features", [])),
+                   dict(data.get("scene", {})))
 
     def save(self, path: str | Path) -> None:
         """Write the result as JSON."""
@@ -588,7 +593,9 @@ def safe_sequence(tm: TimeMatrix, mps: MPSet, legs: LegPlanner, seq: Sequencing,
     def insert(node: int, places: int = INSERT_TRIES) -> bool:
         """Put ``node`` where both its legs are safe, the ``places`` cheapest first."""
         cycle = [*tour, 0]
-        before, after = np.array(cycle[:-1]), np.array(cycle[1:])
+        # (integer arrays even when the tour has emptied: [] would index as floats)
+        before = np.array(cycle[:-1], dtype=np.intp)
+        after = np.array(cycle[1:], dtype=np.intp)
         with np.errstate(invalid="ignore"):  # inf - inf where both legs are A_inf
             extra = tm.times[before, node] + tm.times[node, after] - tm.times[before, after]
         gaps = np.argsort(np.where(np.isfinite(extra), extra, np.inf), kind="stable").tolist()
@@ -695,7 +702,7 @@ def polish_realised(mps: MPSet, legs: LegPlanner, seq: Sequencing, candidates: C
     moved_total = 0
     deadline = None if budget is None else time.monotonic() + budget
     for _ in range(POLISH_ROUNDS):
-        if passed(deadline):
+        if passed(deadline) or not any(seq.tour):  # nothing left to measure: nothing to polish
             break
         here = legs.tm
         translation = _realised_translation(legs)
@@ -787,8 +794,8 @@ def take_back_contacts(contacts: list[Contact], seq: Sequencing, mps: MPSet,
         if c.kind in MEASURING_KINDS and c.mp is not None:
             if node in tour:
                 tour.remove(node)
-                what = {"body": "body", "opening": "rims and wall of its opening"}.get(
-                    c.against, "keep-out's plane")
+                what = {"body": "body", "opening": "rims and wall of its opening",
+                        "fixture": c.obstacle}.get(c.against, "keep-out's plane")
                 dropped[c.mp] = (f"the verifier found the {c.part} {c.distance:.2f} mm from the "
                                  f"{what} (clearance {c.clearance:g} mm) on a {c.kind} move")
         elif node in previous:
@@ -886,7 +893,7 @@ def _name(mps: MPSet, node: int) -> str:
     return "home" if node == 0 else mps[node - 1].id
 
 
-def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str = "default",
+def plan(body: Body | Scene, mps: MPSet, config: PlanConfig | None = None, solver: str = "default",
          stop: StoppingCriterion | None = None, seed: int = 0, workers: int | None = None,
          progress: Progress | None = None,
          checker: CollisionChecker | None = None,
@@ -898,7 +905,8 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
 
     Parameters
     ----------
-    body : Body
+    body : Body or Scene
+        A scene's fixture and table are obstacles of every check and of the verifier.
     mps : MPSet
     config : PlanConfig, optional
     solver : str
@@ -936,11 +944,13 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     """
     config = config or PlanConfig()
     workers = worker_count(workers)
+    scene = as_scene(body)
+    body = scene.body
     report = progress or (lambda stage, f: None)
     times: dict[str, float] = {}
     t = time.perf_counter()
     report("prepare", 0.0)
-    checker = checker or prepare(body, config, lambda f: report("prepare", f), workers)
+    checker = checker or prepare(scene, config, lambda f: report("prepare", f), workers)
     times["prepare"] = time.perf_counter() - t
     t = time.perf_counter()
     tm = build_time_matrix(checker, mps, config, workers=workers,
@@ -988,6 +998,10 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
     fallback = fixed_poses if tm.poses is not fixed_poses else None
     seq, rounds = safe_sequence(tm, mps, legs, seq, workers, fallback,
                                 progress=lambda f: report("legs", 0.9 * f))
+    if not any(seq.tour):  # every MP left out: no program to polish, bound or verify
+        why = next(iter(seq.inaccessible.items()), ("", "no MPs"))
+        raise PlanningError(f"no MP can be measured safely ({len(seq.inaccessible)} left out; "
+                            f"{why[0]}: {why[1]})")
     if config.orientations == "joint":
         polish = (stop.seconds * POLISH_BUDGET_SHARE if isinstance(stop, MaxRuntime)
                   else None)
@@ -1033,7 +1047,7 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
             break
         t = time.perf_counter()
         report("verify", 0.0)
-        check = verify_plan(optimised, mps, body, config, workers,
+        check = verify_plan(optimised, mps, scene, config, workers,
                             progress=lambda f: report("verify", f))
         times["verify"] += time.perf_counter() - t
         if not check.contacts:
@@ -1088,4 +1102,4 @@ def plan(body: Body, mps: MPSet, config: PlanConfig | None = None, solver: str =
                               verification.get("rim_distance") if verification else None)
     return PlanResult(optimised, base, solver, seq.result.cost, seq.bound, times, stats,
                       comparison, verification, describe_machine(config, mps.normals),
-                      features)
+                      features, scene.summary() if scene.has_fixture else {})

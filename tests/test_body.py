@@ -116,6 +116,8 @@ def test_unreadable_files_name_the_problem(tmp_path) -> None:
     with pytest.raises(InputError, match="gzip"):
         load_body(b"not gzip", file_type="stl.gz")
     with pytest.raises(InputError, match="unsupported"):
+        load_body(b"x", file_type="iges")
+    with pytest.raises(InputError, match="body: cannot read the STEP file: OpenCASCADE"):
         load_body(b"x", file_type="step")
     with pytest.raises(InputError, match="no such file"):
         load_body(tmp_path / "missing.stl")

@@ -126,7 +126,7 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
     else:
         if machine is not None:
             raise Invalid("this job plans one machine: leave machine out", "machine")
-        text = write_dmis(result.plan, mps, config, options)
+        text = write_dmis(result.plan, mps, config, options, result.scene)
         filename = f"probepath-{job_id}.dms"
     return PlainTextResponse(text, headers={
         "Content-Disposition": f'attachment; filename="{filename}"'})
@@ -147,7 +147,8 @@ def read_programs(session: SessionDep, tenant: TenantDep, job_id: str) -> Respon
     if isinstance(result, CellResult):
         payload = programs_zip(result, mps, options)
     else:
-        payload = zip_texts({"program.dms": write_dmis(result.plan, mps, config, options)})
+        text = write_dmis(result.plan, mps, config, options, result.scene)
+        payload = zip_texts({"program.dms": text})
     return Response(payload, media_type="application/zip", headers={
         "Content-Disposition": f'attachment; filename="probepath-{job_id}.zip"'})
 

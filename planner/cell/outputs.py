@@ -9,6 +9,7 @@ import zipfile
 
 from planner.cell.plan import CellResult
 from planner.geometry.body import Body
+from planner.geometry.scene import Scene
 from planner.io.dmis import DmisOptions, write_dmis
 from planner.points import MPSet
 from planner.report.html import html_page, report_sections
@@ -36,7 +37,7 @@ def machine_program(result: CellResult, name: str, mps: MPSet,
                                f"the plane")
     base = options or DmisOptions()
     named = DmisOptions(**{**vars(base), "program_name": f"{base.program_name}_{name}"})
-    return write_dmis(m.result.plan, own, m.config, named)
+    return write_dmis(m.result.plan, own, m.config, named, m.result.scene)
 
 
 def zip_texts(files: dict[str, str]) -> bytes:
@@ -59,7 +60,7 @@ COLOURS = ("#1b4f72", "#b9770e")
 """Each machine's path colour, in the cell's order (pictures, report, 3D view)."""
 
 
-def cell_report_html(result: CellResult, body: Body, mps: MPSet,
+def cell_report_html(result: CellResult, body: Body | Scene, mps: MPSet,
                      title: str = "probepath cell plan") -> str:
     """One page: the makespan, the splits tried, the separation, then each machine's own
     report (its Table 4, verification, pictures and MPs left out)."""

@@ -33,6 +33,7 @@ from planner.errors import InputError, PlanningError
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
 from planner.geometry.dsv import NodeClearance
+from planner.geometry.scene import Scene, as_scene
 from planner.paths.assembly import save_json
 from planner.paths.matrix import prepare
 from planner.planning import PlanResult, Progress, plan
@@ -281,7 +282,7 @@ def _figures_only(t: Mapping[str, Any], like: tuple[MachinePlan, MachinePlan]) -
     return CellTrial(float(t["offset"]), (machines[0], machines[1]))
 
 
-def plan_cell(body: Body, mps: MPSet, config: PlanConfig, solver: str = "default",
+def plan_cell(body: Body | Scene, mps: MPSet, config: PlanConfig, solver: str = "default",
               stop: StoppingCriterion | None = None, seed: int = 0,
               workers: int | None = None, progress: Progress | None = None,
               checker: CollisionChecker | None = None,
@@ -298,7 +299,8 @@ def plan_cell(body: Body, mps: MPSet, config: PlanConfig, solver: str = "default
 
     Parameters
     ----------
-    body : Body
+    body : Body or Scene
+        A scene's fixture and table are obstacles of both machines.
     mps : MPSet
     config : PlanConfig
         With ``cell`` set; its other settings apply to both machines.
@@ -317,7 +319,8 @@ def plan_cell(body: Body, mps: MPSet, config: PlanConfig, solver: str = "default
         raise ValueError("config.cell is not set")
     started = time.perf_counter()
     report = progress or (lambda stage, f: None)
-    machines = place_machines(config.cell, body.bounds)
+    scene = as_scene(body)
+    machines = place_machines(config.cell, scene.body.bounds)
     cell = config.cell.model_copy(update={"machines": machines, "preset": None})
     for side, machine in enumerate(machines):
         if not home_keeps_out(config, machine, keep_out(cell, side, cell.plane_offset)):
@@ -328,7 +331,7 @@ def plan_cell(body: Body, mps: MPSet, config: PlanConfig, solver: str = "default
                              f"(its side is the one the plane's normal points "
                              f"{'away from' if side == 0 else 'to'})")
     report("prepare", 0.0)
-    checker = checker or prepare(body, config)
+    checker = checker or prepare(scene, config)
     nodes = checker.dsv.nodes if isinstance(checker.dsv, NodeClearance) else None
     stop = stop or MaxRuntime(10.0)
     coordinate = sides(mps.positions, cell, 0.0)
@@ -344,8 +347,8 @@ def plan_cell(body: Body, mps: MPSet, config: PlanConfig, solver: str = "default
             if not mine:
                 shares.append(MachinePlan.of(machine.name, cfg, ids, None))
                 continue
-            result = plan(body, MPSet(mine), cfg, solver=solver, stop=stop, seed=seed,
-                          workers=workers, checker=CollisionChecker(body, cfg, nodes=nodes),
+            result = plan(scene, MPSet(mine), cfg, solver=solver, stop=stop, seed=seed,
+                          workers=workers, checker=CollisionChecker(scene, cfg, nodes=nodes),
                           params=params, verify=verify, bound_seconds=bound_seconds,
                           progress=_named(report, machine.name))
             shares.append(MachinePlan.of(machine.name, cfg, ids, result))

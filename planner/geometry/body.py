@@ -30,8 +30,14 @@ Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 UNIT_SCALE: dict[str, float] = {"mm": 1.0, "m": 1000.0, "inch": 25.4}
 """Factor that turns a length in each unit into millimetres."""
 
-MESH_FORMATS = ("stl", "obj", "ply", "gltf", "glb")
-"""File types :func:`load_body` reads, each also as ``.gz``."""
+MESH_FORMATS = ("stl", "obj", "ply", "gltf", "glb", "step", "stp")
+"""File types :func:`load_body` reads, each also as ``.gz`` (STEP needs the ``cad`` extra)."""
+
+CAD_FORMATS = ("step", "stp")
+"""CAD formats: tessellated on reading by OpenCASCADE (the ``cascadio`` package)."""
+
+TESSELLATION = 0.05
+"""mm: the default largest distance of a STEP file's triangles from its exact surfaces."""
 
 
 MAX_COORDINATE = 1e6
@@ -210,8 +216,10 @@ def load_body(
     transform: npt.ArrayLike | None = None,
     file_type: str | None = None,
     up: Up = "z",
+    tessellation: float = TESSELLATION,
+    field: str = "body",
 ) -> Body:
-    """Read a mesh file (STL, OBJ, PLY, glTF/GLB, each optionally gzipped).
+    """Read a mesh file (STL, OBJ, PLY, glTF/GLB, STEP, each optionally gzipped).
 
     Parameters
     ----------
@@ -227,6 +235,11 @@ def load_body(
     up : {"z", "y"}
         The file's up axis; ``"y"`` turns it into the machine's Z-up frame before
         ``transform``.
+    tessellation : float
+        STEP only: the largest distance of a triangle from the exact surface, mm. A STEP
+        file declares its own length unit: ``units`` must then stay ``"mm"``.
+    field : str
+        What errors name the file as (``"fixture clamp-2"``).
 
     Returns
     -------
@@ -247,7 +260,7 @@ def load_body(
     else:
         path = Path(source)
         if not path.is_file():
-            raise InputError("body", f"no such file: {path}")
+            raise InputError(field, f"no such file: {path}")
         data = path.read_bytes()
         folder = path.parent
         file_type = file_type or "".join(path.suffixes[-2:]).lstrip(".")
@@ -256,15 +269,21 @@ def load_body(
         try:
             data = gzip.decompress(data)
         except (OSError, EOFError) as exc:
-            raise InputError("body", f"not a valid gzip file: {exc}") from exc
+            raise InputError(field, f"not a valid gzip file: {exc}") from exc
         kind = kind.removesuffix(".gz").removesuffix("gz").rsplit(".", 1)[-1]
     kind = kind.rsplit(".", 1)[-1]
     if kind not in MESH_FORMATS:
         raise InputError("file_type", f"unsupported mesh format {kind!r}; use {MESH_FORMATS}")
     if up not in UP_AXES:
         raise InputError("up", f"unknown up axis {up!r}; use one of {UP_AXES}")
-    _check_external_buffers(data, kind, folder)
-    mesh = _parse_mesh(data, kind, folder)
+    if kind in CAD_FORMATS:
+        if units != "mm":
+            raise InputError("units", "a STEP file declares its own length unit: leave units "
+                                      "at mm")
+        mesh = _parse_step(data, tessellation, field)
+    else:
+        _check_external_buffers(data, kind, folder, field)
+        mesh = _parse_mesh(data, kind, folder, field)
     vertices = np.asarray(mesh.vertices, dtype=np.float64)
     if up == "y":
         vertices = vertices @ Y_UP_TO_Z_UP.T
@@ -278,11 +297,17 @@ def load_body(
     rank[order] = np.arange(len(order))
     faces = rank[inverse.reshape(-1)][np.asarray(mesh.faces, dtype=np.int64)]
     vertices = vertices[first[order]]
-    body = body_from_arrays(vertices, faces, units=units, transform=transform)
+    try:
+        body = body_from_arrays(vertices, faces, units=units, transform=transform)
+    except InputError as exc:
+        if field == "body" or exc.field in ("units", "transform"):
+            raise
+        raise InputError(field, exc.reason) from exc
     return replace(body, frame=describe_frame(units, up, transform))
 
 
-def _check_external_buffers(data: bytes, kind: str, folder: Path | None) -> None:
+def _check_external_buffers(data: bytes, kind: str, folder: Path | None,
+                            field: str = "body") -> None:
     """Refuse a glTF whose buffers live in other files that cannot be read: any such
     file when there is no folder (bytes), the missing ones when read from ``folder``.
     Images are not checked: textures are not needed and are skipped on parsing."""
@@ -303,24 +328,56 @@ def _check_external_buffers(data: bytes, kind: str, folder: Path | None) -> None
     names = ", ".join(repr(u) for u in external)
     what = "glTF" if kind == "gltf" else "GLB"
     if folder is None:
-        raise InputError("body", f"the {what} file references external buffers ({names}) that "
+        raise InputError(field, f"the {what} file references external buffers ({names}) that "
                                  "were not uploaded; upload a .glb or a .gltf with embedded "
                                  "buffers")
-    raise InputError("body", f"the {what} file references buffers not found in {folder}: {names}")
+    raise InputError(field, f"the {what} file references buffers not found in {folder}: {names}")
 
 
-def _parse_mesh(data: bytes, kind: str, folder: Path | None = None) -> trimesh.Trimesh:
+def _parse_step(data: bytes, tessellation: float, field: str) -> trimesh.Trimesh:
+    """A STEP file's solids as one mesh in mm, tessellated by OpenCASCADE through trimesh's
+    loader (cascadio converts to GLB, which trimesh reads in metres)."""
+    if not np.isfinite(tessellation) or tessellation <= 0:
+        raise InputError("tessellation", "must be a positive distance in mm")
+    try:
+        import cascadio  # noqa: F401  (trimesh's STEP loader needs it)
+    except ImportError as exc:
+        raise InputError(field, "reading STEP needs the cad extra: pip install "
+                                "'probepath[cad]' (it adds cascadio, OpenCASCADE's STEP "
+                                "reader)") from exc
+    try:
+        loaded = trimesh.load(io.BytesIO(data), file_type="step", process=False,
+                              tol_linear=tessellation)
+    except FileNotFoundError as exc:  # cascadio writes no GLB for a file it cannot parse
+        raise InputError(field, "cannot read the STEP file: OpenCASCADE found no valid STEP "
+                                "data in it") from exc
+    except Exception as exc:  # OpenCASCADE's and trimesh's many error types on bad files
+        raise InputError(field, f"cannot read the STEP file: {exc}") from exc
+    if isinstance(loaded, trimesh.Scene):
+        if loaded.units not in (None, "meters", "m"):
+            raise InputError(field, f"the STEP reader gave unit {loaded.units!r}")
+        meshes = [g for g in loaded.dump() if isinstance(g, trimesh.Trimesh)]
+        if not meshes:
+            raise InputError(field, "the STEP file holds no solid or surface")
+        loaded = trimesh.util.concatenate(meshes)
+    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
+        raise InputError(field, "the STEP file holds no solid or surface")
+    return trimesh.Trimesh(np.asarray(loaded.vertices) * 1000.0, loaded.faces, process=False)
+
+
+def _parse_mesh(data: bytes, kind: str, folder: Path | None = None,
+                field: str = "body") -> trimesh.Trimesh:
     resolver = None if folder is None else trimesh.resolvers.FilePathResolver(str(folder))
     try:  # geometry only: materials and textures are skipped (a missing image is no error)
         loaded = trimesh.load(io.BytesIO(data), file_type=kind, resolver=resolver,
                               process=False, skip_materials=True)
     except Exception as exc:  # trimesh raises many unrelated types on bad files
-        raise InputError("body", f"cannot read the {kind} file: {exc}") from exc
+        raise InputError(field, f"cannot read the {kind} file: {exc}") from exc
     if isinstance(loaded, trimesh.Scene):
         meshes = [g for g in loaded.dump() if isinstance(g, trimesh.Trimesh)]
         if not meshes:
-            raise InputError("body", f"the {kind} file holds no triangle mesh")
+            raise InputError(field, f"the {kind} file holds no triangle mesh")
         loaded = trimesh.util.concatenate(meshes)
     if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
-        raise InputError("body", f"the {kind} file holds no triangles")
+        raise InputError(field, f"the {kind} file holds no triangles")
     return loaded

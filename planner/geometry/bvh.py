@@ -1,4 +1,4 @@
-"""The body's triangles in an FCL bounding-volume hierarchy.
+"""The body's triangles (and its fixture's) in an FCL bounding-volume hierarchy.
 
 Two questions are asked of it: does a capsule of radius D0 swept along a
 segment touch a triangle (the swept-capsule test, which catches a thin sheet
@@ -15,6 +15,7 @@ import numpy as np
 
 from planner.arrays import FloatArray
 from planner.geometry.body import Body
+from planner.geometry.scene import Scene, Table, as_scene
 from planner.tolerances import tol
 
 
@@ -43,11 +44,14 @@ def _half_space(keep_out: tuple[tuple[float, float, float], float] | None
 
 
 class BodyBVH:
-    """An FCL BVH of the body's triangles with one reusable swept capsule.
+    """An FCL BVH of the body's (and its fixture's) triangles with one reusable swept capsule.
 
     Parameters
     ----------
-    body : Body
+    body : Body or Scene
+        A scene's fixture parts are held with the body's triangles, its table as a solid:
+        every query answers for all of them. The fixture and the table alone answer
+        :meth:`fixture_collides` (for the parts the body exempts at an MP).
     clearance : float
         Radius D0 of the swept capsule in mm.
     keep_out : ((3,) float, float), optional
@@ -56,16 +60,12 @@ class BodyBVH:
         then answers for the body and the half-space together.
     """
 
-    def __init__(self, body: Body, clearance: float,
+    def __init__(self, body: Body | Scene, clearance: float,
                  keep_out: tuple[tuple[float, float, float], float] | None = None) -> None:
-        model = fcl.BVHModel()
-        model.beginModel(len(body.vertices), len(body.faces))
-        model.addSubModel(np.ascontiguousarray(body.vertices, dtype=np.float64),
-                          np.ascontiguousarray(body.faces, dtype=np.int32))
-        model.endModel()
+        scene = as_scene(body)
+        self.scene = scene
         self._source = body
-        self._model = model
-        self._body = fcl.CollisionObject(model, fcl.Transform())
+        self._body = _mesh_object(scene.combined)
         self.clearance = float(clearance)
         self._capsule = fcl.Capsule(self.clearance, 1.0)
         self._sphere = fcl.Sphere(self.clearance)
@@ -74,6 +74,8 @@ class BodyBVH:
         self._request = fcl.CollisionRequest()
         self.keep_out = keep_out
         self._beyond = _half_space(keep_out)
+        self._table = None if scene.table is None else _table_object(scene.table)
+        self._fixture = [(p.name, _mesh_object(p.mesh)) for p in scene.fixture]
 
     def with_keep_out(self, keep_out: tuple[tuple[float, float, float], float] | None
                       ) -> BodyBVH:
@@ -84,10 +86,15 @@ class BodyBVH:
         other._beyond = _half_space(keep_out)
         return other
 
-    def __reduce__(self) -> tuple[type[BodyBVH], tuple[Body, float, object]]:
-        """Pickled as the body, D0 and the keep-out (FCL objects cannot be): rebuilt on
-        loading."""
+    def __reduce__(self) -> tuple[type[BodyBVH], tuple[Body | Scene, float, object]]:
+        """Pickled as the body (or scene), D0 and the keep-out (FCL objects cannot be):
+        rebuilt on loading."""
         return BodyBVH, (self._source, self.clearance, self.keep_out)
+
+    @property
+    def has_fixture(self) -> bool:
+        """True when fixture parts or a table are in the scene."""
+        return self.scene.has_fixture
 
     def segment_is_free(self, a: FloatArray, b: FloatArray) -> bool:
         """True when no triangle comes within D0 of the segment ab.
@@ -122,8 +129,54 @@ class BodyBVH:
         if self._beyond is not None and fcl.collide(obj, self._beyond, self._request,
                                                     fcl.CollisionResult()) > 0:
             return True
+        if self._table is not None and fcl.collide(obj, self._table, self._request,
+                                                   fcl.CollisionResult()) > 0:
+            return True
         return bool(fcl.collide(obj, self._body, self._request, fcl.CollisionResult()) > 0)
 
     def any_collides(self, objects: Sequence[fcl.CollisionObject]) -> bool:
         """True when any of the given placed collision objects touches the body."""
         return any(self._collides(o) for o in objects)
+
+    def fixture_collides(self, objects: Sequence[fcl.CollisionObject]) -> str | None:
+        """The name of the first fixture part (or ``"table"``) any of the placed objects
+        touches, None when they touch neither: the check of the parts the body exempts."""
+        for obj in objects:
+            if self._table is not None and fcl.collide(obj, self._table, self._request,
+                                                       fcl.CollisionResult()) > 0:
+                return "table"
+            for name, part in self._fixture:
+                if fcl.collide(obj, part, self._request, fcl.CollisionResult()) > 0:
+                    return name
+        return None
+
+    def nearest_fixture(self, point: FloatArray) -> tuple[str, float] | None:
+        """The fixture part (or ``"table"``) nearest ``point`` and its distance, mm (None
+        without either)."""
+        probe = fcl.CollisionObject(fcl.Sphere(1e-6), fcl.Transform(np.asarray(point, float)))
+        best: tuple[str, float] | None = None
+        if self.scene.table is not None:
+            best = ("table", float(point[2]) - self.scene.table.z)
+        for name, part in self._fixture:
+            d = float(fcl.distance(probe, part, fcl.DistanceRequest(), fcl.DistanceResult()))
+            if best is None or d < best[1]:
+                best = (name, max(d, 0.0))
+        return best
+
+
+def _mesh_object(mesh: Body) -> fcl.CollisionObject:
+    model = fcl.BVHModel()
+    model.beginModel(len(mesh.vertices), len(mesh.faces))
+    model.addSubModel(np.ascontiguousarray(mesh.vertices, dtype=np.float64),
+                      np.ascontiguousarray(mesh.faces, dtype=np.int32))
+    model.endModel()
+    return fcl.CollisionObject(model, fcl.Transform())
+
+
+def _table_object(table: Table) -> fcl.CollisionObject:
+    """The table as an FCL solid: the half-space z <= top, or its slab."""
+    if not table.bounded:
+        return fcl.CollisionObject(fcl.Halfspace(np.array([0.0, 0.0, 1.0]), float(table.z)),
+                                   fcl.Transform())
+    centre, size = table.box()
+    return fcl.CollisionObject(fcl.Box(*size.tolist()), fcl.Transform(centre))

@@ -15,6 +15,7 @@ from planner.geometry.body import Body
 from planner.geometry.bvh import BodyBVH
 from planner.geometry.dsv import NodeClearance
 from planner.geometry.nodes import refine_nodes
+from planner.geometry.scene import Scene, as_scene
 
 
 class NodeTest(Protocol):
@@ -61,7 +62,9 @@ class CollisionChecker:
 
     Parameters
     ----------
-    body : Body
+    body : Body or Scene
+        A scene's fixture parts get nodes and triangles like the body's; its table is a
+        solid of the capsule test (see :mod:`planner.geometry.scene`).
     config : PlanConfig
         Supplies node spacing l, clearance D0 and the collision mode.
     nodes : (n, 3) float, optional
@@ -74,11 +77,13 @@ class CollisionChecker:
     moves); the capsule test runs on what the node test lets through.
     """
 
-    def __init__(self, body: Body, config: PlanConfig, nodes: FloatArray | None = None,
+    def __init__(self, body: Body | Scene, config: PlanConfig, nodes: FloatArray | None = None,
                  progress: Callable[[float], None] | None = None, workers: int = 1) -> None:
         self.mode = config.collision_mode
         self.clearance = config.clearance
-        self.body = body
+        self.scene = as_scene(body)
+        self.body = self.scene.combined  # the fixture's triangles are the body's for every test
+        body = self.body
         report = progress or (lambda f: None)
         need_dsv = self.mode in (CollisionMode.DSV, CollisionMode.BOTH)
         if need_dsv and nodes is None:
@@ -88,7 +93,7 @@ class CollisionChecker:
                                      else NodeClearance(nodes, config.clearance))
         report(2 / 3)
         keep = config.machine.keep_out
-        self.bvh = BodyBVH(body, config.clearance,
+        self.bvh = BodyBVH(self.scene, config.clearance,
                            None if keep is None else (keep.unit, keep.offset))
         report(1.0)
 
@@ -139,11 +144,16 @@ class CollisionChecker:
         return self.bvh.path_is_free(points)
 
     def _short_of_keep_out(self, points: FloatArray) -> bool:
-        """True when every point keeps D0 from the keep-out's plane (a polyline does where
-        its corners do: the half-space is convex). The capsule test includes the keep-out;
-        the node test alone does not."""
+        """True when every point keeps D0 from the keep-out's plane and above the table's
+        top (a polyline does where its corners do: the half-spaces are convex; a table with
+        an extent is held as the half-space below its top here, which is stricter). The
+        capsule test includes both; the node test alone does not."""
+        pts = np.asarray(points)
+        table = self.scene.table
+        if table is not None and not bool((pts[:, 2] >= table.z + self.clearance).all()):
+            return False
         keep = self.bvh.keep_out
         if keep is None:
             return True
         n, c = np.asarray(keep[0], dtype=np.float64), float(keep[1])
-        return bool((np.asarray(points) @ n <= c - self.clearance).all())
+        return bool((pts @ n <= c - self.clearance).all())

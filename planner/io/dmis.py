@@ -8,8 +8,9 @@ its measurement block.
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -112,7 +113,8 @@ class _Writer:
 
 
 def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
-               options: DmisOptions | None = None) -> str:
+               options: DmisOptions | None = None,
+               scene: Mapping[str, Any] | None = None) -> str:
     """The DMIS program of a plan.
 
     Parameters
@@ -123,6 +125,9 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
     config : PlanConfig
         For the probe (stylus length, tip), the speed and the safety distance.
     options : DmisOptions, optional
+    scene : mapping, optional
+        The plan's fixture and table (:attr:`planner.planning.PlanResult.scene`): the
+        ``$$`` header names each fixture part with its file's digest, and the table.
 
     Returns
     -------
@@ -163,6 +168,7 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
         w.lines.append(f"$$ stem zone (depth + {probe.stylus_diameter / 2:.4g} + {c.touch:.4g} + "
                        f"{ZONE_MARGIN:.4g}) / cos(tilt) mm from the tip")
         w.lines.append("$$   checked against the opening there, against the mesh beyond")
+    _scene_lines(w, scene or {})
     w.approach_distance(config.safety_distance - probe.tip_diameter / 2)
     orientations = [config.home_angles]
     for m in plan.moves:
@@ -188,6 +194,28 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
             _feature(w, by_id[m.mp], labels[m.mp], config, opt)
     w.add("ENDFIL")
     return "\n".join(w.lines) + "\n"
+
+
+def _scene_lines(w: _Writer, scene: Mapping[str, Any]) -> None:
+    """The fixture and table the plan keeps clear of, in the ``$$`` header."""
+    parts = scene.get("fixture") or []
+    table = scene.get("table")
+    if not parts and table is None:
+        w.lines.append("$$ fixture none, table none: planned against the body alone")
+        return
+    w.lines.append(f"$$ fixture {len(parts)} parts: every part keeps its clearance from them")
+    for part in parts:
+        w.lines.append(f"$$ fixture part {part['name'][:40]}, {part['triangles']} triangles")
+        if part.get("digest"):
+            w.lines.append(f"$$   sha256 {part['digest']}")
+    if table is None:
+        w.lines.append("$$ table none")
+    elif table.get("x") is None:
+        w.lines.append(f"$$ table top z {table['z']:.6g} mm, a floor plate (no extent)")
+    else:
+        x, y = table["x"], table["y"]
+        w.lines.append(f"$$ table top z {table['z']:.6g} mm, x {x[0]:.6g} to {x[1]:.6g}, "
+                       f"y {y[0]:.6g} to {y[1]:.6g}")
 
 
 def _feature(w: _Writer, mp: MeasuringPoint, label: str, config: PlanConfig,

@@ -10,6 +10,7 @@ distances and conservative advancement.)
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 
 import fcl
@@ -77,6 +78,7 @@ class AssemblySweep:
         self.resolution = resolution
         self.reach = config.probe.stylus_length + config.probe.body_length
         self._last: tuple[bytes, FloatArray, list[Part]] | None = None
+        self._met: str | None = None  # what the last fixture check met
 
     def _placed(self, tip: FloatArray, stylus: FloatArray) -> dict[str, Part]:
         """The parts with the tip at ``tip``, by name. With the stylus of the call before
@@ -98,8 +100,16 @@ class AssemblySweep:
                                   fcl.Transform(part.rotation, part.centre))
         return not self.bvh.any_collides([obj])
 
+    def _fixture_free(self, part: Part, grow: float) -> bool:
+        obj = fcl.CollisionObject(grown_solid(part, grow),
+                                  fcl.Transform(part.rotation, part.centre))
+        self._met = self.bvh.fixture_collides([obj])
+        return self._met is None
+
     def _sweep(self, place: dict[str, object], names: tuple[str, ...],
-               travel: dict[str, float]) -> bool:
+               travel: dict[str, float], free: Callable[[Part, float], bool] | None = None
+               ) -> bool:
+        free = free or self._free
         for name in names:
             per_u = travel[name]
             stack = [(0.0, 1.0)]
@@ -107,7 +117,7 @@ class AssemblySweep:
                 u0, u1 = stack.pop()
                 half = 0.5 * (u1 - u0) * per_u
                 part = place[name](0.5 * (u0 + u1))  # type: ignore[operator]
-                if self._free(part, half):
+                if free(part, half):
                     continue
                 if half <= 0.5 * self.resolution:
                     return False
@@ -169,6 +179,35 @@ class AssemblySweep:
 
         place = {n: shifted(start[n]) for n in names}
         return self._sweep(place, names, dict.fromkeys(names, length))
+
+    def fixture_blocks(self, a: FloatArray, b: FloatArray, stylus: FloatArray,
+                       parts: tuple[str, ...] = PART_NAMES) -> str | None:
+        """The fixture part (or ``"table"``) that the parts meet, each keeping its own
+        clearance, while the tip moves from a to b; None when they meet neither. This is
+        what the body's exemptions at an MP leave to check: the tip on a touch, the stem
+        with its touch clearance, the stem inside a hole or slot.
+
+        Parameters
+        ----------
+        a, b : (3,) float
+        stylus : (3,) float
+        parts : tuple of str
+        """
+        if not self.bvh.has_fixture:
+            return None
+        start = self._placed(a, stylus)
+        names = tuple(n for n in CHECK_ORDER if n in parts and n in start)
+        travel = b - a
+        length = float(np.linalg.norm(travel))
+
+        def shifted(part: Part) -> object:
+            return lambda u: Part(part.name, part.shape, part.centre + u * travel,
+                                  part.rotation, part.radius, part.length, part.clearance)
+
+        self._met = None
+        free = self._sweep({n: shifted(start[n]) for n in names}, names,
+                           dict.fromkeys(names, length), self._fixture_free)
+        return None if free else (self._met or "fixture")
 
     def clear_along(self, points: FloatArray, stylus: FloatArray,
                     parts: tuple[str, ...]) -> tuple[str, ...]:

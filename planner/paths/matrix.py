@@ -22,6 +22,7 @@ from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
+from planner.geometry.scene import Scene
 from planner.machine import head_frame
 from planner.parallel import map_in_workers, worker_count
 from planner.paths.candidates import LegBook, candidate_pairs
@@ -133,13 +134,15 @@ class TimeMatrix:
         return np.vstack([self.points[i], path.dummies, self.points[j]])
 
 
-def prepare(body: Body, config: PlanConfig, progress: Progress | None = None,
+def prepare(body: Body | Scene, config: PlanConfig, progress: Progress | None = None,
             workers: int = 1) -> CollisionChecker:
     """Prepare the body for the matrix: refined nodes, their box tree and the triangle BVH.
 
     Parameters
     ----------
-    body : Body
+    body : Body or Scene
+        A scene's fixture parts are prepared with the body (see
+        :class:`planner.geometry.collision.CollisionChecker`).
     config : PlanConfig
     progress : callable, optional
         Called with the share of the three steps done.
@@ -205,8 +208,11 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
     stats = MatrixStats(workers=workers)
     home = np.asarray(config.home, dtype=np.float64)
     if not checker.segment_is_free(home, home):
+        near = checker.bvh.nearest_fixture(home)
+        what = ("the body" if near is None or near[1] > config.clearance
+                else f"the fixture's {near[0]}" if near[0] != "table" else "the table")
         raise InputError("config.home", f"the home position is within D0 = {config.clearance} mm "
-                                        "of the body")
+                                        f"of {what}")
     t0 = time.perf_counter()
     q = approach_points(mps, config)
     poses = _poses(checker, q, mps, config, workers)

@@ -158,7 +158,48 @@ def measuring_moves_free(mp: MeasuringPoint, stylus: FloatArray, sweep: Assembly
         if not sweep.translation_is_free(start, end, stylus, parts, lowered, trims):
             return False
         start = end
-    return True
+    return fixture_on_measuring_moves(mp, stylus, sweep, config, path, EXEMPT_PARTS) is None
+
+
+EXEMPT_PARTS = ("tip", "stem")
+"""The parts the body's mesh exempts (in part) on an MP's measuring moves: the fixture and
+the table never do."""
+
+
+def fixture_on_measuring_moves(mp: MeasuringPoint, stylus: FloatArray, sweep: AssemblySweep,
+                               config: PlanConfig, path: MeasuringPath | None = None,
+                               parts: tuple[str, ...] = PART_NAMES) -> str | None:
+    """The fixture part (or ``"table"``) that ``parts``, each keeping its own clearance,
+    meet on the measuring moves of ``mp`` (touches stop where the ball meets the
+    material); None when they meet neither or the scene has no fixture.
+
+    Parameters
+    ----------
+    mp : MeasuringPoint
+    stylus : (3,) float
+    sweep : AssemblySweep
+    config : PlanConfig
+    path : MeasuringPath, optional
+    parts : tuple of str
+
+    Returns
+    -------
+    str or None
+    """
+    if not sweep.bvh.has_fixture:
+        return None
+    path = path or measuring_path(mp, config)
+    radius = config.probe.tip_diameter / 2
+    start = path.points[0]
+    for end, kind in zip(path.points[1:], path.kinds, strict=True):
+        if kind == "touch":
+            travel = end - start
+            end = end - radius * travel / max(float(np.linalg.norm(travel)), radius)
+        met = sweep.fixture_blocks(start, end, stylus, parts)
+        if met is not None:
+            return met
+        start = end
+    return None
 
 
 def choose_poses(approach: FloatArray, normals: FloatArray, config: PlanConfig,
@@ -248,6 +289,10 @@ def _first_free(i: int, reachable: npt.NDArray[np.intp], approach: FloatArray,
                                               opening_checked=modelled):
             angle = float(np.degrees(np.arccos(np.clip(cosines[i, g], -1, 1))))
             return Pose((float(grid[g, 0]), float(grid[g, 1])), angle)
+    crowded = _fixture_reason(i, reachable, approach, dirs, mp, config, bvh, shape, sweep,
+                              cone, path)
+    if crowded:
+        return Pose(None, float("nan"), crowded)
     if modelled:
         assert mp is not None
         if opening_clear == 0:
@@ -260,3 +305,54 @@ def _first_free(i: int, reachable: npt.NDArray[np.intp], approach: FloatArray,
     return Pose(None, float("nan"), f"the probe collides with the body in all {len(reachable)} "
                                     f"head orientations (at the approach point or on the "
                                     f"measuring moves) within {cone:g} deg")
+
+
+def _fixture_reason(i: int, reachable: npt.NDArray[np.intp], approach: FloatArray,
+                    dirs: FloatArray, mp: MeasuringPoint | None, config: PlanConfig,
+                    bvh: BodyBVH, shape: ProbeShape, sweep: AssemblySweep, cone: float,
+                    path: MeasuringPath | None) -> str:
+    """Why MP i is inaccessible when the fixture (or the table) is in the way: the part
+    that blocks the most of its orientations, how many it blocks and how near the MP it
+    is; "" when the fixture blocks none of them."""
+    if not bvh.has_fixture:
+        return ""
+    met: dict[str, int] = {}
+    for g in reachable:
+        name = bvh.fixture_collides(shape.place(approach[i], dirs[g]))
+        if name is None and mp is not None:
+            name = fixture_on_measuring_moves(mp, dirs[g], sweep, config, path)
+        if name is not None:
+            met[name] = met.get(name, 0) + 1
+    if not met:
+        return ""
+    name = max(met, key=lambda k: met[k])
+    where = mp.position if mp is not None else approach[i]
+    distance = _distance_to(bvh, name, where)
+    blocks = f"{met[name]} of the {len(reachable)} head orientations within {cone:g} deg"
+    others = ("" if sum(met.values()) == met[name] else
+              f" (the fixture and table block {sum(met.values())} in all)")
+    if name == "table":
+        return (f"the table crowds it: its top {distance:.0f} mm below the MP blocks "
+                f"{blocks}{others}")
+    return (f"the fixture crowds it: within {distance:.0f} mm of {name}, which blocks "
+            f"{blocks}{others}")
+
+
+def _distance_to(bvh: BodyBVH, name: str, point: FloatArray) -> float:
+    """How far ``point`` is from the fixture part (or the table) called ``name``, mm."""
+    if name == "table" and bvh.scene.table is not None:
+        return float(point[2]) - bvh.scene.table.z
+    part = next(p for p in bvh.scene.fixture if p.name == name)
+    return max(_point_mesh_distance(part.mesh.vertices, part.mesh.faces, point), 0.0)
+
+
+def _point_mesh_distance(vertices: FloatArray, faces: npt.NDArray[np.int64],
+                         point: FloatArray) -> float:
+    model = fcl.BVHModel()
+    model.beginModel(len(vertices), len(faces))
+    model.addSubModel(np.ascontiguousarray(vertices, dtype=np.float64),
+                      np.ascontiguousarray(faces, dtype=np.int32))
+    model.endModel()
+    probe = fcl.CollisionObject(fcl.Sphere(1e-6), fcl.Transform(np.asarray(point, float)))
+    return float(fcl.distance(probe, fcl.CollisionObject(model, fcl.Transform()),
+                              fcl.DistanceRequest(), fcl.DistanceResult()))

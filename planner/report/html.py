@@ -7,6 +7,7 @@ import base64
 import html
 
 from planner.geometry.body import Body
+from planner.geometry.scene import Scene, as_scene
 from planner.paths.assembly import Summary
 from planner.planning import PlanResult
 from planner.points import MPSet
@@ -34,14 +35,15 @@ def html_page(title: str, content: str) -> str:
 """
 
 
-def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probepath plan",
+def report_html(result: PlanResult, body: Body | Scene, mps: MPSet, title: str = "probepath plan",
                 views: tuple[str, ...] = ("side", "top", "iso")) -> str:
     """The report as one self-contained HTML page (pictures embedded as PNG).
 
     Parameters
     ----------
     result : PlanResult
-    body : Body
+    body : Body or Scene
+        A scene's fixture and table are drawn, and the MPs they hide listed.
     mps : MPSet
     title : str
     views : tuple of str
@@ -54,7 +56,7 @@ def report_html(result: PlanResult, body: Body, mps: MPSet, title: str = "probep
     return html_page(title, report_sections(result, body, mps, views))
 
 
-def report_sections(result: PlanResult, body: Body, mps: MPSet,
+def report_sections(result: PlanResult, body: Body | Scene, mps: MPSet,
                     views: tuple[str, ...] = ("side", "top", "iso"),
                     path_colour: str = "#333333") -> str:
     """The report's content below its title (what :func:`report_html` puts in its page;
@@ -93,8 +95,9 @@ def report_sections(result: PlanResult, body: Body, mps: MPSet,
     return f"""<p>{result.plan.summary.measured} MPs measured, {len(left)} left out.
 Solver <b>{esc(result.solver)}</b>: tour {result.tour_cost:,.1f} s, lower bound
 {result.lower_bound:,.1f} s, gap {100 * result.gap:.2f}%. Stages: {stages}.</p>
-<p>Frame: machine coordinates, {esc(body.frame)}.</p>
+<p>Frame: machine coordinates, {esc(as_scene(body).body.frame)}.</p>
 {_verification(result)}
+{_fixture(result)}
 {_features(result)}
 <h2>Inspection time against hand programming (Table 4)</h2>
 <p>The baseline is a competent hand program of the same MPs: each MP's closest free tip,
@@ -109,6 +112,37 @@ Baseline {esc(result.baseline.summary.touch_line())}.<br>
 <h2>MPs left out</h2>
 <table><tr><th>MP</th><th>reason</th></tr>{left_rows or '<tr><td colspan="2">none</td></tr>'}
 </table>"""
+
+
+def _fixture(result: PlanResult) -> str:
+    """The fixture parts and table the plan keeps clear of, and the MPs they hide."""
+    scene = result.scene
+    if not scene:
+        return ""
+    esc = html.escape
+    parts = "".join(
+        f"<tr><td>{esc(p['name'])}</td><td>{esc(p.get('source') or '-')}</td>"
+        f"<td>{p['triangles']}</td><td><code>{esc(p.get('digest') or '-')[:16]}</code></td>"
+        f"<td>{'yes' if p.get('closed') else 'no'}</td></tr>" for p in scene["fixture"])
+    table = scene.get("table")
+    where = ("none" if table is None else f"top at z = {table['z']:g} mm, " + (
+        "a floor plate" if table.get("x") is None else
+        f"x {table['x'][0]:g} to {table['x'][1]:g}, y {table['y'][0]:g} to {table['y'][1]:g}"))
+    hidden = {k: v for k, v in result.plan.summary.inaccessible.items()
+              if "fixture" in v or "table" in v}
+    rows = "".join(f"<tr><td>{esc(k)}</td><td>{esc(v)}</td></tr>" for k, v in hidden.items())
+    least = result.verification.get("fixture_distance", {}) if result.verification else {}
+    kept = ", ".join(f"{esc(k)} {d:.1f}" for k, d in least.items())
+    measured = f" Least distance the verifier measured (mm): {kept}." if kept else ""
+    return (f"<h2>Fixture and table</h2><p>Every part of the probe keeps its own clearance "
+            f"from them on every move (the body's exemptions at an MP do not apply). Table: "
+            f"{esc(where)}.{measured}"
+            f"</p><table><tr><th>fixture part</th><th>file</th><th>triangles</th>"
+            f"<th>sha256</th><th>closed</th></tr>"
+            f"{parts or '<tr><td colspan=5>none</td></tr>'}</table>"
+            f"<p>{len(hidden)} MPs the fixture or table hides:</p>"
+            f"<table><tr><th>MP</th><th>reason</th></tr>"
+            f"{rows or '<tr><td colspan=2>none</td></tr>'}</table>")
 
 
 def _features(result: PlanResult) -> str:
@@ -141,7 +175,8 @@ def _verification(result: PlanResult) -> str:
         for part, per in v["min_distance"].items())
     contacts = "".join(
         f"<tr><td>{c['move']}</td><td>{esc(c['kind'])}</td><td>{esc(str(c['mp']))}</td>"
-        f"<td>{esc(c['part'])}</td><td>{c['distance']:.2f}</td><td>{c['clearance']:.2f}</td>"
+        f"<td>{esc(c['part'])}</td><td>{esc(c.get('obstacle') or c.get('against', ''))}</td>"
+        f"<td>{c['distance']:.2f}</td><td>{c['clearance']:.2f}</td>"
         f"</tr>" for c in v["contacts"][:200])
     return (f"<h2>Verification with the whole probe</h2><p>{v['moves']} moves replayed "
             f"(tip, stem, probe body, head and ram, exact distances); "
@@ -149,4 +184,5 @@ def _verification(result: PlanResult) -> str:
             f"{esc('; '.join(v['exempt']))}.</p>"
             f"<table><tr><th>least distance (mm)</th>{head}</tr>{body}</table>"
             + (f"<table><tr><th>move</th><th>kind</th><th>MP</th><th>part</th>"
-               f"<th>distance</th><th>clearance</th></tr>{contacts}</table>" if contacts else ""))
+               f"<th>against</th><th>distance</th><th>clearance</th></tr>{contacts}</table>"
+               if contacts else ""))

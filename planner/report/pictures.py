@@ -10,8 +10,10 @@ import numpy as np
 
 from planner.arrays import FloatArray
 from planner.geometry.body import Body
+from planner.geometry.scene import Scene, as_scene
 from planner.paths.assembly import Plan
 from planner.points import MPSet, MPType
+from planner.report.scene import FIXTURE_COLOUR, TABLE_COLOUR, drawn_meshes
 
 View = Literal["side", "top", "front", "iso"]
 VIEWS: tuple[View, ...] = ("side", "top", "front", "iso")
@@ -21,6 +23,7 @@ TYPE_COLOURS = {MPType.SURFACE: "#1f77b4", MPType.TRIM: "#2ca02c", MPType.HOLE: 
                 MPType.THREAD: "#9467bd", MPType.CIRCULAR_SLOT: "#ff7f0e",
                 MPType.SQUARE_SLOT: "#17becf"}
 MAX_FACES = 40000
+BODY_COLOUR = "#c8ccd4"
 
 
 def _axes(view: View) -> FloatArray:
@@ -37,7 +40,7 @@ def _axes(view: View) -> FloatArray:
     return np.array([right, np.cross(right, look), look])
 
 
-def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
+def render(body: Body | Scene, mps: MPSet, plan: Plan | None, view: View = "side",
            size: tuple[int, int] = (1600, 900), path_colour: str = "#333333",
            paths: Sequence[tuple[str, Plan, str]] = ()) -> bytes:
     """A PNG of the body (decimated when large), MPs coloured by type, the path with its
@@ -45,7 +48,8 @@ def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
 
     Parameters
     ----------
-    body : Body
+    body : Body or Scene
+        A scene's fixture parts and table top are drawn in their own colours.
     mps : MPSet
     plan : Plan, optional
     view : {"side", "top", "front", "iso"}
@@ -69,16 +73,24 @@ def render(body: Body, mps: MPSet, plan: Plan | None, view: View = "side",
     except ImportError as exc:  # pragma: no cover
         raise ImportError("pictures need matplotlib: pip install matplotlib") from exc
     axes = _axes(view)
+    extra = drawn_meshes(body)
+    body = as_scene(body).body
     faces = body.faces
     if len(faces) > MAX_FACES:
         faces = faces[np.linspace(0, len(faces) - 1, MAX_FACES).astype(int)]
-    tri = body.vertices[faces] @ axes.T  # (m, 3, 3) screen x, y, depth
-    order = np.argsort(-tri[:, :, 2].mean(axis=1))  # far to near
+    meshes = [(body.vertices[faces], BODY_COLOUR), *((m.vertices[m.faces], c)
+                                                      for _, m, c in extra)]
+    tri = np.concatenate([t for t, _ in meshes]) @ axes.T  # (m, 3, 3) screen x, y, depth
+    colours = np.concatenate([np.full(len(t), c) for t, c in meshes])
+    order = np.argsort(-tri[:, :, 2].mean(axis=1), kind="stable")  # far to near
     dpi = 100
     fig = plt.figure(figsize=(size[0] / dpi, size[1] / dpi), dpi=dpi)
     ax = fig.add_axes((0.01, 0.01, 0.98, 0.94))
-    ax.add_collection(PolyCollection(list(tri[order][:, :, :2]), facecolors="#c8ccd4",
+    ax.add_collection(PolyCollection(list(tri[order][:, :, :2]), facecolors=colours[order],
                                      edgecolors="none", alpha=0.6))
+    for label, colour in (("fixture", FIXTURE_COLOUR), ("table", TABLE_COLOUR)):
+        if any(c == colour for _, _, c in extra):  # a legend entry for what is drawn
+            ax.fill([], [], color=colour, alpha=0.6, label=label)
     drawn = [("path", plan, path_colour)] if plan is not None else []
     drawn += list(paths)
     left_out = {k for _, p, _ in drawn for k in p.summary.inaccessible}

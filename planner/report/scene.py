@@ -10,8 +10,41 @@ import numpy.typing as npt
 
 from planner.arrays import FloatArray
 from planner.geometry.body import Body
+from planner.geometry.scene import Scene, Table, as_scene
 from planner.paths.assembly import Plan
 from planner.points import MPSet
+
+FIXTURE_COLOUR = "#d9a441"
+"""The fixture's colour in the pictures and the 3D view (the body is grey)."""
+
+TABLE_COLOUR = "#7d8590"
+
+TABLE_MARGIN = 0.15
+"""A floor plate is drawn this share of the body's size beyond its footprint."""
+
+
+def table_top(table: Table, body: Body) -> Body:
+    """The table's top as two triangles to draw: its extent, or for a floor plate the
+    body's footprint grown by :data:`TABLE_MARGIN` of its size."""
+    if table.x is not None and table.y is not None:
+        (x0, x1), (y0, y1) = table.x, table.y
+    else:
+        lo, hi = body.bounds
+        grow = TABLE_MARGIN * float(np.max(hi - lo))
+        x0, x1, y0, y1 = lo[0] - grow, hi[0] + grow, lo[1] - grow, hi[1] + grow
+    z = table.z
+    vertices = np.array([[x0, y0, z], [x1, y0, z], [x1, y1, z], [x0, y1, z]])
+    return Body(vertices, np.array([[0, 1, 2], [0, 2, 3]], dtype=np.int64))
+
+
+def drawn_meshes(body: Body | Scene) -> list[tuple[str, Body, str]]:
+    """What the pictures draw besides the body: (name, mesh, colour) of each fixture part
+    and of the table's top."""
+    scene = as_scene(body)
+    out = [(p.name, p.mesh, FIXTURE_COLOUR) for p in scene.fixture]
+    if scene.table is not None:
+        out.append(("table", table_top(scene.table, scene.body), TABLE_COLOUR))
+    return out
 
 
 def decimate(body: Body, max_faces: int = 60000) -> tuple[FloatArray,
@@ -46,15 +79,23 @@ def decimate(body: Body, max_faces: int = 60000) -> tuple[FloatArray,
     return verts, g.astype(np.int64)
 
 
-def scene_data(body: Body, mps: MPSet, plan: Plan | None, max_faces: int = 60000,
+def scene_data(body: Body | Scene, mps: MPSet, plan: Plan | None, max_faces: int = 60000,
                paths: Sequence[tuple[str, Plan, str]] = ()) -> dict[str, Any]:
     """Plain data for the 3D view (JSON).
 
     With ``paths`` (a cell's machines: name, plan, colour), every leg and rotation also
     names its machine and colour, and ``machines`` lists them; the view draws each
-    machine's path in its colour.
+    machine's path in its colour. A scene's fixture parts and table top are in
+    ``fixture``, each with its name and colour.
     """
+    extra = drawn_meshes(body)
+    body = as_scene(body).body
     verts, faces = decimate(body, max_faces)
+    fixture = []
+    for name, mesh, colour in extra:
+        v, f = decimate(mesh, max(1000, max_faces // 4))
+        fixture.append({"name": name, "colour": colour, "vertices": np.round(v, 2).tolist(),
+                        "faces": f.tolist()})
     drawn = [("", plan, "")] if plan is not None else []
     drawn += list(paths)
     left = {k for _, p, _ in drawn for k in p.summary.inaccessible}
@@ -73,6 +114,7 @@ def scene_data(body: Body, mps: MPSet, plan: Plan | None, max_faces: int = 60000
     lo, hi = body.bounds
     return {
         "body": {"vertices": np.round(verts, 2).tolist(), "faces": faces.tolist()},
+        "fixture": fixture,
         "mps": [{"id": p.id, "type": p.type.value, "position": p.position.tolist(),
                  "normal": p.normal.tolist(), "inaccessible": p.id in left} for p in mps],
         "legs": legs, "rotations": rotations,

@@ -29,6 +29,7 @@ import numpy as np
 from planner.arrays import FloatArray
 from planner.config import PlanConfig
 from planner.geometry.body import Body
+from planner.geometry.scene import Scene, as_scene
 from planner.machine.model import (
     MOVING_IN_ROTATION,
     PART_NAMES,
@@ -70,10 +71,13 @@ class Contact:
         What it should keep, mm.
     tip : (x, y, z)
         Where the tip centre was.
-    against : {"body", "keep-out", "opening"}
+    against : {"body", "keep-out", "opening", "fixture"}
         What it came too close to: the body, the plane of the machine's keep-out (in a
         cell, the other machine's side; ``distance`` is then to that plane, negative when
-        the part reaches across it), or the rims and wall of the hole or slot it measures.
+        the part reaches across it), the rims and wall of the hole or slot it measures, or
+        a fixture part or the table.
+    obstacle : str
+        With ``against = "fixture"``: the fixture part's name, or ``"table"``.
     """
 
     move: int
@@ -84,6 +88,7 @@ class Contact:
     clearance: float
     tip: tuple[float, float, float]
     against: str = "body"
+    obstacle: str = ""
 
 
 @dataclass
@@ -108,6 +113,9 @@ class Verification:
         Hole, thread and slot MP id to the least distance the stem kept from the rims and
         wall of its opening on the MP's measuring moves (mm; certified to within
         :data:`planner.verify.openings.EPS`; empty with ``openings = "ignored"``).
+    fixture_distance : dict
+        Part name to the least distance it kept from the fixture and the table on any move,
+        every part on every move, no exemption (mm; empty without a fixture).
     """
 
     moves: int = 0
@@ -117,6 +125,7 @@ class Verification:
     seconds: float = 0.0
     keep_out_distance: dict[str, float] = field(default_factory=dict)
     rim_distance: dict[str, float] = field(default_factory=dict)
+    fixture_distance: dict[str, float] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -130,7 +139,8 @@ class Verification:
                 "min_distance": self.min_distance, "exempt": self.exempt,
                 "seconds": self.seconds, "min_step": MIN_STEP,
                 "keep_out_distance": self.keep_out_distance,
-                "rim_distance": self.rim_distance}
+                "rim_distance": self.rim_distance,
+                "fixture_distance": self.fixture_distance}
 
     def summary(self) -> str:
         """A few lines: contacts by move kind and part, least distance of each part."""
@@ -141,11 +151,16 @@ class Verification:
             counts[(c.kind, c.part)] = counts.get((c.kind, c.part), 0) + 1
         for (kind, part), n in sorted(counts.items()):
             lines.append(f"  {n} {kind} moves: {part} closer than its clearance")
+        hit = sorted({c.obstacle for c in self.contacts if c.against == "fixture"})
+        if hit:
+            lines.append(f"  fixture parts met: {', '.join(hit)}")
         for part, kinds in self.min_distance.items():
             least = min(kinds.values())
             lines.append(f"  {part:10s} least distance {least:8.2f} mm")
         for part, d in self.keep_out_distance.items():
             lines.append(f"  {part:10s} least distance from the keep-out plane {d:8.2f} mm")
+        for part, d in self.fixture_distance.items():
+            lines.append(f"  {part:10s} least distance from the fixture and table {d:8.2f} mm")
         if self.rim_distance:
             worst = sorted(self.rim_distance.items(), key=lambda item: item[1])[:5]
             lines.append(f"  stem from the rims of {len(self.rim_distance)} holes and slots, "
@@ -154,29 +169,42 @@ class Verification:
 
 
 class _Scene:
-    """The body's triangles and one FCL solid per part, moved pose by pose."""
+    """The body's triangles, the fixture's and the table, and one FCL solid per part,
+    moved pose by pose."""
 
-    def __init__(self, body: Body, config: PlanConfig) -> None:
-        # Our own BVH, not the planner's BodyBVH: the verifier shares no collision code.
-        model = fcl.BVHModel()
-        model.beginModel(len(body.vertices), len(body.faces))
-        model.addSubModel(np.ascontiguousarray(body.vertices, dtype=np.float64),
-                          np.ascontiguousarray(body.faces, dtype=np.int32))
-        model.endModel()
-        self.body = fcl.CollisionObject(model, fcl.Transform())
+    def __init__(self, body: Body | Scene, config: PlanConfig) -> None:
+        # Our own BVHs, not the planner's BodyBVH: the verifier shares no collision code.
+        scene = as_scene(body)
+        self.body = _triangles(scene.body)
+        fixture = scene.fixture_mesh
+        self.fixture = None if fixture is None else _triangles(fixture)
+        self.fixture_names = [p.name for p in scene.fixture]
+        self.face_part = scene.face_part
+        self.table = scene.table
+        self.table_box = None
+        if scene.table is not None and scene.table.bounded:
+            centre, size = scene.table.box()
+            self.table_box = fcl.CollisionObject(fcl.Box(*size.tolist()),
+                                                 fcl.Transform(centre))
         self.solids: dict[str, fcl.CollisionObject] = {}
         self.config = config
         self._source = body
         keep = config.machine.keep_out
         self.plane = None if keep is None else (np.asarray(keep.unit), float(keep.offset))
+        self.own = {p.name: p.clearance for p in place_parts(
+            np.zeros(3), np.array([0.0, 0.0, -1.0]), head_frame(config.machine), config)}
 
-    def __reduce__(self) -> tuple[type[_Scene], tuple[Body, PlanConfig]]:
-        """Pickled as the body and configuration (FCL objects cannot be): rebuilt on
-        loading."""
+    @property
+    def has_fixture(self) -> bool:
+        """True when a fixture part or the table is in the scene."""
+        return self.fixture is not None or self.table is not None
+
+    def __reduce__(self) -> tuple[type[_Scene], tuple[Body | Scene, PlanConfig]]:
+        """Pickled as the body (or scene) and configuration (FCL objects cannot be):
+        rebuilt on loading."""
         return _Scene, (self._source, self.config)
 
-    def distance(self, part: Part) -> float:
-        """The part's distance from the body (0 when they touch or overlap), mm."""
+    def _solid(self, part: Part) -> fcl.CollisionObject:
         obj = self.solids.get(part.name)
         if obj is None:
             if part.shape == "sphere":
@@ -187,34 +215,71 @@ class _Scene:
                 geom = fcl.Box(2 * part.radius, 2 * part.radius, part.length)
             obj = self.solids[part.name] = fcl.CollisionObject(geom, fcl.Transform())
         obj.setTransform(fcl.Transform(part.rotation, part.centre))
-        d = fcl.distance(obj, self.body, fcl.DistanceRequest(), fcl.DistanceResult())
+        return obj
+
+    def distance(self, part: Part) -> float:
+        """The part's distance from the body (0 when they touch or overlap), mm."""
+        d = fcl.distance(self._solid(part), self.body, fcl.DistanceRequest(),
+                         fcl.DistanceResult())
         return max(float(d), 0.0)
+
+    def fixture_distance(self, part: Part) -> tuple[float, str]:
+        """The part's distance from the nearest fixture part or the table, mm, and that
+        obstacle's name (inf and "" without either)."""
+        best, name = float("inf"), ""
+        if self.fixture is not None:
+            result = fcl.DistanceResult()
+            d = max(float(fcl.distance(self._solid(part), self.fixture, fcl.DistanceRequest(),
+                                       result)), 0.0)
+            best, name = d, self.fixture_names[int(self.face_part[result.b2])]
+        if self.table is not None:
+            if self.table_box is not None:
+                d = max(float(fcl.distance(self._solid(part), self.table_box,
+                                           fcl.DistanceRequest(), fcl.DistanceResult())), 0.0)
+            else:  # the floor plate: the part's lowest point above its top
+                d = -self.table.z - _farthest(part, np.array([0.0, 0.0, -1.0]))
+            if d < best:
+                best, name = d, "table"
+        return best, name
 
     def plane_distance(self, part: Part) -> float:
         """How far the part's farthest point along the keep-out's normal stays short of its
-        plane, mm (negative: the part reaches across); inf without a keep-out.
-
-        The farthest point of a solid along n, written out per shape here on purpose (not
-        the planner's FCL half-space, nor its ``farthest_along``: the verifier shares no
-        check with the planner): the centre plus half the length along the axis's share of
-        n, plus the section's reach across it.
-        """
+        plane, mm (negative: the part reaches across); inf without a keep-out."""
         if self.plane is None:
             return float("inf")
         n, offset = self.plane
-        axis = part.rotation[:, 2]
-        along = abs(float(n @ axis))
-        if part.shape == "sphere":
-            reach = part.radius
-        elif part.shape == "cylinder":
-            reach = part.length / 2 * along + part.radius * float(np.sqrt(max(0.0, 1 - along ** 2)))
-        else:
-            across = abs(float(n @ part.rotation[:, 0])) + abs(float(n @ part.rotation[:, 1]))
-            reach = part.length / 2 * along + part.radius * across
-        return offset - float(n @ part.centre) - reach
+        return offset - _farthest(part, n)
 
 
-def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
+def _farthest(part: Part, n: FloatArray) -> float:
+    """The farthest any point of the part reaches along the unit vector n (n . x).
+
+    Written out per shape here on purpose (not the planner's FCL half-space, nor its
+    ``farthest_along``: the verifier shares no check with the planner): the centre plus
+    half the length along the axis's share of n, plus the section's reach across it.
+    """
+    axis = part.rotation[:, 2]
+    along = abs(float(n @ axis))
+    if part.shape == "sphere":
+        reach = part.radius
+    elif part.shape == "cylinder":
+        reach = part.length / 2 * along + part.radius * float(np.sqrt(max(0.0, 1 - along ** 2)))
+    else:
+        across = abs(float(n @ part.rotation[:, 0])) + abs(float(n @ part.rotation[:, 1]))
+        reach = part.length / 2 * along + part.radius * across
+    return float(n @ part.centre) + reach
+
+
+def _triangles(mesh: Body) -> fcl.CollisionObject:
+    model = fcl.BVHModel()
+    model.beginModel(len(mesh.vertices), len(mesh.faces))
+    model.addSubModel(np.ascontiguousarray(mesh.vertices, dtype=np.float64),
+                      np.ascontiguousarray(mesh.faces, dtype=np.int32))
+    model.endModel()
+    return fcl.CollisionObject(model, fcl.Transform())
+
+
+def verify_plan(plan: Plan, mps: MPSet, body: Body | Scene, config: PlanConfig,
                 workers: int = 1,
                 progress: Callable[[float], None] | None = None) -> Verification:
     """Replay every move of ``plan`` with the whole assembly and report each contact.
@@ -226,7 +291,9 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
     mps : MPSet
         The plan's MPs (their types decide the feature exemptions; their normals the
         horizontal arm's default ram direction).
-    body : Body
+    body : Body or Scene
+        A scene's fixture parts and table are measured from every part on every move, each
+        part keeping its own clearance (the body's exemptions at an MP are the body's only).
     config : PlanConfig
         The machine model and the clearances.
     workers : int
@@ -243,7 +310,8 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
     frame = head_frame(config.machine, mps.normals)
     modelled = config.openings == "modelled"
     sheets = {mp.id: _sheet(mp, config) for mp in mps if mp.type.is_feature} if modelled else {}
-    state = {"scene": _Scene(body, config), "frame": frame, "moves": plan.moves,
+    scene = _Scene(body, config)
+    state = {"scene": scene, "frame": frame, "moves": plan.moves,
              "types": {mp.id: mp.type for mp in mps}, "starts": _starts(plan, config, frame),
              "sheets": sheets}
     inside = (["tip and stem inside holes, threads and slots against the body's mesh (it need "
@@ -255,6 +323,9 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
                "the feature, which the mesh need not model; openings = ignored)"])
     report = Verification(exempt=[
         "the tip on touch and retract moves (it meets the material by design)", *inside])
+    if scene.has_fixture:
+        report.exempt.append("nothing from the fixture and the table: every part keeps its "
+                             "own clearance from them on every move")
     n = len(plan.moves)
     pieces = max(1, min(n, 4 * workers)) if workers > 1 else 1
     bounds = np.linspace(0, n, pieces + 1).round().astype(int)
@@ -269,6 +340,8 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body, config: PlanConfig,
                 _record(report, name, kind, d)
         for name, d in part.keep_out_distance.items():
             report.keep_out_distance[name] = min(report.keep_out_distance.get(name, np.inf), d)
+        for name, d in part.fixture_distance.items():
+            report.fixture_distance[name] = min(report.fixture_distance.get(name, np.inf), d)
         for mp_id, d in part.rim_distance.items():
             report.rim_distance[mp_id] = min(report.rim_distance.get(mp_id, np.inf), d)
     report.seconds = time.perf_counter() - t0
@@ -403,9 +476,13 @@ def _advance(scene: _Scene, report: Verification, k: int, move: Move,
             if due.get(part.name, 0.0) > u and u < 1.0:  # the end pose is always measured
                 continue
             margin = np.inf
-            for against, d, keep in _measures(scene, part, against_body, inside, touch):
+            for against, d, keep, obstacle in _measures(scene, part, against_body, inside,
+                                                        touch):
                 if against == "body":
                     _record(report, part.name, move.kind, d)
+                elif against == "fixture":
+                    report.fixture_distance[part.name] = min(
+                        report.fixture_distance.get(part.name, np.inf), d)
                 elif against == "keep-out":
                     report.keep_out_distance[part.name] = min(
                         report.keep_out_distance.get(part.name, np.inf), d)
@@ -417,7 +494,7 @@ def _advance(scene: _Scene, report: Verification, k: int, move: Move,
                     t = tip_at(u)
                     report.contacts.append(Contact(
                         k, move.kind, move.mp, part.name, d, keep,
-                        (float(t[0]), float(t[1]), float(t[2])), against))
+                        (float(t[0]), float(t[1]), float(t[2])), against, obstacle))
                     return
                 margin = min(margin, d - keep)
             per_u = bound(part.name)
@@ -429,25 +506,28 @@ def _advance(scene: _Scene, report: Verification, k: int, move: Move,
 
 
 def _measures(scene: _Scene, part: Part, against_body: Collection[str], inside: _Inside | None,
-              touch: float) -> list[tuple[str, float, float]]:
-    """(against, distance, clearance kept) of every finite distance the part is measured
-    by in this pose."""
+              touch: float) -> list[tuple[str, float, float, str]]:
+    """(against, distance, clearance kept, obstacle) of every finite distance the part is
+    measured by in this pose."""
     out = []
     if part.name in against_body:
         body_part: Part | None = part
         if inside is not None and part.name == "stem":
             body_part = _beyond(part, inside.zone, scene.config)
         if body_part is not None:
-            out.append(("body", scene.distance(body_part), part.clearance))
+            out.append(("body", scene.distance(body_part), part.clearance, ""))
+    if scene.has_fixture:  # every part, its own clearance: the body's exemptions are its own
+        d, name = scene.fixture_distance(part)
+        out.append(("fixture", d, scene.own[part.name], name))
     plane = scene.plane_distance(part)
     if np.isfinite(plane):
-        out.append(("keep-out", plane, part.clearance))
+        out.append(("keep-out", plane, part.clearance, ""))
     if inside is not None and part.name in inside.parts:
         # the sheet's distance along an axis is one reached, the least up to EPS less: the
         # clearance is asked of that lower bound
         keep = (touch if part.name in ("tip", "stem") else part.clearance) + (
             EPS if part.shape != "sphere" else 0.0)
-        out.append(("opening", inside.sheet.part_distance(part), keep))
+        out.append(("opening", inside.sheet.part_distance(part), keep, ""))
     return out
 
 
@@ -473,7 +553,7 @@ def _translate(scene: _Scene, report: Verification, k: int, move: Move, a: Float
     wanted = set(active) | set(inside.parts if inside is not None else ())
     start = [p if p.name not in lowered else replace(p, clearance=touch)
              for p in place_parts(a, stylus, frame, scene.config)
-             if p.name in wanted or scene.plane is not None]
+             if p.name in wanted or scene.plane is not None or scene.has_fixture]
 
     def place(u: float) -> list[Part]:
         shift = u * (b - a)

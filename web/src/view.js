@@ -1,5 +1,6 @@
-// The 3D view of a finished job: body, MPs by type, the path by leg kind (a cell: by machine),
-// rotations, inaccessible MPs, and the Table 4 panel. Loads everything through the API.
+// The 3D view of a finished job: body, fixture and table, MPs by type, the path by leg kind
+// (a cell: by machine), rotations, inaccessible MPs, and the Table 4 panel. Loads everything
+// through the API.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 
@@ -29,6 +30,18 @@ async function main() {
   geom.computeVertexNormals();
   world.add(new THREE.Mesh(geom, new THREE.MeshLambertMaterial({
     color: 0xc8ccd4, side: THREE.DoubleSide, transparent: true, opacity: 0.55 })));
+  // the fixture's parts and the table's top, each in its own colour
+  const fixture = [];
+  for (const part of scene.fixture || []) {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute("position", new THREE.Float32BufferAttribute(part.vertices.flat(), 3));
+    g.setIndex(part.faces.flat());
+    g.computeVertexNormals();
+    world.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({
+      color: parseInt(part.colour.slice(1), 16), side: THREE.DoubleSide, transparent: true,
+      opacity: 0.8 })));
+    fixture.push(`${part.name}:${part.colour}`);
+  }
 
   const dot = new THREE.SphereGeometry(scene.size * 0.0025, 8, 6);
   let drawnMps = 0;
@@ -114,6 +127,7 @@ async function main() {
   document.body.dataset.legs = String(drawnLegs);
   // a cell: which machines' paths were drawn, and in which colours
   document.body.dataset.machines = (scene.machines || []).map(m => `${m.name}:${m.colour}`).join(",");
+  document.body.dataset.fixture = fixture.join(",");
   document.body.dataset.ready = "1";
 }
 
