@@ -1,4 +1,4 @@
-"""The stored rows: bodies, MP sets and jobs."""
+"""The stored rows: bodies, their fixture parts and MP sets, and jobs."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import uuid
 from datetime import UTC, datetime
 from typing import Any
 
-from sqlalchemy import JSON, DateTime, Dialect, Float, ForeignKey, Integer, String, Text
+from sqlalchemy import JSON, Boolean, DateTime, Dialect, Float, ForeignKey, Integer, String, Text
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 from sqlalchemy.types import TypeDecorator
 
@@ -71,6 +71,25 @@ class BodyRow(Base):
     created_at: Mapped[datetime] = mapped_column(UTCDateTime(), default=now)
 
 
+class FixtureRow(Base):
+    """A fixture part attached to a body: its file content-addressed like a body's, the row
+    holds what was checked (against that body)."""
+
+    __tablename__ = "fixtures"
+    id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
+    tenant: Mapped[str] = mapped_column(String(64), index=True, default=DEFAULT_TENANT)
+    body_id: Mapped[str] = mapped_column(ForeignKey("bodies.id", ondelete="CASCADE"), index=True)
+    name: Mapped[str] = mapped_column(String(100))
+    units: Mapped[str] = mapped_column(String(8))
+    transform: Mapped[list[list[float]] | None] = mapped_column(JSON, nullable=True)
+    file_type: Mapped[str] = mapped_column(String(16))
+    sha256: Mapped[str] = mapped_column(String(64), index=True)
+    triangles: Mapped[int] = mapped_column(Integer)
+    bounds: Mapped[list[list[float]]] = mapped_column(JSON)
+    closed: Mapped[bool] = mapped_column(Boolean)
+    created_at: Mapped[datetime] = mapped_column(UTCDateTime(), default=now)
+
+
 class MPSetRow(Base):
     """A validated list of MPs for one body, stored as given (after normalisation)."""
 
@@ -94,6 +113,9 @@ class JobRow(Base):
     mp_set_id: Mapped[str] = mapped_column(ForeignKey("mp_sets.id"), index=True)
     config: Mapped[dict[str, Any]] = mapped_column(JSON)
     solver: Mapped[dict[str, Any]] = mapped_column(JSON)
+    scene: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
+    """The body's fixture parts (file digests, units, transforms) and the table as they were
+    when the job was made: what it plans among."""
     idempotency_key: Mapped[str | None] = mapped_column(String(200), unique=True, nullable=True)
     status: Mapped[str] = mapped_column(String(16), index=True, default="queued")
     stage: Mapped[str] = mapped_column(String(STAGE_LENGTH), default="queued")

@@ -12,11 +12,26 @@ from __future__ import annotations
 import atexit
 import multiprocessing as mp
 import threading
+from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
-from typing import Any
+from typing import Any, TypeVar
 
 from planner.geometry.body import Body, load_body
+from planner.geometry.scene import FixturePart, check_fixture_part, load_fixture_part
 from planner.parallel import PRELOAD
+
+T = TypeVar("T")
+
+
+def checked_fixture(body_data: bytes, body_options: dict[str, Any], data: bytes, name: str,
+                    options: dict[str, Any]) -> FixturePart:
+    """A fixture part read from its file and checked against the body it is for (far from
+    it, or reaching into it, is refused): run in the parsing process, both meshes parsed
+    there."""
+    body = load_body(body_data, **body_options)
+    part = load_fixture_part(data, name, **options)
+    check_fixture_part(body, part)
+    return part
 
 
 class MeshParser:
@@ -28,13 +43,17 @@ class MeshParser:
         self._lock = threading.Lock()
 
     def __call__(self, data: bytes, **options: Any) -> Body:
+        return self.run(load_body, data, **options)
+
+    def run(self, function: Callable[..., T], *args: Any, **options: Any) -> T:
+        """``function(*args, **options)`` in the parsing process."""
         with self._lock:
             if self._pool is None:
                 ctx = mp.get_context("forkserver")
                 ctx.set_forkserver_preload([*PRELOAD, "planner.geometry.body"])
                 self._pool = ProcessPoolExecutor(1, mp_context=ctx)
             pool = self._pool
-        return pool.submit(load_body, data, **options).result()
+        return pool.submit(function, *args, **options).result()
 
     def close(self) -> None:
         """Stop the parsing process."""

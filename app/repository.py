@@ -15,9 +15,9 @@ from sqlalchemy.dialects.postgresql import insert as pg_insert
 from sqlalchemy.dialects.sqlite import insert as sqlite_insert
 from sqlalchemy.orm import Session
 
-from app.models import BodyRow, JobRow, MPSetRow
+from app.models import BodyRow, FixtureRow, JobRow, MPSetRow
 
-Owned = TypeVar("Owned", BodyRow, MPSetRow, JobRow)
+Owned = TypeVar("Owned", BodyRow, FixtureRow, MPSetRow, JobRow)
 
 
 def by_id(session: Session, model: type[Owned], row_id: str) -> Owned | None:
@@ -58,10 +58,17 @@ def jobs_on_body(session: Session, body_id: str,
 
 
 def delete_body_with_sets_and_jobs(session: Session, row: BodyRow) -> None:
-    """Remove a body row with its MP sets and jobs."""
+    """Remove a body row with its MP sets, fixture parts and jobs."""
     session.execute(delete(JobRow).where(JobRow.body_id == row.id))
     session.execute(delete(MPSetRow).where(MPSetRow.body_id == row.id))
+    session.execute(delete(FixtureRow).where(FixtureRow.body_id == row.id))
     session.delete(row)
+
+
+def fixtures_of(session: Session, body_id: str) -> list[FixtureRow]:
+    """A body's fixture parts (oldest first)."""
+    return list(session.scalars(select(FixtureRow).where(FixtureRow.body_id == body_id)
+                                .order_by(FixtureRow.created_at)))
 
 
 def job_by_key(session: Session, key: str, fresh: bool = False) -> JobRow | None:

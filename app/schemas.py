@@ -28,6 +28,32 @@ class BodyRead(BaseModel):
     created_at: datetime
 
 
+class FixtureRead(BaseModel):
+    """A fixture part attached to a body."""
+
+    model_config = ConfigDict(from_attributes=True)
+    id: str
+    body_id: str
+    name: str
+    units: str
+    file_type: str
+    sha256: str
+    triangles: int
+    bounds: list[list[float]] = Field(description="[[xmin, ymin, zmin], [xmax, ymax, zmax]], mm")
+    closed: bool = Field(description="watertight: the body's overlap with it was checked")
+    created_at: datetime
+
+
+class TableSpec(BaseModel):
+    """The top of the table or floor plate the body stands over, in the machine frame."""
+
+    model_config = ConfigDict(extra="forbid")
+    z: float = Field(description="height of the top, mm", allow_inf_nan=False)
+    x: tuple[float, float] | None = Field(None, description="extent in x, mm (none: a floor "
+                                          "plate reaching everywhere)")
+    y: tuple[float, float] | None = Field(None, description="extent in y, mm")
+
+
 class MPSetCreate(BaseModel):
     """MPs as JSON."""
 
@@ -94,6 +120,8 @@ class JobCreate(BaseModel):
     config: dict[str, Any] = Field(default_factory=dict,
                                    description="PlanConfig fields; missing ones default")
     solver: SolverOptions = SolverOptions()
+    table: TableSpec | None = Field(None, description="the table the body stands over; the "
+                                    "job also plans among every fixture part of its body")
 
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
@@ -111,6 +139,8 @@ class JobRead(BaseModel):
     progress: float
     attempts: int
     error: str | None
+    scene: dict[str, Any] | None = Field(None, description="the fixture parts and the table "
+                                         "the job plans among, as they were when it was made")
     created_at: datetime
     started_at: datetime | None
     finished_at: datetime | None

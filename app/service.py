@@ -10,14 +10,16 @@ import numpy as np
 from sqlalchemy.orm import Session
 
 from app import repository
-from app.models import DEFAULT_TENANT, BodyRow, JobRow, MPSetRow, new_id, now
+from app.models import DEFAULT_TENANT, BodyRow, FixtureRow, JobRow, MPSetRow, new_id, now
+from app.parsing import MeshParser, checked_fixture
 from app.problems import Conflict, Invalid, NotFound, TooLarge
-from app.schemas import BodyRead, JobCreate, JobRead, MPSetSummary, Page
+from app.schemas import BodyRead, FixtureRead, JobCreate, JobRead, MPSetSummary, Page, TableSpec
 from app.settings import Settings
 from app.storage import MeshStore
 from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.geometry.body import MESH_FORMATS, UNIT_SCALE, Body, load_body
+from planner.geometry.scene import Scene, Table, load_fixture_part
 from planner.io.mps import CSV_COLUMNS, OPTIONAL_COLUMNS, read_mp_file
 from planner.points import MPSet
 
@@ -90,7 +92,107 @@ def load_stored_body(row: BodyRow, store: MeshStore) -> Body:
                      transform=row.transform, file_type=row.file_type)
 
 
-Owned = TypeVar("Owned", BodyRow, MPSetRow, JobRow)
+MAX_FIXTURE_PARTS = 200
+"""Fixture parts one body may have (each is checked on every move of every job)."""
+
+
+def create_fixture(session: Session, store: MeshStore, settings: Settings, body_id: str,
+                   name: str, filename: str, data: bytes, units: str, transform: str | None,
+                   tenant: str = DEFAULT_TENANT, parser: MeshParser | None = None
+                   ) -> FixtureRow:
+    """Validate a fixture part's upload against its body (it must parse, hold triangles,
+    lie near the body and not reach into it), store the file once and add its row."""
+    body = get_body(session, body_id, tenant)
+    if len(data) > settings.max_upload_bytes:
+        raise TooLarge(f"the file has {len(data)} bytes; the limit is "
+                       f"{settings.max_upload_bytes}", "file")
+    if units not in UNIT_SCALE:
+        raise Invalid(f"unknown unit {units!r}; use one of {sorted(UNIT_SCALE)}", "units")
+    existing = repository.fixtures_of(session, body_id)
+    if any(f.name == name for f in existing):
+        raise Conflict(f"body {body_id!r} has a fixture part named {name!r} already", "name")
+    if len(existing) >= MAX_FIXTURE_PARTS:
+        raise TooLarge(f"body {body_id!r} has {len(existing)} fixture parts; the limit is "
+                       f"{MAX_FIXTURE_PARTS}", "file")
+    kind = file_type_of(filename)
+    matrix = _transform(transform)
+    body_options = {"units": body.units, "transform": body.transform,
+                    "file_type": body.file_type}
+    options = {"units": units, "transform": matrix, "file_type": kind}
+    run = parser.run if parser is not None else (lambda f, *a: f(*a))
+    try:
+        part = run(checked_fixture, store.get(body.sha256, body.file_type), body_options,
+                   data, name, options)
+    except InputError as exc:  # what is wrong with the part is wrong with the uploaded file
+        raise Invalid(f"{exc.field}: {exc.reason}" if exc.field.startswith("fixture")
+                      else exc.reason,
+                      "file" if exc.field.startswith("fixture") else exc.field) from exc
+    if len(part.mesh.faces) > settings.max_triangles:
+        raise TooLarge(f"the mesh has {len(part.mesh.faces)} triangles; the limit is "
+                       f"{settings.max_triangles}", "file")
+    digest = store.put(data, kind)
+    row = FixtureRow(tenant=tenant, body_id=body_id, name=name, units=units, transform=matrix,
+                     file_type=kind, sha256=digest, triangles=len(part.mesh.faces),
+                     bounds=part.mesh.bounds.tolist(), closed=part.closed)
+    repository.add(session, row)
+    return row
+
+
+def list_fixtures(session: Session, tenant: str, body_id: str, limit: int,
+                  offset: int) -> Page[FixtureRead]:
+    """A body's fixture parts, newest first (404 for another tenant's body)."""
+    get_body(session, body_id, tenant)
+    result: Page[FixtureRead] = _page(session, FixtureRow, FixtureRead, tenant,
+                                      [FixtureRow.body_id == body_id], limit, offset)
+    return result
+
+
+def delete_fixture(session: Session, body_id: str, fixture_id: str,
+                   tenant: str = DEFAULT_TENANT) -> None:
+    """Remove a fixture part from its body (jobs made before keep planning with it: each
+    holds its scene)."""
+    get_body(session, body_id, tenant)
+    row = _owned(session, FixtureRow, fixture_id, tenant, "fixture part", "fixture_id")
+    if row.body_id != body_id:
+        raise NotFound(f"body {body_id!r} has no fixture part {fixture_id!r}", "fixture_id")
+    session.delete(row)
+
+
+def scene_snapshot(session: Session, body: BodyRow, table: TableSpec | None) -> dict[str, Any]:
+    """What a new job plans among: the body's fixture parts (their files by digest, as
+    uploaded) and the table, validated against the body's box."""
+    parts = [{"id": f.id, "name": f.name, "sha256": f.sha256, "file_type": f.file_type,
+              "units": f.units, "transform": f.transform}
+             for f in sorted(repository.fixtures_of(session, body.id), key=lambda f: f.name)]
+    spec = None
+    if table is not None:
+        try:
+            Table(table.z, table.x, table.y)
+        except InputError as exc:
+            raise Invalid(exc.reason, exc.field) from exc
+        low = float(body.bounds[0][2])
+        if low < table.z:
+            raise Invalid(f"the body reaches {table.z - low:.1f} mm below the table's top at "
+                          f"z = {table.z:g} mm", "table.z")
+        spec = table.model_dump()
+    return {"fixture": parts, "table": spec}
+
+
+def load_scene(body: Body, snapshot: dict[str, Any] | None, store: MeshStore) -> Scene:
+    """The planner's Scene for a job: its body with the fixture parts and table it holds."""
+    if not snapshot:
+        return Scene(body)
+    parts = tuple(load_fixture_part(store.get(p["sha256"], p["file_type"]), p["name"],
+                                    units=p["units"], transform=p["transform"],
+                                    file_type=p["file_type"])
+                  for p in snapshot.get("fixture", []))
+    t = snapshot.get("table")
+    table = None if t is None else Table(t["z"], None if t.get("x") is None else tuple(t["x"]),
+                                         None if t.get("y") is None else tuple(t["y"]))
+    return Scene(body, parts, table)
+
+
+Owned = TypeVar("Owned", BodyRow, FixtureRow, MPSetRow, JobRow)
 
 
 def _owned(session: Session, model: type[Owned], row_id: str, tenant: str, what: str,
@@ -173,8 +275,10 @@ def submit_job(session: Session, request: JobCreate, key: str | None,
         raise Invalid(str(exc), exc.field) from exc
     # every field as resolved now, not only those the request gave: a later release's
     # defaults must not change what a stored job's program and plan mean
+    scene = scene_snapshot(session, get_body(session, request.body_id, tenant), request.table)
     values = {"id": new_id(), "tenant": tenant, "body_id": request.body_id,
               "mp_set_id": request.mp_set_id, "config": config.model_dump(mode="json"),
+              "scene": scene,
               "solver": request.solver.model_dump(), "idempotency_key": key,
               "status": "queued", "stage": "queued", "progress": 0.0, "cancel_requested": 0,
               "attempts": 0, "created_at": now()}
@@ -268,10 +372,11 @@ def load_result(data: dict[str, Any]) -> PlanResult | CellResult:
 
 
 def job_inputs(session: Session, store: MeshStore, tenant: str,
-               job_id: str) -> tuple[PlanResult | CellResult, Body, MPSet]:
-    """A succeeded job's result with its body and MPs (404, or 409 while not succeeded)."""
+               job_id: str) -> tuple[PlanResult | CellResult, Scene, MPSet]:
+    """A succeeded job's result with its body (among its fixture and table) and MPs (404,
+    or 409 while not succeeded)."""
     data = job_result(session, job_id, tenant)
     job = get_job(session, job_id, tenant)
     body = load_stored_body(get_body(session, job.body_id, tenant), store)
     mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
-    return load_result(data), body, mps
+    return load_result(data), load_scene(body, job.scene, store), mps

@@ -15,7 +15,7 @@ from app.db import Database
 from app.jobs.geometry import GeometryCache, geometry_key
 from app.jobs.queue import claim, finish, give_back, heartbeat
 from app.models import STAGE_LENGTH, BodyRow, JobRow, MPSetRow
-from app.service import load_stored_body
+from app.service import load_scene, load_stored_body
 from app.settings import Settings
 from app.storage import MeshStore
 from planner.cell import CellResult, plan_cell
@@ -31,7 +31,7 @@ from planner.sequencing import MaxRuntime
 log = logging.getLogger("probepath.worker")
 
 ChunkRunnerFactory = Callable[[str, dict[str, object], CollisionChecker, PlanConfig], ChunkRunner]
-"""Makes the chunk runner a large job shares its matrix through: called with the body's id,
+"""Makes the chunk runner a large job shares its matrix through: called with the job's id,
 the job's stored configuration, the prepared checker and the configuration. The runner that
 starts the worker hands it in (Celery's, see ``app.jobs.celery_app``); execution knows no queue."""
 
@@ -48,16 +48,20 @@ def _cache(settings: Settings) -> GeometryCache:
 
 
 def helper_search(settings: Settings, context: dict[str, object]) -> LocalPathSearch:
-    """A helper's local-path search for a shared matrix: the body from the database,
-    prepared through this process's geometry cache."""
+    """A helper's local-path search for a shared matrix: the job's body among its fixture
+    and table from the database, prepared through this process's geometry cache."""
     db = Database(settings.sqlalchemy_url)
     with db.session() as s:
-        row = repository.by_id(s, BodyRow, str(context["body_id"]))
+        job = repository.by_id(s, JobRow, str(context["job_id"]))
+        assert job is not None
+        row = repository.by_id(s, BodyRow, job.body_id)
         assert row is not None
+        snapshot = job.scene
     config = PlanConfig.from_dict(dict(context["config"]))  # type: ignore[call-overload]
-    body = load_stored_body(row, MeshStore(settings.data_dir))
-    key = geometry_key(row.sha256, row.units, row.transform, config)
-    return LocalPathSearch(_cache(settings).checker(key, body, config), config)
+    store = MeshStore(settings.data_dir)
+    scene = load_scene(load_stored_body(row, store), snapshot, store)
+    key = geometry_key(row.sha256, row.units, row.transform, config, snapshot)
+    return LocalPathSearch(_cache(settings).checker(key, scene, config), config)
 
 
 class JobStopped(Exception):
@@ -77,6 +81,7 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
         body_row = repository.by_id(s, BodyRow, job.body_id)
         mp_row = repository.by_id(s, MPSetRow, job.mp_set_id)
         config_data, solver = dict(job.config), dict(job.solver)
+        snapshot = job.scene
         attempt = job.attempts
     state: dict[str, str] = {"stop": ""}
     last = [0.0]
@@ -150,16 +155,18 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
         if body_row is None or mp_row is None:
             raise InputError("job", "its body or MP set no longer exists")
         config = PlanConfig.from_dict(config_data)
-        body = load_stored_body(body_row, MeshStore(settings.data_dir))
+        store = MeshStore(settings.data_dir)
+        body = load_scene(load_stored_body(body_row, store), snapshot, store)
         mps = MPSet(mp_row.points)
         report("prepare", 0.0)
-        key = geometry_key(body_row.sha256, body_row.units, body_row.transform, config)
+        key = geometry_key(body_row.sha256, body_row.units, body_row.transform, config,
+                           snapshot)
         checker = _cache(settings).checker(key, body, config,
                                            lambda f: report("prepare", f))
         runner = None
         n = len(mps) + 1
         if share_chunks is not None and n * (n - 1) // 2 > settings.distribute_pairs:
-            runner = share_chunks(body_row.id, config_data, checker, config)
+            runner = share_chunks(job_id, config_data, checker, config)
         result: PlanResult | CellResult
         if config.cell is not None:  # each machine's matrix in this worker's own pool
             result = plan_cell(body, mps, config, solver=solver["name"],

@@ -1,4 +1,4 @@
-"""Bodies and their MP sets."""
+"""Bodies, their fixture parts and their MP sets."""
 
 from __future__ import annotations
 
@@ -11,19 +11,22 @@ from pydantic import ValidationError
 from sqlalchemy.orm import Session
 
 from app.deps import ArtifactsDep, ParserDep, SessionDep, SettingsDep, StoreDep, TenantDep
-from app.models import BodyRow, MPSetRow
+from app.models import BodyRow, FixtureRow, MPSetRow
 from app.problems import Conflict, FullDisk, Invalid, NotFound, TooLarge, links, responses
-from app.schemas import BodyRead, MPSetCreate, MPSetRead, MPSetSummary, Page
+from app.schemas import BodyRead, FixtureRead, MPSetCreate, MPSetRead, MPSetSummary, Page
 from app.service import (
     create_body,
+    create_fixture,
     create_mp_set,
     csv_template,
     delete_body,
+    delete_fixture,
     get_body,
     get_mp_set,
     read_mp_upload,
 )
 from app.service import list_bodies as list_stored_bodies
+from app.service import list_fixtures as list_stored_fixtures
 from app.service import list_mp_sets as list_stored_mp_sets
 from planner.errors import first_error
 
@@ -68,15 +71,16 @@ def _create_body_committed(session: Session, *args: Any) -> BodyRow:
 @router.post("/bodies", status_code=201, response_model=BodyRead, operation_id="create_body",
              responses={**responses(Invalid, TooLarge, FullDisk),
                         **links(201, "body_id", "get_body", "create_mp_set", "list_mp_sets",
-                                "delete_body")})
+                                "create_fixture", "list_fixtures", "delete_body")})
 async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
                     tenant: TenantDep, parser: ParserDep, response: Response,
                     file: Annotated[UploadFile, File()],
                     name: Annotated[str, Form(min_length=1, max_length=200)] = "body",
                     units: Annotated[str, Form()] = "mm",
                     transform: Annotated[str | None, Form()] = None) -> BodyRow:
-    """Upload a mesh (STL, OBJ, PLY, glTF/GLB, or gzipped), with its units and an optional
-    rigid transform (a JSON 4x4 matrix). Answers with its triangle count, bounds and area."""
+    """Upload a mesh (STL, OBJ, PLY, glTF/GLB, STEP, or gzipped), with its units and an
+    optional rigid transform (a JSON 4x4 matrix). Answers with its triangle count, bounds and
+    area. A STEP file declares its own unit (leave units at mm)."""
     data = await _read_capped(file, settings.max_upload_bytes)
     # parsing a mesh takes seconds of GIL-holding work: in a process of its own (the
     # thread only waits for it), so the event loop keeps serving meanwhile
@@ -105,11 +109,66 @@ def read_body(session: SessionDep, tenant: TenantDep, body_id: str) -> BodyRow:
                responses=responses(NotFound, Conflict))
 def remove_body(session: SessionDep, artifacts: ArtifactsDep, tenant: TenantDep,
                 body_id: str) -> Response:
-    """Delete a body with its MP sets and finished jobs; refused while a job uses it."""
+    """Delete a body with its MP sets, fixture parts and finished jobs; refused while a job
+    uses it."""
     jobs = delete_body(session, body_id, tenant)
     session.commit()
     for job_id in jobs:  # only once the rows are gone
         artifacts.forget(job_id)
+    return Response(status_code=204)
+
+
+def _create_fixture_committed(session: Session, *args: Any) -> FixtureRow:
+    row = create_fixture(session, *args)
+    session.commit()
+    return row
+
+
+@router.post("/bodies/{body_id}/fixtures", status_code=201, response_model=FixtureRead,
+             operation_id="create_fixture",
+             responses={**responses(NotFound, Invalid, TooLarge, Conflict, FullDisk),
+                        201: {"links": {
+                            "DeleteFixture": {"operationId": "delete_fixture", "parameters": {
+                                "body_id": "$response.body#/body_id",
+                                "fixture_id": "$response.body#/id"}},
+                            "ListFixtures": {"operationId": "list_fixtures", "parameters": {
+                                "body_id": "$response.body#/body_id"}}}}})
+async def post_fixture(session: SessionDep, store: StoreDep, settings: SettingsDep,
+                       tenant: TenantDep, parser: ParserDep, response: Response, body_id: str,
+                       file: Annotated[UploadFile, File()],
+                       name: Annotated[str, Form(min_length=1, max_length=100,
+                                                 pattern=r"^[A-Za-z0-9][A-Za-z0-9_.\-]*$")],
+                       units: Annotated[str, Form()] = "mm",
+                       transform: Annotated[str | None, Form()] = None) -> FixtureRow:
+    """Attach a fixture part to a body: a locator pillar, a clamp, a pin, a base plate (a
+    mesh or STEP file, its units and an optional rigid transform into the machine frame, as
+    for the body). Every job made afterwards on this body plans among all its parts: no part
+    of the probe comes nearer one than its clearance. Refused, and nothing stored, when the
+    file does not parse, holds no triangles, lies far from the body, or the body reaches
+    into it."""
+    data = await _read_capped(file, settings.max_upload_bytes)
+    row = await run_in_threadpool(_create_fixture_committed, session, store, settings, body_id,
+                                  name, file.filename or "", data, units, transform, tenant,
+                                  parser)
+    response.headers["Location"] = f"/api/v1/bodies/{body_id}/fixtures/{row.id}"
+    return row
+
+
+@router.get("/bodies/{body_id}/fixtures", response_model=Page[FixtureRead],
+            operation_id="list_fixtures", responses=responses(NotFound))
+def list_fixtures(session: SessionDep, tenant: TenantDep, body_id: str, limit: Limit = 50,
+                  offset: Offset = 0) -> Page[FixtureRead]:
+    """The fixture parts of a body, newest first."""
+    return list_stored_fixtures(session, tenant, body_id, limit, offset)
+
+
+@router.delete("/bodies/{body_id}/fixtures/{fixture_id}", status_code=204,
+               operation_id="delete_fixture", responses=responses(NotFound))
+def remove_fixture(session: SessionDep, tenant: TenantDep, body_id: str,
+                   fixture_id: str) -> Response:
+    """Detach a fixture part (jobs made before keep the scene they were made with)."""
+    delete_fixture(session, body_id, fixture_id, tenant)
+    session.commit()
     return Response(status_code=204)
 
 
