@@ -9,6 +9,7 @@ from planner.errors import InputError
 from planner.example import example, write_example
 from planner.geometry.body import Body, body_from_arrays, load_body
 from planner.geometry.collision import CollisionChecker
+from planner.geometry.scene import FixturePart, Scene, Table, check_scene, load_fixture_part
 from planner.io.mps import read_mps_csv, write_mps_csv
 from planner.paths.chunks import MatrixStats
 from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
@@ -21,6 +22,7 @@ __all__ = [
     "Body",
     "CollisionChecker",
     "CollisionMode",
+    "FixturePart",
     "InputError",
     "LocalPath",
     "LocalPathSearch",
@@ -32,12 +34,16 @@ __all__ = [
     "PlanConfig",
     "Pose",
     "ProbeConfig",
+    "Scene",
+    "Table",
     "TimeMatrix",
     "body_from_arrays",
     "build_time_matrix",
+    "check_scene",
     "choose_poses",
     "example",
     "load_body",
+    "load_fixture_part",
     "prepare",
     "read_mps_csv",
     "write_example",

@@ -23,6 +23,7 @@ from planner.cell import cell_report_html, machine_program, plan_cell
 from planner.config import CELL_PRESETS, CellConfig, CollisionMode, PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.example import write_example
+from planner.example_fixture import write_example_fixture
 from planner.geometry.body import TESSELLATION, UNIT_SCALE, UP_AXES, load_body
 from planner.geometry.scene import FixturePart, Scene, Table, check_scene, load_fixture_part
 from planner.io.dmis import write_dmis
@@ -57,6 +58,10 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction[
                         description="Write the example body (STL) and its 543 MPs (CSV).")
     ex.add_argument("-o", "--outdir", type=Path, required=True)
     ex.add_argument("--seed", type=int, default=0)
+    ex.add_argument("--fixture", action="store_true",
+                    help="also write a body-in-white fixture of our design (locator pillars "
+                    "under the sill, clamps over it, STL each) under OUTDIR/fixture and print "
+                    "the plan command that uses it with its table")
     ex.set_defaults(handler=_example)
     pl = sub.add_parser("plan", help="plan the probe path; writes plan.json, program.dms, "
                         "report.html and summary.txt",
@@ -177,6 +182,11 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _example(args: argparse.Namespace) -> int:
     mesh, csv = write_example(args.outdir, seed=args.seed)
     print(f"wrote {mesh} and {csv}")
+    if args.fixture:
+        files, table = write_example_fixture(load_body(mesh), args.outdir / "fixture")
+        print(f"wrote {len(files)} fixture parts to {args.outdir / 'fixture'}; plan with them:")
+        print(f"  probepath plan {mesh} {csv} --table-z {table.z:g} "
+              + " ".join(f"--fixture {f}" for f in files) + " -o OUTDIR")
     return 0
 
 

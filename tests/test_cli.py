@@ -178,3 +178,43 @@ def test_progress_into_a_log_is_a_line_per_stage_not_a_redraw_per_report() -> No
     bar.close()
     assert "matrix" in tty.getvalue() and "|" in tty.getvalue()
     assert len(tty.getvalue()) < 20_000  # redrawn at most every 0.2 s, not 1000 times
+
+
+def test_the_example_in_its_fixture_plans_from_the_cli_with_no_contact(tmp_path,
+                                                                       capsys) -> None:
+    """`probepath example --fixture` writes the sill fixture's parts and the plan command;
+    planning the MPs nearest the first locator with them and the table: exit 0, the verifier
+    finds no contact against body or fixture, and plan.json, the program and the report name
+    every part. A bad fixture option exits 2 naming the file."""
+    import re
+
+    from planner.io.mps import read_mps_file
+
+    assert main(["example", "-o", str(tmp_path), "--fixture"]) == 0
+    printed = capsys.readouterr().out
+    command = printed.splitlines()[-1].split()
+    files = [command[k + 1] for k, w in enumerate(command) if w == "--fixture"]
+    table = command[command.index("--table-z") + 1]
+    assert len(files) == 6 and float(table) == -400.0
+    locator = trimesh.load(files[0])
+    centre = locator.bounds.mean(axis=0)
+    mps = read_mps_file(tmp_path / "example_mps.csv")
+    near = sorted(mps, key=lambda m: float(((m.position - centre)[:2] ** 2).sum()))[:12]
+    csv = tmp_path / "near.csv"
+    write_mps_csv(MPSet([m.model_dump(exclude_none=True) for m in near]), csv)
+    out = tmp_path / "out"
+    fixture = [a for f in files for a in ("--fixture", f)]
+    assert main(["plan", str(tmp_path / "example_body.stl"), str(csv), "--table-z", table,
+                 *fixture, "--time-limit", "1", "--bound-time", "1", "-o", str(out)]) == 0
+    data = json.loads((out / "plan.json").read_text())
+    assert data["verification"]["contacts"] == []
+    assert min(data["verification"]["fixture_distance"].values()) > 0
+    names = [p["name"] for p in data["scene"]["fixture"]]
+    assert sorted(names) == sorted(re.sub(r"\.stl$", "", f.rsplit("/", 1)[-1]) for f in files)
+    program = (out / "program.dms").read_text()
+    assert all(f"$$ fixture part {n}," in program for n in names)
+    assert "Fixture and table" in (out / "report.html").read_text()
+    capsys.readouterr()
+    assert main(["plan", str(tmp_path / "example_body.stl"), str(csv), "--fixture", files[0],
+                 "colour=red", "-o", str(out)]) == 2
+    assert "fixture locator-1.stl: 'colour=red' is not one of" in capsys.readouterr().err

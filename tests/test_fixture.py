@@ -257,3 +257,27 @@ def test_a_fixture_file_that_does_not_parse_is_refused_naming_it() -> None:
         load_fixture_part(b"solid x\nnot a facet\n", "bad-1", file_type="stl")
     with pytest.raises(InputError, match="fixture bad-2"):
         load_fixture_part(b"ISO-10303-21;\nEND-ISO-10303-21;\n", "bad-2", file_type="step")
+
+
+def test_the_pictures_and_the_view_data_draw_the_fixture_in_its_own_colour() -> None:
+    """The top view of the plate with a clamp has amber pixels (the fixture's colour), the
+    bare plate's none; the 3D view's data lists the clamp and the table with their colours."""
+    from io import BytesIO
+
+    from PIL import Image
+
+    from planner.report.pictures import render
+    from planner.report.scene import FIXTURE_COLOUR, TABLE_COLOUR, scene_data
+
+    def amber(png: bytes) -> int:  # warm pixels: the body, table and MPs are grey or cool
+        rgb = np.asarray(Image.open(BytesIO(png)).convert("RGB")).astype(int)
+        r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+        return int(((r - b > 80) & (g - b > 50) & (r > g)).sum())
+
+    scene = Scene(PLATE, (CLAMP,), Table(-20.0))
+    assert amber(render(scene, TWO, None, "top", (400, 300))) > 500
+    assert amber(render(PLATE, TWO, None, "top", (400, 300))) == 0
+    data = scene_data(scene, TWO, None)
+    assert [(f["name"], f["colour"]) for f in data["fixture"]] == [
+        ("clamp-1", FIXTURE_COLOUR), ("table", TABLE_COLOUR)]
+    assert len(data["fixture"][0]["faces"]) == 12

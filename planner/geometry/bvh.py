@@ -76,6 +76,9 @@ class BodyBVH:
         self._beyond = _half_space(keep_out)
         self._table = None if scene.table is None else _table_object(scene.table)
         self._fixture = [(p.name, _mesh_object(p.mesh)) for p in scene.fixture]
+        # every part in one BVH: most checks are far from all of them, one query answers
+        self._all_fixture = (None if scene.fixture_mesh is None
+                             else _mesh_object(scene.fixture_mesh))
 
     def with_keep_out(self, keep_out: tuple[tuple[float, float, float], float] | None
                       ) -> BodyBVH:
@@ -145,6 +148,9 @@ class BodyBVH:
             if self._table is not None and fcl.collide(obj, self._table, self._request,
                                                        fcl.CollisionResult()) > 0:
                 return "table"
+            if self._all_fixture is None or fcl.collide(obj, self._all_fixture, self._request,
+                                                        fcl.CollisionResult()) == 0:
+                continue
             for name, part in self._fixture:
                 if fcl.collide(obj, part, self._request, fcl.CollisionResult()) > 0:
                     return name

@@ -137,3 +137,28 @@ def test_the_committed_view_bundle_is_what_web_src_builds(tmp_path) -> None:
                            capture_output=True, text=True, timeout=120)
     assert built.returncode == 0, built.stderr
     assert out.read_bytes() == BUNDLE.read_bytes(), "app/static/view.js is stale: make web"
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="no Chromium installed")
+@pytest.mark.skipif(not BUNDLE.is_file(), reason="the view bundle is not built (make web)")
+def test_the_view_draws_each_fixture_part_and_the_table_in_their_colours(tmp_path) -> None:
+    """A job on a body with a clamp and a table: the page draws the clamp in the fixture's
+    colour and the table's top in its own, beside the body."""
+    from planner.report.scene import FIXTURE_COLOUR, TABLE_COLOUR
+    from tests.app.test_fixtures_api import CLAMP
+
+    s = Settings(data_dir=tmp_path / "data", workers=0, seed_example=False)
+    with TestClient(create_app(s)) as c:
+        body = upload_body(c)
+        r = c.post(f"/api/v1/bodies/{body}/fixtures", files={"file": ("clamp.stl", CLAMP)},
+                   data={"name": "clamp-1"})
+        assert r.status_code == 201, r.text
+        job = c.post("/api/v1/jobs", json={"body_id": body, "mp_set_id": add_mps(c, body),
+                                           "config": {"home": [100.0, 0.0, 300.0]},
+                                           "table": {"z": -40.0},
+                                           "solver": {"time_limit": 1}}).json()["id"]
+        work_loop(s, "w", once=True)
+    attrs, shot, _ = _view(tmp_path, job)
+    assert attrs.get("ready") == "1", attrs
+    assert attrs["fixture"] == f"clamp-1:{FIXTURE_COLOUR},table:{TABLE_COLOUR}"
+    assert shot.is_file() and shot.stat().st_size > 10_000
