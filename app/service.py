@@ -97,12 +97,14 @@ MAX_FIXTURE_PARTS = 200
 
 
 def create_fixture(session: Session, store: MeshStore, settings: Settings, body_id: str,
-                   name: str, filename: str, data: bytes, units: str, transform: str | None,
-                   tenant: str = DEFAULT_TENANT, parser: MeshParser | None = None
-                   ) -> FixtureRow:
+                   name: str, filename: str, data: bytes, units: str | None,
+                   transform: str | None, tenant: str = DEFAULT_TENANT,
+                   parser: MeshParser | None = None) -> FixtureRow:
     """Validate a fixture part's upload against its body (it must parse, hold triangles,
-    lie near the body and not reach into it), store the file once and add its row."""
+    lie near the body and not reach into it), store the file once and add its row. Units
+    and transform default to the body's."""
     body = get_body(session, body_id, tenant)
+    units = units or body.units
     if len(data) > settings.max_upload_bytes:
         raise TooLarge(f"the file has {len(data)} bytes; the limit is "
                        f"{settings.max_upload_bytes}", "file")
@@ -115,7 +117,7 @@ def create_fixture(session: Session, store: MeshStore, settings: Settings, body_
         raise TooLarge(f"body {body_id!r} has {len(existing)} fixture parts; the limit is "
                        f"{MAX_FIXTURE_PARTS}", "file")
     kind = file_type_of(filename)
-    matrix = _transform(transform)
+    matrix = _transform(transform) if transform else body.transform
     body_options = {"units": body.units, "transform": body.transform,
                     "file_type": body.file_type}
     options = {"units": units, "transform": matrix, "file_type": kind}

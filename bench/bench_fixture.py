@@ -7,14 +7,18 @@ the table over them, the table's top 600 mm under the body):
 
 - the example (the left side of a body in white, its 543 MPs), one bridge CMM;
 - the whole DrivAer body (../shared/data) with ``--mps`` MPs over it, the paper's cell of
-  two horizontal arms (``cell = "two-arms"``, balanced split).
+  two horizontal arms (``cell = "two-arms"``); ``--split plane`` (the default) plans the
+  paper's one split in both runs, ``--split balanced`` as many as the balancing asks (which
+  differs when the fixture changes what each arm measures: the wall time then counts splits,
+  not the fixture's cost).
 
 Prints per run: MPs measured, the program's time (a cell's makespan), the wall time, the
 verifier's contacts against body and fixture, the least distance any part kept from the
 fixture and the table, and the MPs the fixture hides; then per scene the share measured with
 the fixture against without it and the wall-time ratio (the issue's bound: at most 1.3x).
 The body-only plan is also replayed among the fixture: the contacts it would have had.
-Run: ``.venv/bin/python bench/bench_fixture.py [--mps 600] [--time-limit 10]``.
+Run: ``.venv/bin/python bench/bench_fixture.py [--mps 600] [--time-limit 10]
+[--split plane|balanced]``.
 """
 
 from __future__ import annotations
@@ -48,6 +52,12 @@ def _one(name: str, scene: Body | Scene, mps: MPSet, config: PlanConfig,
         results = [m.result for m in cell.machines if m.result is not None]
         measured = sum(m.measured for m in cell.machines)
         program = cell.makespan
+        splits = {k: v for k, v in cell.stage_seconds.items() if k.startswith("split")}
+        reach = cell.stage_seconds.get("reach", 0.0)
+        print(f"    {len(splits)} splits planned ("
+              + ", ".join(f"{k} {v:.1f} s" for k, v in splits.items())
+              + f"), finding the plane's places {reach:.1f} s, the rest (preparing the scene) "
+              f"{wall - sum(splits.values()) - reach:.1f} s", flush=True)
         plans = [(m.result.plan, m.mps(mps), m.config) for m in cell.machines
                  if m.result is not None]
     else:
@@ -93,6 +103,9 @@ def main() -> None:
     ap.add_argument("--time-limit", type=float, default=10.0, help="solver budget, s")
     ap.add_argument("--skip-example", action="store_true")
     ap.add_argument("--skip-drivaer", action="store_true")
+    ap.add_argument("--split", choices=["plane", "balanced"], default="plane",
+                    help="the cell's split: plane (one split each: like for like) or balanced "
+                    "(as many splits as the balancing asks, which may differ)")
     args = ap.parse_args()
     if not args.skip_example:
         body, mps = example()
@@ -101,9 +114,9 @@ def main() -> None:
         if not DRIVAER.exists():
             raise SystemExit(f"{DRIVAER} is not here: the DrivAer run needs the shared data")
         car = load_body(DRIVAER, units="m")
-        config = PlanConfig.from_dict({"cell": {"preset": "two-arms", "split": "balanced"}})
-        _compare("DrivAer, two-arm cell", car, whole_body_mps(car, args.mps), config,
-                 args.time_limit)
+        config = PlanConfig.from_dict({"cell": {"preset": "two-arms", "split": args.split}})
+        _compare(f"DrivAer, two-arm cell ({args.split} split)", car,
+                 whole_body_mps(car, args.mps), config, args.time_limit)
 
 
 if __name__ == "__main__":

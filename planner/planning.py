@@ -1081,8 +1081,12 @@ def plan(body: Body | Scene, mps: MPSet, config: PlanConfig | None = None, solve
     t = time.perf_counter()
     # the baseline reads the nodes, the local paths and the poses alone: the present
     # matrix's (the same book and translation) with the fixed rule's poses
+    # the programmer's clearance cube holds the fixture too, and stays above the table
+    around = checker.body.bounds.copy()
+    if scene.table is not None:
+        around[0, 2] = max(around[0, 2], scene.table.z + config.clearance_margin)
     base = baseline_plan(replace(tm, poses=list(fixed_poses)), mps, checker, config,
-                         body.bounds, seq.inaccessible, seq.tour)
+                         around, seq.inaccessible, seq.tour)
     times["assemble"] += time.perf_counter() - t
     report("done", 1.0)
     stats = {k: v for k, v in vars(tm.stats).items()}

@@ -281,3 +281,40 @@ def test_the_pictures_and_the_view_data_draw_the_fixture_in_its_own_colour() -> 
     assert [(f["name"], f["colour"]) for f in data["fixture"]] == [
         ("clamp-1", FIXTURE_COLOUR), ("table", TABLE_COLOUR)]
     assert len(data["fixture"][0]["faces"]) == 12
+
+
+def test_the_verifier_names_the_part_it_comes_near_among_several() -> None:
+    """Two pins apart, the touch beside the first: the contact names the first, not the
+    part whose triangles come last."""
+    first = box("pin-first", (34.0, -3, 0), (37.0, 3, 8))
+    second = box("pin-second", (150.0, -3, 0), (153.0, 3, 8))
+    config = PlanConfig(home=(40.0, 0.0, 5.0), home_angles=(0.0, 0.0))
+    touch = _plan(Move("touch", (40.0, 0.0, 0.0), 5.0, 0.1, "A", (0.0, 0.0)))
+    report = verify_plan(touch, TWO, Scene(PLATE, (first, second)), config)
+    assert [c.obstacle for c in report.contacts] == ["pin-first"]
+    report = verify_plan(touch, TWO, Scene(PLATE, (second, first)), config)
+    assert [c.obstacle for c in report.contacts] == ["pin-first"]
+
+
+def test_in_dsv_only_mode_no_batch_or_dummy_route_dips_to_the_table() -> None:
+    """The node test knows no table: the batch verdicts, a local path's dummy points and
+    the assembly's sweep each keep the tip D0 above it themselves."""
+    from planner.paths.localpath import LocalPathSearch
+
+    config = PlanConfig(collision_mode="dsv")
+    checker = CollisionChecker(Scene(PLATE, (), Table(-8.0)), config)
+    a, b = np.array([[300.0, 0.0, -5.0]]), np.array([[340.0, 0.0, -5.0]])
+    lift = np.array([0.0, 0.0, 10.0])
+    assert not checker.verdicts(a, b).free[0]
+    assert checker.verdicts(a + lift, b + lift).free[0]
+    qa, qb = np.array([300.0, 0.0, -2.0]), np.array([340.0, 0.0, -2.0])
+    down = np.array([0.0, 0.0, -1.0])  # the normals send the first dummy points down
+    bare = LocalPathSearch(CollisionChecker(PLATE, config), config).search_dummies(
+        qa, down, qb, down)
+    assert bare is not None and bare.dummies[:, 2].min() < -8.0  # through where the table is
+    route = LocalPathSearch(checker, config).search_dummies(qa, down, qb, down)
+    assert route is None or (route.dummies[:, 2] >= -8.0 + config.clearance).all()
+    sweep = AssemblySweep(checker.bvh, config, head_frame(config.machine, TWO.normals))
+    stylus = np.array([0.0, 0.0, -1.0])
+    dip = np.array([0.0, 0.0, -3.0])
+    assert not sweep.translation_is_free(qa + dip, qb + dip, stylus)

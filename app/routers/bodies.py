@@ -8,6 +8,7 @@ from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import PlainTextResponse
 from pydantic import ValidationError
+from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from app.deps import ArtifactsDep, ParserDep, SessionDep, SettingsDep, StoreDep, TenantDep
@@ -119,8 +120,12 @@ def remove_body(session: SessionDep, artifacts: ArtifactsDep, tenant: TenantDep,
 
 
 def _create_fixture_committed(session: Session, *args: Any) -> FixtureRow:
-    row = create_fixture(session, *args)
-    session.commit()
+    try:
+        row = create_fixture(session, *args)
+        session.commit()
+    except IntegrityError as exc:  # a concurrent upload took the name after the check
+        session.rollback()
+        raise Conflict("the body has a fixture part of this name already", "name") from exc
     return row
 
 
@@ -138,14 +143,14 @@ async def post_fixture(session: SessionDep, store: StoreDep, settings: SettingsD
                        file: Annotated[UploadFile, File()],
                        name: Annotated[str, Form(min_length=1, max_length=100,
                                                  pattern=r"^[A-Za-z0-9][A-Za-z0-9_.\-]*$")],
-                       units: Annotated[str, Form()] = "mm",
+                       units: Annotated[str | None, Form()] = None,
                        transform: Annotated[str | None, Form()] = None) -> FixtureRow:
     """Attach a fixture part to a body: a locator pillar, a clamp, a pin, a base plate (a
-    mesh or STEP file, its units and an optional rigid transform into the machine frame, as
-    for the body). Every job made afterwards on this body plans among all its parts: no part
-    of the probe comes nearer one than its clearance. Refused, and nothing stored, when the
-    file does not parse, holds no triangles, lies far from the body, or the body reaches
-    into it."""
+    mesh or STEP file; its units and rigid transform into the machine frame are the body's
+    unless given, and an identity matrix undoes the body's transform). Every job made
+    afterwards on this body plans among all its parts: no part of the probe comes nearer one
+    than its clearance. Refused, and nothing stored, when the file does not parse, holds no
+    triangles, lies far from the body, or the body reaches into it."""
     data = await _read_capped(file, settings.max_upload_bytes)
     row = await run_in_threadpool(_create_fixture_committed, session, store, settings, body_id,
                                   name, file.filename or "", data, units, transform, tenant,

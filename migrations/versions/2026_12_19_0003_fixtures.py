@@ -32,6 +32,7 @@ def upgrade() -> None:
         sa.Column("bounds", sa.JSON(), nullable=False),
         sa.Column("closed", sa.Boolean(), nullable=False),
         sa.Column("created_at", sa.DateTime(timezone=True), nullable=False),
+        sa.UniqueConstraint("body_id", "name", name="uq_fixtures_body_name"),
     )
     op.create_index("ix_fixtures_tenant", "fixtures", ["tenant"])
     op.create_index("ix_fixtures_body_id", "fixtures", ["body_id"])

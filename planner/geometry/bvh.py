@@ -162,7 +162,7 @@ class BodyBVH:
         probe = fcl.CollisionObject(fcl.Sphere(1e-6), fcl.Transform(np.asarray(point, float)))
         best: tuple[str, float] | None = None
         if self.scene.table is not None:
-            best = ("table", float(point[2]) - self.scene.table.z)
+            best = ("table", max(float(point[2]) - self.scene.table.z, 0.0))
         for name, part in self._fixture:
             d = float(fcl.distance(probe, part, fcl.DistanceRequest(), fcl.DistanceResult()))
             if best is None or d < best[1]:

@@ -114,6 +114,8 @@ class CollisionChecker:
         SegmentVerdicts
         """
         dsv = self.dsv.segments_free(a, b) if self.dsv is not None else None
+        if dsv is not None and self.mode == CollisionMode.DSV:  # the nodes know no half-space
+            dsv = dsv & self.short_of_solids(a, b)
         fcl = None
         if self.mode != CollisionMode.DSV:
             fcl = np.array([self.bvh.segment_is_free(p, q) for p, q in zip(a, b, strict=True)],
@@ -144,16 +146,29 @@ class CollisionChecker:
         return self.bvh.path_is_free(points)
 
     def _short_of_keep_out(self, points: FloatArray) -> bool:
-        """True when every point keeps D0 from the keep-out's plane and above the table's
-        top (a polyline does where its corners do: the half-spaces are convex; a table with
-        an extent is held as the half-space below its top here, which is stricter). The
-        capsule test includes both; the node test alone does not."""
-        pts = np.asarray(points)
+        """True when every leg of the polyline ``points`` keeps D0 from the keep-out's
+        plane and above the table's top (:meth:`short_of_solids`)."""
+        pts = np.asarray(points, dtype=np.float64)
+        return bool(self.short_of_solids(pts[:-1], pts[1:]).all()) if len(pts) > 1 else \
+            bool(self.short_of_solids(pts, pts).all())
+
+    def short_of_solids(self, a: FloatArray, b: FloatArray) -> npt.NDArray[np.bool_]:
+        """(m,) bool: which segments a[k] b[k] keep D0 from the keep-out's plane and above
+        the table's top (a segment does where its ends do: the half-spaces are convex; a
+        table with an extent is held as the half-space below its top, which is stricter).
+        The capsule test includes both; the node test alone does not.
+
+        Parameters
+        ----------
+        a, b : (m, 3) float
+        """
+        a, b = np.atleast_2d(a), np.atleast_2d(b)
+        ok = np.ones(len(a), dtype=bool)
         table = self.scene.table
-        if table is not None and not bool((pts[:, 2] >= table.z + self.clearance).all()):
-            return False
+        if table is not None:
+            ok &= np.minimum(a[:, 2], b[:, 2]) >= table.z + self.clearance
         keep = self.bvh.keep_out
-        if keep is None:
-            return True
-        n, c = np.asarray(keep[0], dtype=np.float64), float(keep[1])
-        return bool((pts @ n <= c - self.clearance).all())
+        if keep is not None:
+            n, c = np.asarray(keep[0], dtype=np.float64), float(keep[1])
+            ok &= np.maximum(a @ n, b @ n) <= c - self.clearance
+        return ok

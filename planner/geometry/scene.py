@@ -26,7 +26,7 @@ import trimesh
 
 from planner.arrays import FloatArray, IntArray
 from planner.errors import InputError
-from planner.geometry.body import TESSELLATION, Body, Units, Up, load_body
+from planner.geometry.body import MAX_COORDINATE, TESSELLATION, Body, Units, Up, load_body
 
 TABLE_DEPTH = 100.0
 """mm: how deep below its top a table with an extent is a solid (a part never gets there
@@ -89,12 +89,15 @@ class Table:
     y: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
-        if not np.isfinite(self.z):
-            raise InputError("table.z", "must be a finite height in mm")
+        if not (np.isfinite(self.z) and abs(self.z) <= MAX_COORDINATE):
+            raise InputError("table.z", f"must be a finite height within "
+                                        f"{MAX_COORDINATE:g} mm")
         for name in ("x", "y"):
             extent = getattr(self, name)
-            if extent is not None and not (np.isfinite(extent).all() and extent[0] < extent[1]):
-                raise InputError(f"table.{name}", f"the extent {extent} is not min < max")
+            if extent is not None and not (np.isfinite(extent).all() and extent[0] < extent[1]
+                                           and np.abs(extent).max() <= MAX_COORDINATE):
+                raise InputError(f"table.{name}", f"the extent {extent} is not min < max "
+                                                  f"within {MAX_COORDINATE:g} mm")
         if (self.x is None) != (self.y is None):
             raise InputError("table", "give the extent in both x and y, or in neither")
 
@@ -316,7 +319,7 @@ def overlap_depth(body: Body, part: FixturePart) -> float:
         return 0.0
     # trimesh's bisection, as for the DSV nodes: samples no farther apart than the spacing
     v, _ = trimesh.remesh.subdivide_to_size(  # type: ignore[no-untyped-call]
-        body.vertices, body.faces[near], max_edge=OVERLAP_SPACING, max_iter=12)
+        body.vertices, body.faces[near], max_edge=OVERLAP_SPACING, max_iter=24)
     samples = v[((v >= lo) & (v <= hi)).all(axis=1)]
     if len(samples) == 0:
         return 0.0

@@ -211,11 +211,24 @@ def _scene_lines(w: _Writer, scene: Mapping[str, Any]) -> None:
     if table is None:
         w.lines.append("$$ table none")
     elif table.get("x") is None:
-        w.lines.append(f"$$ table top z {table['z']:.6g} mm, a floor plate (no extent)")
+        w.lines.append(f"$$ table top z {_mm(table['z'])} mm, a floor plate (no extent)")
     else:
         x, y = table["x"], table["y"]
-        w.lines.append(f"$$ table top z {table['z']:.6g} mm, x {x[0]:.6g} to {x[1]:.6g}, "
-                       f"y {y[0]:.6g} to {y[1]:.6g}")
+        w.lines.append(f"$$ table top z {_mm(table['z'])} mm, x {_mm(x[0])} to {_mm(x[1])}, "
+                       f"y {_mm(y[0])} to {_mm(y[1])}")
+
+
+def _mm(value: float) -> str:
+    """A length in mm for the header: at most three decimals, no exponent (a coordinate is
+    within 1e6 mm: the line stays within 80 columns).
+
+    Examples
+    --------
+    >>> _mm(-456.3914), _mm(-400.0), _mm(0.0)
+    ('-456.391', '-400', '0')
+    """
+    text = f"{value:.3f}".rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text
 
 
 def _feature(w: _Writer, mp: MeasuringPoint, label: str, config: PlanConfig,

@@ -153,10 +153,14 @@ class AssemblySweep:
         # a translation moves every part rigidly: place once, then shift the centres
         start = self._placed(a, stylus)
         keep = self.bvh.keep_out
+        tip = start["tip"]
         if keep is not None:  # the tip too keeps off the keep-out (the node test ignores it)
-            tip = start["tip"]
             n, c = np.asarray(keep[0], dtype=np.float64), float(keep[1])
             if max(float(a @ n), float(b @ n)) + tip.radius + tip.clearance > c:
+                return False
+        table = self.bvh.scene.table
+        if table is not None and "tip" not in parts:  # and above the table (as a half-space)
+            if min(float(a[2]), float(b[2])) - tip.radius - tip.clearance < table.z:
                 return False
         for name, c in (clearances or {}).items():
             if name in start:

@@ -209,6 +209,8 @@ def _hand_legs(tm: TimeMatrix, i: int, j: int, cube: ClearanceCube,
     legs = np.vstack([p for p in ([up], cube.surface_path(up, down), [down]) if len(p)])
     keep = np.r_[True, np.linalg.norm(np.diff(legs, axis=0), axis=1) > tol.zero_length]
     result: FloatArray = legs[keep]
+    if not checker.path_is_free(np.vstack([qi, result, qj])):  # the cube's faces cross the
+        return path.dummies if path is not None else result   # fixture or the table
     return result
 
 

@@ -169,6 +169,13 @@ class LocalPathSearch:
                 if not dsv.path_is_free(legs):
                     pos += 1
                     continue
+            if self.checker.mode == CollisionMode.DSV:
+                # the node test knows neither the keep-out nor the table
+                ends = (np.array([qa, rule1[di, ki], qb]) if rule == 0 else
+                        np.array([qa, qa + offsets[di, ki], qb + offsets[di, ki], qb]))
+                if not self.checker.short_of_solids(ends[:-1], ends[1:]).all():
+                    pos += 1
+                    continue
             if self.checker.mode == CollisionMode.DSV or self._capsule_free(
                     rule, qa, qb, rule1[di, ki], offsets[di], ki, dir_ids[di], ida, idb, rays):
                 dummies = (rule1[di, ki][None, :] if rule == 0

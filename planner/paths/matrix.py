@@ -208,11 +208,8 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
     stats = MatrixStats(workers=workers)
     home = np.asarray(config.home, dtype=np.float64)
     if not checker.segment_is_free(home, home):
-        near = checker.bvh.nearest_fixture(home)
-        what = ("the body" if near is None or near[1] > config.clearance
-                else f"the fixture's {near[0]}" if near[0] != "table" else "the table")
         raise InputError("config.home", f"the home position is within D0 = {config.clearance} mm "
-                                        f"of {what}")
+                                        f"of {_what_is_near(checker, home, config)}")
     t0 = time.perf_counter()
     q = approach_points(mps, config)
     poses = _poses(checker, q, mps, config, workers)
@@ -348,6 +345,14 @@ def with_poses(tm: TimeMatrix, poses: list[Pose], config: PlanConfig) -> TimeMat
     return replace(tm, times=times, rotation=rot, angles=angles, poses=list(poses))
 
 
+def _what_is_near(checker: CollisionChecker, point: FloatArray, config: PlanConfig) -> str:
+    """What a point within D0 of the scene is near: the body, a fixture part or the table."""
+    near = checker.bvh.nearest_fixture(point)
+    if near is None or near[1] > config.clearance:
+        return "the body"
+    return "the table" if near[0] == "table" else f"the fixture's {near[0]}"
+
+
 def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet,
            config: PlanConfig, workers: int = 1) -> list[Pose]:
     # one frame for all: a horizontal arm's default ram direction comes from every normal
@@ -360,7 +365,8 @@ def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet,
     for i, pose in enumerate(poses):
         if pose.accessible and not checker.segment_is_free(q[i], q[i]):
             pose = Pose(None, float("nan"), f"the approach point is within D0 = "
-                                            f"{config.clearance:g} mm of the body")
+                                            f"{config.clearance:g} mm of "
+                                            f"{_what_is_near(checker, q[i], config)}")
         out.append(pose)
     return out
 

@@ -276,61 +276,75 @@ def _first_free(i: int, reachable: npt.NDArray[np.intp], approach: FloatArray,
     none does."""
     modelled = mp is not None and mp.type.is_feature and config.openings == "modelled"
     path = measuring_path(mp, config) if mp is not None else None
-    opening_clear = 0
+    cleared: list[int] = []  # the orientations that clear the rim (all, outside features)
     for g in reachable:
         if modelled:
             assert mp is not None
             if not feature_clearance(mp, dirs[g], config, path).clear:
                 continue
-            opening_clear += 1
+        cleared.append(int(g))
         if bvh.any_collides(shape.place(approach[i], dirs[g])):
             continue
         if mp is None or measuring_moves_free(mp, dirs[g], sweep, config, path,
                                               opening_checked=modelled):
             angle = float(np.degrees(np.arccos(np.clip(cosines[i, g], -1, 1))))
             return Pose((float(grid[g, 0]), float(grid[g, 1])), angle)
-    crowded = _fixture_reason(i, reachable, approach, dirs, mp, config, bvh, shape, sweep,
-                              cone, path)
-    if crowded:
-        return Pose(None, float("nan"), crowded)
+    met = _fixture_met(i, cleared, approach, dirs, mp, config, bvh, shape, sweep, path)
+    blocked = sum(met.values())
+    if cleared and blocked == len(cleared):  # the fixture blocks every one the rim allows
+        return Pose(None, float("nan"), _crowded(met, len(cleared), mp, approach[i], bvh,
+                                                 cone))
+    also = ("" if not met else f"; the fixture blocks {blocked} of them "
+            f"({_nearest(met, mp, approach[i], bvh)})")
     if modelled:
         assert mp is not None
-        if opening_clear == 0:
+        if not cleared:
             return Pose(None, float("nan"), f"no orientation clears the rim of the "
                                             f"{feature_name(mp)} within {cone:g} deg")
         return Pose(None, float("nan"), f"the probe collides with the body in all "
-                                        f"{opening_clear} head orientations that clear the rim "
+                                        f"{len(cleared)} head orientations that clear the rim "
                                         f"of the {feature_name(mp)} (of {len(reachable)} within "
-                                        f"{cone:g} deg)")
+                                        f"{cone:g} deg){also}")
     return Pose(None, float("nan"), f"the probe collides with the body in all {len(reachable)} "
                                     f"head orientations (at the approach point or on the "
-                                    f"measuring moves) within {cone:g} deg")
+                                    f"measuring moves) within {cone:g} deg{also}")
 
 
-def _fixture_reason(i: int, reachable: npt.NDArray[np.intp], approach: FloatArray,
-                    dirs: FloatArray, mp: MeasuringPoint | None, config: PlanConfig,
-                    bvh: BodyBVH, shape: ProbeShape, sweep: AssemblySweep, cone: float,
-                    path: MeasuringPath | None) -> str:
-    """Why MP i is inaccessible when the fixture (or the table) is in the way: the part
-    that blocks the most of its orientations, how many it blocks and how near the MP it
-    is; "" when the fixture blocks none of them."""
-    if not bvh.has_fixture:
-        return ""
+def _fixture_met(i: int, orientations: list[int], approach: FloatArray, dirs: FloatArray,
+                 mp: MeasuringPoint | None, config: PlanConfig, bvh: BodyBVH,
+                 shape: ProbeShape, sweep: AssemblySweep, path: MeasuringPath | None
+                 ) -> dict[str, int]:
+    """Fixture part (or "table") to how many of MP i's ``orientations`` it blocks, at the
+    approach point or on the measuring moves (empty without a fixture)."""
     met: dict[str, int] = {}
-    for g in reachable:
+    if not bvh.has_fixture:
+        return met
+    for g in orientations:
         name = bvh.fixture_collides(shape.place(approach[i], dirs[g]))
         if name is None and mp is not None:
             name = fixture_on_measuring_moves(mp, dirs[g], sweep, config, path)
         if name is not None:
             met[name] = met.get(name, 0) + 1
-    if not met:
-        return ""
+    return met
+
+
+def _nearest(met: dict[str, int], mp: MeasuringPoint | None, q: FloatArray,
+             bvh: BodyBVH) -> str:
+    """The part that blocks the most, and how far the MP is from it."""
     name = max(met, key=lambda k: met[k])
-    where = mp.position if mp is not None else approach[i]
-    distance = _distance_to(bvh, name, where)
-    blocks = f"{met[name]} of the {len(reachable)} head orientations within {cone:g} deg"
+    distance = _distance_to(bvh, name, mp.position if mp is not None else q)
+    return f"most {name}, {distance:.0f} mm from the MP"
+
+
+def _crowded(met: dict[str, int], total: int, mp: MeasuringPoint | None, q: FloatArray,
+             bvh: BodyBVH, cone: float) -> str:
+    """Why an MP whose every orientation the fixture (or the table) blocks is left out: the
+    part that blocks the most of them and how near the MP it is."""
+    name = max(met, key=lambda k: met[k])
+    distance = _distance_to(bvh, name, mp.position if mp is not None else q)
+    blocks = f"{met[name]} of the {total} head orientations within {cone:g} deg"
     others = ("" if sum(met.values()) == met[name] else
-              f" (the fixture and table block {sum(met.values())} in all)")
+              f" (the fixture and table block the other {sum(met.values()) - met[name]})")
     if name == "table":
         return (f"the table crowds it: its top {distance:.0f} mm below the MP blocks "
                 f"{blocks}{others}")

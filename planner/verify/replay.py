@@ -231,7 +231,10 @@ class _Scene:
             result = fcl.DistanceResult()
             d = max(float(fcl.distance(self._solid(part), self.fixture, fcl.DistanceRequest(),
                                        result)), 0.0)
-            best, name = d, self.fixture_names[int(self.face_part[result.b2])]
+            # the triangle's index: python-fcl gives it in b1 for a shape against a BVH in
+            # either order (the shape's own is -1); max() takes it whichever it fills
+            triangle = max(int(result.b1), int(result.b2))
+            best, name = d, self.fixture_names[int(self.face_part[triangle])]
         if self.table is not None:
             if self.table_box is not None:
                 d = max(float(fcl.distance(self._solid(part), self.table_box,

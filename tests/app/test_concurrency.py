@@ -172,3 +172,25 @@ def test_healthz_answers_within_half_a_second_while_a_big_body_is_parsed(served)
     assert polls >= 10, "the upload ended before /healthz was asked often enough"
     print(f"slowest /healthz {slowest:.3f} s over {polls} polls")
     assert slowest < 0.5, f"/healthz took {slowest:.2f} s during the upload"
+
+
+def test_parallel_uploads_of_one_fixture_name_store_one_part(served: tuple[str, str]) -> None:
+    """Eight clients attach a part of one name to one body at once: one is stored (201),
+    the others get 409 naming the field, and the body lists one part."""
+    from tests.app.test_fixtures_api import CLAMP
+
+    api, _ = served
+    body = httpx.post(f"{api}/bodies", files={"file": ("plate.stl", plate_stl())},
+                      data={"name": "plate"}, timeout=60).json()["id"]
+
+    def attach(_: int) -> httpx.Response:
+        return httpx.post(f"{api}/bodies/{body}/fixtures", files={"file": ("c.stl", CLAMP)},
+                          data={"name": "clamp-1"}, timeout=120)
+
+    with ThreadPoolExecutor(8) as pool:
+        answers = list(pool.map(attach, range(8)))
+    codes = sorted(r.status_code for r in answers)
+    assert codes == [201] + [409] * 7, [r.text for r in answers]
+    assert all(r.json()["field"] == "name" for r in answers if r.status_code == 409)
+    listed = httpx.get(f"{api}/bodies/{body}/fixtures", timeout=30).json()
+    assert [p["name"] for p in listed["items"]] == ["clamp-1"]
