@@ -50,6 +50,11 @@ class _Workflow(schema.as_state_machine()):  # type: ignore[misc]
                                     "body_id": SEEDED["body_id"]}
             case.body = {"name": "m", "points": MPS}
             case.media_type = "application/json"
+        elif name == "delete_body" and (case.path_parameters or {}).get(
+                "body_id") == SEEDED["body_id"]:
+            # the seeded plate stays: deleting it changed what later examples' links found
+            # (GET /bodies then listed nothing), and hypothesis called the replays flaky
+            case.path_parameters = {**case.path_parameters, "body_id": "kept-seeded-plate"}
         elif name == "create_job":
             # the fixed rule: this phase tests the HTTP surface, and the joint orientation
             # search's extra solves made the job's end (and so the links followed) vary
