@@ -19,20 +19,27 @@ from app.problems import PROBLEM, BodyTooLarge
 
 
 class BodyLimit:
-    """Refuse request bodies over ``limit`` bytes with 413 problem+json."""
+    """Refuse request bodies over their limit with 413 problem+json: ``limit`` bytes for
+    uploads (multipart forms: meshes, MP files), ``json_limit`` for every other body (JSON
+    MP sets and jobs: a JSON body is read whole and parsed in memory)."""
 
-    def __init__(self, app: ASGIApp, limit: int) -> None:
+    def __init__(self, app: ASGIApp, limit: int, json_limit: int | None = None) -> None:
         self.app = app
         self.limit = limit
+        self.json_limit = limit if json_limit is None else json_limit
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
-        declared = dict(scope.get("headers") or []).get(b"content-length", b"")
-        if declared.isdigit() and int(declared) > self.limit:
-            await self._refuse(send, f"the body of {int(declared)} bytes exceeds the limit of "
-                                     f"{self.limit} bytes")
+        headers = dict(scope.get("headers") or [])
+        upload = headers.get(b"content-type", b"").startswith(b"multipart/form-data")
+        limit = self.limit if upload else self.json_limit
+        what = "the body" if upload else "the JSON body"
+        declared = headers.get(b"content-length", b"")
+        if declared.isdigit() and int(declared) > limit:
+            await self._refuse(send, f"{what} of {int(declared)} bytes exceeds the limit of "
+                                     f"{limit} bytes")
             return
         seen = 0
 
@@ -41,8 +48,8 @@ class BodyLimit:
             message = await receive()
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
-                if seen > self.limit:
-                    raise BodyTooLarge(self.limit)
+                if seen > limit:
+                    raise BodyTooLarge(limit)
             return message
 
         await self.app(scope, counted, send)

@@ -76,7 +76,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                   description="Collision-free, time-optimal CMM probe paths for car bodies.",
                   generate_unique_id_function=_operation_id)
     problems.install(app)
-    app.add_middleware(BodyLimit, limit=settings.max_upload_bytes)
+    app.add_middleware(BodyLimit, limit=settings.max_upload_bytes,
+                       json_limit=settings.max_json_bytes)
     api = APIRouter(prefix="/api/v1", responses=problems.responses(
         problems.ProblemError, problems.Invalid, problems.Unauthorized, problems.Unavailable))
     api.include_router(bodies.router)

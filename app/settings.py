@@ -52,6 +52,8 @@ class Settings(BaseSettings):
     broker_url: str = "redis://127.0.0.1:6379/0"
     seed_example: bool = Field(True, description="load the example body and MPs at start")
     max_upload_bytes: int = Field(200 * 1024 * 1024, gt=0)
+    max_json_bytes: int = Field(8 * 1024 * 1024, gt=0, description="a JSON request body's "
+                                "limit (MP sets and jobs as JSON; uploads have their own)")
     max_triangles: int = Field(5_000_000, gt=0)
     max_mps: int = Field(5000, gt=0)
     job_lease_seconds: float = Field(60.0, gt=0, description="a running job whose worker has "

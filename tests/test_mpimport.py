@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from planner.errors import InputError
-from planner.io.mps import read_csv_text, read_json_points, read_qif
+from planner.io.mps import read_csv_text, read_json_points, read_mp_file, read_qif
 from planner.points import MPType
 
 QIF = (Path(__file__).resolve().parents[2]
@@ -103,3 +103,18 @@ def test_a_features_sheet_thickness_and_a_tolerance_survive_the_csv(tmp_path: Pa
     assert "thickness" not in plain.read_text().splitlines()[0]
     bad = read_csv_text(text.replace(",1.6\n", ",0\n"))
     assert [(p.field, "greater than 0" in p.reason) for p in bad.problems] == [("thickness", True)]
+
+
+def test_a_stray_carriage_return_or_an_oversized_field_is_an_input_error_naming_the_line(
+        ) -> None:
+    """The fuzzer's `w\\r*` (a lone CR where csv expects none) is read as two lines and
+    refused for its header; a 200 kB quoted field is refused naming its line (both were a
+    csv.Error escaping the reader: a 500 through the API)."""
+    with pytest.raises(InputError, match="csv header: missing column"):
+        read_mp_file("m.csv", b"w\r*")
+    rows = (b"id,type,x,y,z,i,j,k\nA,surface,1,2,3,0,0,1\nB,\"" + b"x" * 200_000
+            + b"\",1,2,3,0,0,1\n")
+    with pytest.raises(InputError, match="line 3: not valid CSV: field larger than"):
+        read_mp_file("m.csv", rows)
+    old_mac = b"id,type,x,y,z,i,j,k\rA,surface,1,2,3,0,0,1\r"  # CR alone ends a line
+    assert len(read_mp_file("m.csv", old_mac).mpset()) == 1

@@ -217,7 +217,7 @@ async def post_mp_set(request: Request, session: SessionDep, settings: SettingsD
                                          getattr(upload, "filename", "") or "mps.csv", data,
                                          type_from_label, keep_valid)
     else:
-        raw = await _read_body_capped(request, settings.max_upload_bytes)
+        raw = await _read_body_capped(request, settings.max_json_bytes)
         try:
             payload = MPSetCreate.model_validate_json(raw)
         except ValidationError as exc:

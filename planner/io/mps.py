@@ -116,7 +116,16 @@ def read_csv_text(text: str, type_from_label: bool = False) -> ImportResult:
     text = text.lstrip("\ufeff")
     first = text.splitlines()[0] if text else ""
     delimiter = ";" if first.count(";") > first.count(",") else ","
-    reader = csv.DictReader(io.StringIO(text), delimiter=delimiter)
+    # newline="": the csv module reads line breaks itself (a lone \r included)
+    reader = csv.DictReader(io.StringIO(text, newline=""), delimiter=delimiter)
+    try:
+        return _read_rows(reader, type_from_label)
+    except csv.Error as exc:  # a quote or line break the csv grammar does not allow
+        # the error is met reading the line after the last one counted
+        raise InputError(f"line {reader.line_num + 1}", f"not valid CSV: {exc}") from exc
+
+
+def _read_rows(reader: csv.DictReader[str], type_from_label: bool) -> ImportResult:
     header = [h.strip().lower() for h in (reader.fieldnames or [])]
     required = [c for c in CSV_COLUMNS[:8] if not (c == "type" and type_from_label)]
     missing = [c for c in required if c not in header]

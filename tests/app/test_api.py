@@ -131,7 +131,7 @@ def test_a_json_mp_set_over_the_byte_limit_is_413_without_being_read_whole(
         settings: Settings) -> None:
     """With a 2 kB limit, a JSON MP set of 10 kB is refused with 413 naming the body, whether
     Content-Length says so or the body is streamed without one."""
-    s = settings.model_copy(update={"max_upload_bytes": 2048})
+    s = settings.model_copy(update={"max_json_bytes": 2048})
     with TestClient(create_app(s)) as c:
         big = json.dumps({"name": "m", "points": [MPS[0]] * 60}).encode()
         assert len(big) > 2048
@@ -381,10 +381,10 @@ def test_a_job_whose_commit_fails_gets_a_5xx_problem_and_is_never_enqueued(
 
 
 def test_every_request_body_has_a_byte_limit(tmp_path) -> None:
-    """A job request over PROBEPATH_MAX_UPLOAD_BYTES gets 413 naming the body, whether its
+    """A job request over PROBEPATH_MAX_JSON_BYTES gets 413 naming the body, whether its
     Content-Length says so or it arrives chunked without one (counted as it comes); one
     under the limit is read as usual."""
-    s = Settings(data_dir=tmp_path, workers=0, seed_example=False, max_upload_bytes=2000)
+    s = Settings(data_dir=tmp_path, workers=0, seed_example=False, max_json_bytes=2000)
     big = json.dumps({"body_id": "b", "mp_set_id": "m", "config": {"pad": "x" * 5000}})
     with TestClient(create_app(s)) as client:
         r = client.post("/api/v1/jobs", content=big, headers={"content-type": "application/json"})
@@ -426,3 +426,18 @@ def test_a_job_keeps_its_whole_configuration_as_resolved_when_it_was_made(
     assert (stored["sheet_thickness"], stored["openings"], stored["touch_depth"]) == (
         1.0, "modelled", 2.0)
     assert PlanConfig.from_dict(stored) == PlanConfig(home=(100.0, 0.0, 300.0))
+
+
+def test_a_30_mb_json_mp_set_is_413_with_default_settings_and_uploads_keep_their_limit(
+        client: TestClient) -> None:
+    """JSON bodies have their own limit (8 MiB by default), far below the mesh uploads'
+    200 MB: a 30 MB JSON MP set is refused unread, naming the JSON body; nothing is stored."""
+    body = upload_body(client)
+    points = [{**MPS[0], "id": f"P{k:07d}", "note": "x" * 200} for k in range(130_000)]
+    big = json.dumps({"name": "big", "points": points})
+    assert len(big) > 30_000_000
+    r = client.post(f"/api/v1/bodies/{body}/mp-sets", content=big,
+                    headers={"content-type": "application/json"})
+    assert r.status_code == 413 and r.headers["content-type"] == PROBLEM, r.text
+    assert "the JSON body" in r.json()["detail"] and "8388608 bytes" in r.json()["detail"]
+    assert client.get(f"/api/v1/bodies/{body}/mp-sets").json()["total"] == 0
