@@ -441,3 +441,15 @@ def test_a_30_mb_json_mp_set_is_413_with_default_settings_and_uploads_keep_their
     assert r.status_code == 413 and r.headers["content-type"] == PROBLEM, r.text
     assert "the JSON body" in r.json()["detail"] and "8388608 bytes" in r.json()["detail"]
     assert client.get(f"/api/v1/bodies/{body}/mp-sets").json()["total"] == 0
+
+
+def test_an_mp_file_with_a_stray_carriage_return_is_a_4xx_naming_the_field(
+        client: TestClient) -> None:
+    """The fuzzer's `w\\r*` upload (a 500 before: csv.Error escaped) is refused with 422
+    naming the CSV header; nothing is stored."""
+    body = upload_body(client)
+    r = client.post(f"/api/v1/bodies/{body}/mp-sets", files={"file": ("m.csv", b"w\r*")},
+                    data={"name": "m"})
+    assert r.status_code == 422 and r.headers["content-type"] == PROBLEM, r.text
+    assert "missing column" in r.json()["detail"]
+    assert client.get(f"/api/v1/bodies/{body}/mp-sets").json()["total"] == 0
