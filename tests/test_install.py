@@ -17,6 +17,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 # the versions CI tested: the wheel's own requirements are ranges, the environment is locked
 LOCK = ROOT / "requirements.lock"
+SUBSET = 20
+"""MPs of the example planned from the installed wheel, by the CLI and by the service."""
 
 
 def _run(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
@@ -52,9 +54,14 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
         assert probe.returncode != 0, f"{module} is importable without the service extra"
     example = _run(bin_dir / "probepath", "example", "-o", tmp_path / "ex", cwd=tmp_path)
     assert example.returncode == 0, example.stderr
+    # the example's body with its first MPs: what is tested is that the installed wheel
+    # plans, not how long the whole set takes (SUBSET keeps the suite quick)
+    rows = (tmp_path / "ex" / "example_mps.csv").read_text().splitlines()
+    assert len(rows) == 544
+    (tmp_path / "ex" / "few.csv").write_text("\n".join(rows[:SUBSET + 1]) + "\n")
     planned = _run(bin_dir / "probepath", "plan", tmp_path / "ex" / "example_body.stl",
-                   tmp_path / "ex" / "example_mps.csv", "--time-limit", "1", "-o",
-                   tmp_path / "plan", cwd=tmp_path)
+                   tmp_path / "ex" / "few.csv", "--time-limit", "1", "--bound-time", "1",
+                   "-o", tmp_path / "plan", cwd=tmp_path)
     assert planned.returncode == 0, planned.stderr[-2000:]
     assert "total inspection time" in (tmp_path / "plan" / "summary.txt").read_text()
     assert (tmp_path / "plan" / "program.dms").read_text().startswith("DMISMN/")
@@ -82,10 +89,15 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
         bundle = httpx.get(f"{base}/static/view.js", timeout=10)
         assert bundle.status_code == 200 and len(bundle.content) > 100_000
         body = httpx.get(f"{base}/api/v1/bodies", timeout=10).json()["items"][0]["id"]
-        mps = httpx.get(f"{base}/api/v1/bodies/{body}/mp-sets", timeout=10).json()
+        seeded = httpx.get(f"{base}/api/v1/bodies/{body}/mp-sets", timeout=10).json()
+        points = httpx.get(f"{base}/api/v1/mp-sets/{seeded['items'][0]['id']}",
+                           timeout=10).json()["points"]
+        assert len(points) == 543  # the seeded example, whole
+        few = httpx.post(f"{base}/api/v1/bodies/{body}/mp-sets", timeout=30, json={
+            "name": "few", "points": points[:SUBSET]}).json()["id"]
         job = httpx.post(f"{base}/api/v1/jobs", timeout=30, json={
-            "body_id": body, "mp_set_id": mps["items"][0]["id"],
-            "solver": {"time_limit": 1}}).json()["id"]
+            "body_id": body, "mp_set_id": few,
+            "solver": {"time_limit": 1, "bound_seconds": 1}}).json()["id"]
         end = time.monotonic() + 600
         while (got := httpx.get(f"{base}/api/v1/jobs/{job}", timeout=10).json())["status"] in (
                 "queued", "running") and time.monotonic() < end:
