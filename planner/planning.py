@@ -416,8 +416,8 @@ solves gave tours of 1,579-1,626 s in 11.2 s, 2 starts of 1.25 s solves 1,578-1,
 
 
 def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Candidates,
-                   config: PlanConfig, solver: str, seconds: float, seed: int,
-                   params: SolverParams | Mapping[str, object] | None,
+                   config: PlanConfig, solver: str, seconds: float | StoppingCriterion,
+                   seed: int, params: SolverParams | Mapping[str, object] | None,
                    report: Callable[[float], None] | None = None,
                    budget: float | None = None
                    ) -> tuple[TimeMatrix, Sequencing, list[float]]:
@@ -436,9 +436,10 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
 
     Parameters
     ----------
-    seconds : float
+    seconds : float or StoppingCriterion
         The solver's budget for each tour (the plan gives each :data:`JOINT_SOLVE_SHARE` of
-        its own).
+        its own), or a criterion (not yet used) each tour's solve gets a fresh copy of (a
+        plan stopped by iterations: its every solve is then as repeatable as the first).
     budget : float, optional
         Seconds the whole search may take (the plan gives it :data:`JOINT_BUDGET_SHARE` of
         its own): no round starts after it, and a local search running then stops where
@@ -463,6 +464,12 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         order, polished = improve(tour, poses, candidates.poses, tm.translation,
                                   config.home_angles, config, deadline)
         return with_poses(tm, polished, config), order
+
+    def each() -> StoppingCriterion:
+        if isinstance(seconds, (int, float)):
+            return MaxRuntime(float(seconds))
+        fresh: StoppingCriterion = copy.deepcopy(seconds)
+        return fresh
 
     history = [objective(tm, seq.tour)]
     # the best tour's poses, not its matrix: at 5,000 MPs each matrix's times and rotations
@@ -490,8 +497,8 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         # (its times are made for each start's solve alone: 200 MB at 5,000 MPs)
         optimistic = replace(tm, times=tm.translation + least, rotation=least)
         try:
-            tour = sequence(optimistic, mps, solver, MaxRuntime(seconds), seed + start,
-                            params, bound=False)
+            tour = sequence(optimistic, mps, solver, each(), seed + start, params,
+                            bound=False)
         except NoFiniteTourError:  # this start found no tour of computed legs: the next
             continue
         finally:
@@ -507,8 +514,8 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
             moved = with_poses(tm, poses, config)
             keep(moved, tour, tour.tour)
             try:
-                again = sequence(moved, mps, solver, MaxRuntime(seconds), seed + start,
-                                 params, bound=False)
+                again = sequence(moved, mps, solver, each(), seed + start, params,
+                                 bound=False)
             except NoFiniteTourError:
                 break
             del moved  # one round's matrix at a time
@@ -959,6 +966,7 @@ def plan(body: Body | Scene, mps: MPSet, config: PlanConfig | None = None, solve
     t = time.perf_counter()
     report("sequence", 0.0)
     stop = stop or MaxRuntime(10.0)
+    unused = copy.deepcopy(stop)  # before its first use: what the joint search's solves get
     try:
         with _time_progress(lambda f: report("sequence", f), stop):
             seq = sequence(tm, mps, solver, stop, seed, params, bound=False)
@@ -977,7 +985,8 @@ def plan(body: Body | Scene, mps: MPSet, config: PlanConfig | None = None, solve
         candidates = orientation_candidates(tm.points[1:], mps, tm.poses, config,
                                             checker.bvh, frame, workers,
                                             lambda f: report("orientations", CANDIDATE_SHARE * f))
-        seconds = stop.seconds * JOINT_SOLVE_SHARE if isinstance(stop, MaxRuntime) else 1.0
+        seconds: float | StoppingCriterion = (
+            stop.seconds * JOINT_SOLVE_SHARE if isinstance(stop, MaxRuntime) else unused)
         fixed_cost = seq.result.cost
         budget = (stop.seconds * JOINT_BUDGET_SHARE if isinstance(stop, MaxRuntime)
                   else None)
