@@ -9,13 +9,14 @@ LOCK := requirements.lock
 .PHONY: serve test bench example web lock clean
 
 # The environment is made anew whenever the lock or pyproject.toml changes (venv --clear), so
-# nothing an older lock installed stays behind. pip and setuptools come from the lock too, and
-# the editable build uses them (no build isolation: an isolated build would take the newest
-# setuptools of the day).
+# nothing an older lock installed stays behind. pip, setuptools and uv come from the lock too;
+# uv installs the rest (the same packages pip would, from the same lock, in seconds rather than
+# minutes), and the editable build uses the locked setuptools (no build isolation: an isolated
+# build would take the newest setuptools of the day).
 $(VENV)/.installed: pyproject.toml $(LOCK)
 	$(PYTHON) -m venv --clear $(VENV)
-	$(PY) -m pip install -q -c $(LOCK) pip setuptools
-	$(PY) -m pip install -q -c $(LOCK) --no-build-isolation -e ".[service,dev]"
+	$(PY) -m pip install -q -c $(LOCK) pip setuptools uv
+	$(VENV)/bin/uv pip install -q --python $(PY) -c $(LOCK) --no-build-isolation -e ".[service,dev]"
 	touch $@
 
 # The newest versions within pyproject.toml's ranges, for Python 3.11 and later on any platform
@@ -45,7 +46,7 @@ serve: $(VENV)/.installed web
 test: $(VENV)/.installed web
 	$(PY) -m ruff check planner app migrations tests bench
 	$(PY) -m mypy planner app
-	$(PY) -m pytest
+	$(PY) -m pytest -n 2
 
 bench: $(VENV)/.installed
 	$(PY) bench/bench_matrix.py

@@ -18,6 +18,7 @@ from app.parsing import MeshParser
 from app.problems import Unauthorized
 from app.settings import Settings
 from app.storage import MeshStore
+from app.unit_of_work import UnitOfWork
 
 
 def _db(request: Request) -> Database:
@@ -25,10 +26,25 @@ def _db(request: Request) -> Database:
     return db
 
 
-def get_session(request: Request) -> Iterator[Session]:
-    """The request's session: committed when the route succeeds, rolled back otherwise."""
-    with _db(request).session() as s:
-        yield s
+def get_unit_of_work(request: Request) -> Iterator[UnitOfWork]:
+    """The request's unit of work: committed when the route succeeds (before the response
+    is sent: the dependency's scope is the route function), rolled back otherwise."""
+    with _db(request).sessions() as s:
+        uow = UnitOfWork(s)
+        try:
+            yield uow
+        except BaseException:
+            uow.rollback()
+            raise
+        uow.commit()
+
+
+UnitOfWorkDep = Annotated[UnitOfWork, Depends(get_unit_of_work, scope="function")]
+
+
+def get_session(uow: UnitOfWorkDep) -> Session:
+    """The request's session (its unit of work's)."""
+    return uow.session
 
 
 def _settings(request: Request) -> Settings:

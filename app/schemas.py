@@ -7,6 +7,7 @@ from typing import Any, Generic, Literal, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.points import MeasuringPoint
 from planner.sequencing import SOLVERS, AnySolverParams, SolverName, solver_params
@@ -117,8 +118,9 @@ class JobCreate(BaseModel):
     model_config = ConfigDict(extra="forbid")
     body_id: str
     mp_set_id: str
-    config: dict[str, Any] = Field(default_factory=dict,
-                                   description="PlanConfig fields; missing ones default")
+    config: PlanConfig = Field(default_factory=PlanConfig,
+                               description="the plan's configuration; missing fields default "
+                               "(the job stores every field as resolved at submission)")
     solver: SolverOptions = SolverOptions()
     table: TableSpec | None = Field(None, description="the table the body stands over; the "
                                     "job also plans among every fixture part of its body")
@@ -139,6 +141,9 @@ class JobRead(BaseModel):
     progress: float
     attempts: int
     error: str | None
+    config: PlanConfig = Field(description="the configuration as stored: every field as "
+                               "resolved when the job was made")
+    solver: SolverOptions
     scene: dict[str, Any] | None = Field(None, description="the fixture parts and the table "
                                          "the job plans among, as they were when it was made")
     created_at: datetime

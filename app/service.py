@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, TypeVar
 
 import numpy as np
 from sqlalchemy.orm import Session
@@ -13,7 +13,16 @@ from app import repository
 from app.models import DEFAULT_TENANT, BodyRow, FixtureRow, JobRow, MPSetRow, new_id, now
 from app.parsing import MeshParser, checked_fixture
 from app.problems import Conflict, Invalid, NotFound, TooLarge
-from app.schemas import BodyRead, FixtureRead, JobCreate, JobRead, MPSetSummary, Page, TableSpec
+from app.schemas import (
+    BodyRead,
+    FixtureRead,
+    JobCreate,
+    JobRead,
+    MPSetSummary,
+    Page,
+    SolverOptions,
+    TableSpec,
+)
 from app.settings import Settings
 from app.storage import MeshStore
 from planner.config import PlanConfig
@@ -21,11 +30,9 @@ from planner.errors import InputError
 from planner.geometry.body import MESH_FORMATS, UNIT_SCALE, Body, load_body
 from planner.geometry.scene import Scene, Table, load_fixture_part
 from planner.io.mps import CSV_COLUMNS, OPTIONAL_COLUMNS, read_mp_file
+from planner.pipeline.kinds import Result
+from planner.pipeline.load import load_result
 from planner.points import MPSet
-
-if TYPE_CHECKING:
-    from planner.cell import CellResult
-    from planner.planning import PlanResult
 
 ACTIVE = ("queued", "running")
 
@@ -271,10 +278,7 @@ def submit_job(session: Session, request: JobCreate, key: str | None,
     mp_set = get_mp_set(session, request.mp_set_id, tenant)
     if mp_set.body_id != request.body_id:
         raise Invalid(f"MP set {mp_set.id!r} belongs to another body", "mp_set_id")
-    try:
-        config = PlanConfig.from_dict(request.config)
-    except InputError as exc:
-        raise Invalid(str(exc), exc.field) from exc
+    config = request.config  # validated with the request (a 422 names the field)
     # every field as resolved now, not only those the request gave: a later release's
     # defaults must not change what a stored job's program and plan mean
     scene = scene_snapshot(session, get_body(session, request.body_id, tenant), request.table)
@@ -299,8 +303,20 @@ def get_job(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> JobR
     return _owned(session, JobRow, job_id, tenant, "job", "job_id")
 
 
+def job_config(job: JobRow) -> PlanConfig:
+    """The job's configuration, from the one form it is stored in (every field as resolved
+    at submission: ``PlanConfig.model_dump(mode="json")``)."""
+    return PlanConfig.model_validate(job.config)
+
+
+def job_solver(job: JobRow) -> SolverOptions:
+    """The job's solver options, as validated at submission."""
+    return SolverOptions.model_validate(job.solver)
+
+
 def job_result(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> dict[str, Any]:
-    """The stored PlanResult data of a succeeded job, or 409 while it is not."""
+    """The stored result data of a succeeded job (:meth:`Result.to_dict`), or 409 while it
+    is not."""
     row = get_job(session, job_id, tenant)
     if row.status != "succeeded" or row.result is None:
         raise Conflict(f"job {job_id!r} is {row.status}; results exist once it succeeded",
@@ -363,18 +379,8 @@ def list_jobs(session: Session, tenant: str, status: str | None, limit: int,
     return result
 
 
-def load_result(data: dict[str, Any]) -> PlanResult | CellResult:
-    """A stored result: one machine's :class:`PlanResult`, or a cell's
-    :class:`CellResult` (``kind`` = ``"cell"``)."""
-    from planner.cell import CellResult
-    from planner.planning import PlanResult
-    if data.get("kind") == "cell":
-        return CellResult.from_dict(data)
-    return PlanResult.from_dict(data)
-
-
 def job_inputs(session: Session, store: MeshStore, tenant: str,
-               job_id: str) -> tuple[PlanResult | CellResult, Scene, MPSet]:
+               job_id: str) -> tuple[Result, Scene, MPSet]:
     """A succeeded job's result with its body (among its fixture and table) and MPs (404,
     or 409 while not succeeded)."""
     data = job_result(session, job_id, tenant)

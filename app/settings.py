@@ -77,10 +77,10 @@ class Settings(BaseSettings):
     max_attempts: int = Field(3, ge=1, le=100, description="a job is tried at most this often "
                                                            "(its worker died or stalled) "
                                                            "before it fails")
-    hang_stage: str | None = Field(None, description="for tests of the liveness check only: "
-                                                     "a worker stops making progress (it "
-                                                     "sleeps) when a job reaches this stage "
-                                                     "on its first attempt")
+    progress_hook: str | None = Field(None, description="an importable module:function "
+                                        "called in the worker with (job id, attempt, stage, "
+                                        "fraction) on every progress report of a job: for "
+                                        "monitoring (a test stalls a stage with it)")
     host: str = "127.0.0.1"
     port: int = 8000
 

@@ -39,7 +39,7 @@ def run(workers: int, count: int, time_limit: float) -> dict[str, object]:
 
     from app.main import create_app
     from app.settings import Settings
-    from planner.example import whole_body_mps
+    from planner.body_mps import whole_body_mps
     from planner.geometry.body import load_body
 
     ledger = "probepath:matrix:ledger"

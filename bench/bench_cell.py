@@ -18,10 +18,10 @@ import argparse
 import time
 from pathlib import Path
 
-from planner.cell import plan_cell
+from planner.body_mps import whole_body_mps
 from planner.config import PlanConfig
-from planner.example import whole_body_mps
 from planner.geometry.body import load_body
+from planner.pipeline import Problem, plan
 from planner.sequencing import MaxRuntime
 
 DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
@@ -47,7 +47,7 @@ def main() -> None:
           f"{sum(m.id.startswith('T') for m in mps)} from above); orientations "
           f"{args.orientations}, {args.time_limit:g} s solver budget per machine", flush=True)
     t = time.perf_counter()
-    result = plan_cell(car, mps, config, stop=MaxRuntime(args.time_limit))
+    result = plan(Problem(car, mps), config, stop=MaxRuntime(args.time_limit))
     wall = time.perf_counter() - t
     for k, trial in enumerate(result.trials):
         times = ", ".join(f"{m.name} {m.total_time:.1f} s ({m.measured} measured)"

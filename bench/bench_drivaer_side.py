@@ -20,10 +20,10 @@ from pathlib import Path
 
 from plan_report import print_result
 
+from planner.body_mps import side_mps
 from planner.config import PlanConfig
-from planner.example import side_mps
 from planner.geometry.body import load_body
-from planner.planning import plan
+from planner.pipeline import Problem, plan
 from planner.sequencing import MaxRuntime
 
 DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
@@ -43,7 +43,7 @@ def main() -> None:
     for kind in args.kinds.split(","):
         config = PlanConfig(machine={"kind": kind}, home=home)
         t = time.perf_counter()
-        result = plan(body, mps, config, stop=MaxRuntime(args.time_limit))
+        result = plan(Problem(body, mps), config, stop=MaxRuntime(args.time_limit))
         wall = time.perf_counter() - t
         print_result(kind, result, len(mps), wall)
 

@@ -24,11 +24,12 @@ from pathlib import Path
 
 import numpy as np
 
+from planner.body_mps import side_mps
 from planner.config import PlanConfig
-from planner.example import example, side_mps
+from planner.example import example
 from planner.geometry.body import Body, load_body
 from planner.machine import head_frame
-from planner.planning import PlanResult, plan
+from planner.pipeline import PlanResult, Problem, plan
 from planner.points import MPSet
 from planner.probe.feature_clearance import feature_report
 from planner.sequencing import MaxRuntime
@@ -82,7 +83,7 @@ def run(name: str, body: Body, mps: MPSet, base: PlanConfig, seconds: float) -> 
         if label not in BUILDS:
             continue
         t = time.perf_counter()
-        result = plan(body, mps, config, stop=MaxRuntime(seconds))
+        result = plan(Problem(body, mps), config, stop=MaxRuntime(seconds))
         report(label, result, body, mps, config, time.perf_counter() - t)
 
 

@@ -28,13 +28,13 @@ import time
 from pathlib import Path
 from typing import Any
 
-from planner.cell import plan_cell
+from planner.body_mps import whole_body_mps
 from planner.config import PlanConfig
-from planner.example import example, whole_body_mps
+from planner.example import example
 from planner.example_fixture import sill_fixture
 from planner.geometry.body import Body, load_body
 from planner.geometry.scene import Scene, check_scene
-from planner.planning import plan
+from planner.pipeline import Problem, plan
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime
 from planner.verify import verify_plan
@@ -47,7 +47,7 @@ def _one(name: str, scene: Body | Scene, mps: MPSet, config: PlanConfig,
     """Plan once; what the bench prints of it."""
     t = time.perf_counter()
     if config.cell is not None:
-        cell = plan_cell(scene, mps, config, stop=MaxRuntime(seconds))
+        cell = plan(Problem(scene, mps), config, stop=MaxRuntime(seconds))
         wall = time.perf_counter() - t
         results = [m.result for m in cell.machines if m.result is not None]
         measured = sum(m.measured for m in cell.machines)
@@ -61,7 +61,7 @@ def _one(name: str, scene: Body | Scene, mps: MPSet, config: PlanConfig,
         plans = [(m.result.plan, m.mps(mps), m.config) for m in cell.machines
                  if m.result is not None]
     else:
-        result = plan(scene, mps, config, stop=MaxRuntime(seconds))
+        result = plan(Problem(scene, mps), config, stop=MaxRuntime(seconds))
         wall = time.perf_counter() - t
         results, measured, program = [result], result.plan.summary.measured, \
             result.plan.summary.total_time

@@ -25,8 +25,8 @@ import numpy as np
 from planner.config import PlanConfig
 from planner.example import example
 from planner.machine import head_frame
-from planner.paths.matrix import build_time_matrix
-from planner.planning import plan, prepare
+from planner.paths.matrix import build_time_matrix, prepare
+from planner.pipeline import Problem, plan
 from planner.probe import orientations
 from planner.probe.head import index_grid
 from planner.sequencing import MaxRuntime, TourProblem, tour_bound
@@ -48,7 +48,7 @@ def main() -> None:
         config = PlanConfig(machine={"kind": kind}, home=(2300.0, -2500.0, 1900.0),
                             orientations="fixed")
         checker = prepare(body, config)
-        fixed = plan(body, mps, config, stop=MaxRuntime(args.time_limit), checker=checker)
+        fixed = plan(Problem(body, mps), config, stop=MaxRuntime(args.time_limit), checker=checker)
         matrix = build_time_matrix(checker, mps, config, workers=2)
         frame = head_frame(config.machine, mps.normals)
         t = time.perf_counter()

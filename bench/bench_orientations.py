@@ -17,10 +17,11 @@ import argparse
 import time
 from pathlib import Path
 
+from planner.body_mps import side_mps
 from planner.config import PlanConfig
-from planner.example import example, side_mps
+from planner.example import example
 from planner.geometry.body import Body, load_body
-from planner.planning import PlanResult, plan
+from planner.pipeline import PlanResult, Problem, plan
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime
 
@@ -43,7 +44,7 @@ def _compare(name: str, body: Body, mps: MPSet, base: PlanConfig, seconds: float
         got = {}
         for mode in ("fixed", "joint"):
             t = time.perf_counter()
-            r = plan(body, mps, base.model_copy(update={"orientations": mode}),
+            r = plan(Problem(body, mps), base.model_copy(update={"orientations": mode}),
                      stop=MaxRuntime(seconds))
             got[mode] = (r, time.perf_counter() - t)
         for mode, (r, wall) in got.items():

@@ -25,7 +25,8 @@ from planner.machine import head_frame
 from planner.parallel import worker_count
 from planner.paths.legs import LegPlanner
 from planner.paths.matrix import build_time_matrix, prepare
-from planner.planning import safe_sequence, sequence
+from planner.pipeline import sequence
+from planner.pipeline.repair import safe_sequence
 from planner.sequencing import MaxRuntime
 
 

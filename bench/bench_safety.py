@@ -25,7 +25,7 @@ from planner.example import example
 from planner.geometry.body import Body
 from planner.paths.assembly import assemble
 from planner.paths.matrix import build_time_matrix, prepare
-from planner.planning import plan, sequence
+from planner.pipeline import Problem, plan, sequence
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime
 
@@ -49,7 +49,7 @@ def main() -> None:
         config = PlanConfig(machine={"kind": kind})
         tip_only = tip_only_build(body, mps, config, args.time_limit)
         t = time.perf_counter()
-        result = plan(body, mps, config, stop=MaxRuntime(args.time_limit))
+        result = plan(Problem(body, mps), config, stop=MaxRuntime(args.time_limit))
         wall = time.perf_counter() - t
         print(f"{kind}: tip-only build {tip_only:.1f} s, safe build {wall:.1f} s "
               f"({wall / tip_only:.2f}x)")

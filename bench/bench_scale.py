@@ -1,6 +1,6 @@
 """Scale: whole-body MP sets on the DrivAer body (../shared/data), planned as users run it.
 
-Each size is planned by ``probepath plan``'s own call (:func:`planner.planning.plan`: bridge,
+Each size is planned by ``probepath plan``'s own call (:func:`planner.pipeline.plan`: bridge,
 orientations chosen with the sequence unless ``--orientations fixed``, the verifier on) in a
 child process of its own, so its wall time includes the body's preparation and its memory is
 its own. While it runs,
@@ -96,10 +96,10 @@ class TreeMemory:
 
 def one(count: int, time_limit: float, matrix: str, orientations: str) -> dict[str, object]:
     """Plan ``count`` whole-body MPs (in this process); the figures as plain data."""
+    from planner.body_mps import whole_body_mps
     from planner.config import PlanConfig
-    from planner.example import whole_body_mps
     from planner.geometry.body import load_body
-    from planner.planning import plan
+    from planner.pipeline import Problem, plan
     from planner.sequencing import MaxRuntime
 
     t = time.perf_counter()
@@ -114,7 +114,7 @@ def one(count: int, time_limit: float, matrix: str, orientations: str) -> dict[s
             print(f"  [{count} MPs] {time.perf_counter() - t:7.1f} s: {stage}", file=sys.stderr,
                   flush=True)
 
-    result = plan(car, mps, config, stop=MaxRuntime(time_limit), progress=progress)
+    result = plan(Problem(car, mps), config, stop=MaxRuntime(time_limit), progress=progress)
     st = result.matrix_stats
     return {"mps": len(mps), "wall": time.perf_counter() - t, "stages": result.stage_seconds,
             "pairs": st["pairs"], "all_pairs": st["all_pairs"], "candidates": st["candidates"],
@@ -127,11 +127,11 @@ def one(count: int, time_limit: float, matrix: str, orientations: str) -> dict[s
 
 def compare(count: int, time_limit: float) -> None:
     """The fixed rule's tour on the full matrix and on the lazy one, same solver and budget."""
+    from planner.body_mps import whole_body_mps
     from planner.config import PlanConfig
-    from planner.example import whole_body_mps
     from planner.geometry.body import load_body
     from planner.paths.matrix import build_time_matrix, prepare
-    from planner.planning import sequence
+    from planner.pipeline import sequence
     from planner.sequencing import MaxRuntime, tour_cost
 
     car = load_body(DRIVAER, units="m")

@@ -19,7 +19,7 @@ from pathlib import Path
 from planner.config import PlanConfig
 from planner.example import example
 from planner.io.tsplib import read_tsplib
-from planner.planning import plan
+from planner.pipeline import Problem, plan
 from planner.sequencing import FirstOf, MaxRuntime, NoImprovement, TourProblem, solve
 
 HOME = (2300.0, -2500.0, 1900.0)
@@ -39,7 +39,8 @@ def main() -> None:
     body, mps = example()
     cfg = PlanConfig(home=home)
     print(f"example: {len(mps)} MPs, home ({args.home}), other settings PlanConfig's defaults")
-    result = plan(body, mps, cfg, stop=MaxRuntime(args.budget), compare_seconds=args.budget)
+    result = plan(Problem(body, mps), cfg, stop=MaxRuntime(args.budget),
+                  compare_seconds=args.budget)
     print(f"plan: {result.plan.summary.measured} MPs measured, "
           f"{len(result.plan.summary.inaccessible)} left out; stages "
           + ", ".join(f"{k} {v:.1f} s" for k, v in result.stage_seconds.items()))

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import collections
 
-from planner.planning import PlanResult
+from planner.pipeline import PlanResult
 
 
 def print_result(kind: str, result: PlanResult, total: int, wall: float) -> None:

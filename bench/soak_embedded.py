@@ -22,7 +22,7 @@ from pathlib import Path
 
 import httpx
 
-from planner.example import side_mps
+from planner.body_mps import side_mps
 from planner.geometry.body import load_body
 
 DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"

@@ -14,6 +14,7 @@ from planner.io.mps import read_mps_csv, write_mps_csv
 from planner.paths.chunks import MatrixStats
 from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
 from planner.paths.matrix import HOME, TimeMatrix, build_time_matrix, prepare
+from planner.pipeline import PlanOptions, PlanResult, Problem, Result, plan
 from planner.points import MeasuringPoint, MPSet, MPType
 from planner.probe.pose import Pose, choose_poses
 
@@ -32,8 +33,12 @@ __all__ = [
     "MeasuringPoint",
     "PathRule",
     "PlanConfig",
+    "PlanOptions",
+    "PlanResult",
     "Pose",
     "ProbeConfig",
+    "Problem",
+    "Result",
     "Scene",
     "Table",
     "TimeMatrix",
@@ -44,6 +49,7 @@ __all__ = [
     "example",
     "load_body",
     "load_fixture_part",
+    "plan",
     "prepare",
     "read_mps_csv",
     "write_example",

@@ -19,24 +19,21 @@ from typing import TextIO
 import numpy as np
 from tqdm import tqdm
 
-from planner.cell import cell_report_html, machine_program, plan_cell
 from planner.config import CELL_PRESETS, CellConfig, CollisionMode, PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.example import write_example
 from planner.example_fixture import write_example_fixture
 from planner.geometry.body import TESSELLATION, UNIT_SCALE, UP_AXES, load_body
 from planner.geometry.scene import FixturePart, Scene, Table, check_scene, load_fixture_part
-from planner.io.dmis import write_dmis
 from planner.io.mps import read_mps_file
+from planner.io.outputs import write_outputs
 from planner.paths.matrix import build_time_matrix, prepare
-from planner.planning import plan, sequence
+from planner.pipeline import Problem, plan, sequence
 from planner.points import MPSet
-from planner.report.html import report_html
 from planner.sequencing import (
     SOLVERS,
     MaxRuntime,
     SolverName,
-    SolverParams,
     TourProblem,
     tour_bound,
 )
@@ -315,47 +312,15 @@ def _plan(args: argparse.Namespace) -> int:
         cell = config.cell or CellConfig(preset=args.cell)
         config = config.model_copy(update={"cell": cell.model_copy(
             update={"preset": args.cell, "machines": None})})
-    if config.cell is not None:
-        return _plan_cell(args, config, body, mps, params)
     bar = _Bar()
-    result = plan(body, mps, config, solver=args.solver, stop=MaxRuntime(args.time_limit),
-                  seed=args.seed, workers=args.workers, progress=bar,
-                  compare_seconds=args.compare, params=params, bound_seconds=args.bound_time)
+    result = plan(Problem(body, mps), config, MaxRuntime(args.time_limit), args.seed,
+                  solver=args.solver, workers=args.workers, progress=bar,
+                  compare_seconds=None if config.cell is not None else args.compare,
+                  params=params, bound_seconds=args.bound_time)
     bar.close()
-    args.outdir.mkdir(parents=True, exist_ok=True)
-    result.save(args.outdir / "plan.json")
-    (args.outdir / "program.dms").write_text(write_dmis(result.plan, mps, config,
-                                                        scene=result.scene),
-                                             encoding="utf-8")
-    (args.outdir / "report.html").write_text(report_html(result, body, mps), encoding="utf-8")
-    text = result.summary()
-    (args.outdir / "summary.txt").write_text(text + "\n", encoding="utf-8")
-    print(text)
-    print(f"wrote plan.json, program.dms, report.html and summary.txt to {args.outdir}")
-    return 0
-
-
-def _plan_cell(args: argparse.Namespace, config: PlanConfig, body: Scene, mps: MPSet,
-               params: SolverParams | None) -> int:
-    bar = _Bar()
-    result = plan_cell(body, mps, config, solver=args.solver, stop=MaxRuntime(args.time_limit),
-                       seed=args.seed, workers=args.workers, progress=bar,
-                       params=params, bound_seconds=args.bound_time)
-    bar.close()
-    args.outdir.mkdir(parents=True, exist_ok=True)
-    result.save(args.outdir / "plan.json")
-    written = ["plan.json"]
-    for m in result.machines:
-        if m.result is not None:
-            (args.outdir / f"{m.name}.dms").write_text(machine_program(result, m.name, mps),
-                                                       encoding="utf-8")
-            written.append(f"{m.name}.dms")
-    (args.outdir / "report.html").write_text(cell_report_html(result, body, mps),
-                                             encoding="utf-8")
-    text = result.summary()
-    (args.outdir / "summary.txt").write_text(text + "\n", encoding="utf-8")
-    print(text)
-    print(f"wrote {', '.join(written)}, report.html and summary.txt to {args.outdir}")
+    written = write_outputs(result, body, mps, config, args.outdir)
+    print(result.summary())
+    print(f"wrote {', '.join(written)} to {args.outdir}")
     return 0
 
 

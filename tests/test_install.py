@@ -19,6 +19,9 @@ ROOT = Path(__file__).resolve().parents[1]
 LOCK = ROOT / "requirements.lock"
 SUBSET = 20
 """MPs of the example planned from the installed wheel, by the CLI and by the service."""
+UV = Path(sys.executable).with_name("uv")
+"""The lock's uv, beside this interpreter: it installs the same files pip would, in seconds
+where pip took minutes (the wheel and its locked dependencies are what is tested)."""
 
 
 def _run(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
@@ -26,11 +29,17 @@ def _run(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
                           timeout=900)
 
 
+def _install(python: Path, requirement: str | Path, cwd: Path
+             ) -> subprocess.CompletedProcess[str]:
+    """``requirement`` installed into the venv of ``python``, constrained by the lock."""
+    return _run(UV, "pip", "install", "-q", "--python", python, "-c", LOCK, requirement, cwd=cwd)
+
+
 @pytest.mark.slow
 def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path: Path) -> None:
-    """`pip install probepath` (the wheel, no extras) in a fresh venv: no fastapi, `probepath
-    example` and `probepath plan` work, and `probepath serve` names the extra to install; after
-    `pip install probepath[service]` the service migrates its database and is ready."""
+    """The wheel installed without extras in a fresh venv: no fastapi, `probepath example` and
+    `probepath plan` work, and `probepath serve` names the extra to install; with the service
+    extra added the service migrates its database and is ready."""
     # built from a copy: setuptools' build/ folder in the tree could hold modules since removed
     source = tmp_path / "source"
     shutil.copytree(ROOT, source, ignore=shutil.ignore_patterns(
@@ -41,12 +50,10 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
                  "-w", tmp_path / "whl", source, cwd=tmp_path)
     assert built.returncode == 0, built.stderr
     wheel = next((tmp_path / "whl").glob("probepath-*.whl"))
-    venv.create(tmp_path / "venv", with_pip=True)
+    venv.create(tmp_path / "venv")
     bin_dir = tmp_path / "venv" / "bin"
-    installed = _run(bin_dir / "python", "-m", "pip", "install", "-q", "-c", LOCK, wheel,
-                     cwd=tmp_path)
-    if installed.returncode != 0 and ("No matching distribution" in installed.stderr
-                                      or "NewConnectionError" in installed.stderr):
+    installed = _install(bin_dir / "python", wheel, cwd=tmp_path)
+    if installed.returncode != 0 and "Failed to fetch" in installed.stderr:
         pytest.skip(f"the package registry cannot be reached: {installed.stderr[-300:]}")
     assert installed.returncode == 0, installed.stderr
     for module in ("fastapi", "sqlalchemy", "celery", "uvicorn", "app.settings"):
@@ -71,8 +78,7 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
 
     # the same wheel with the service extra runs the service from an empty folder: its
     # migrations and the view's bundle are inside it, and it plans the example
-    extra = _run(bin_dir / "python", "-m", "pip", "install", "-q", "-c", LOCK, f"{wheel}[service]",
-                 cwd=tmp_path)
+    extra = _install(bin_dir / "python", f"{wheel}[service]", cwd=tmp_path)
     assert extra.returncode == 0, extra.stderr
     port = _free_port()
     empty = tmp_path / "empty"  # nothing of the source tree beside it

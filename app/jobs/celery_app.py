@@ -43,10 +43,9 @@ def make_celery(settings: Settings) -> Celery:
 def shared_chunks(celery: Celery, settings: Settings) -> ChunkRunnerFactory:
     """Chunk runners that share a job's matrix with helper tasks on this Celery app."""
 
-    def make(job_id: str, config_data: dict[str, object], checker: CollisionChecker,
-             config: PlanConfig) -> ChunkRunner:
+    def make(job_id: str, checker: CollisionChecker, config: PlanConfig) -> ChunkRunner:
         return distributed_runner(
-            settings.broker_url, {"job_id": job_id, "config": config_data},
+            settings.broker_url, {"job_id": job_id},
             lambda: LocalPathSearch(checker, config),
             lambda tag: celery.send_task("probepath.matrix_help", args=[tag]),
             settings.chunk_helpers, settings.job_lease_seconds)

@@ -11,6 +11,7 @@ from __future__ import annotations
 from datetime import UTC, datetime, timedelta
 
 from sqlalchemy import and_, or_, select, update
+from sqlalchemy.orm import Session
 
 from app.db import Database
 from app.models import JobRow, now
@@ -134,9 +135,14 @@ def request_cancel(db: Database, job_id: str) -> str:
     """Ask a job to stop: a queued job is cancelled at once, a running one at its next
     report. Returns the status after the request."""
     with db.session() as s:
-        s.execute(update(JobRow).where(JobRow.id == job_id, JobRow.status == "queued")
-                  .values(status="cancelled", stage="cancelled", finished_at=now()))
-        s.execute(update(JobRow).where(JobRow.id == job_id, JobRow.status == "running")
-                  .values(cancel_requested=1))
-        status: str = s.scalar(select(JobRow.status).where(JobRow.id == job_id)) or "missing"
-        return status
+        return cancel(s, job_id)
+
+
+def cancel(session: Session, job_id: str) -> str:
+    """:func:`request_cancel` in the caller's transaction (committed with it)."""
+    session.execute(update(JobRow).where(JobRow.id == job_id, JobRow.status == "queued")
+                    .values(status="cancelled", stage="cancelled", finished_at=now()))
+    session.execute(update(JobRow).where(JobRow.id == job_id, JobRow.status == "running")
+                    .values(cancel_requested=1))
+    status: str = session.scalar(select(JobRow.status).where(JobRow.id == job_id)) or "missing"
+    return status

@@ -11,7 +11,16 @@ from pydantic import ValidationError
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
-from app.deps import ArtifactsDep, ParserDep, SessionDep, SettingsDep, StoreDep, TenantDep
+from app.artifacts import Artifacts
+from app.deps import (
+    ArtifactsDep,
+    ParserDep,
+    SessionDep,
+    SettingsDep,
+    StoreDep,
+    TenantDep,
+    UnitOfWorkDep,
+)
 from app.models import BodyRow, FixtureRow, MPSetRow
 from app.problems import Conflict, FullDisk, Invalid, NotFound, TooLarge, links, responses
 from app.schemas import BodyRead, FixtureRead, MPSetCreate, MPSetRead, MPSetSummary, Page
@@ -63,10 +72,6 @@ async def _read_body_capped(request: Request, limit: int) -> bytes:
     return b"".join(chunks)
 
 
-def _create_body_committed(session: Session, *args: Any) -> BodyRow:
-    row = create_body(session, *args)
-    session.commit()  # visible to every reader before the 201 is sent
-    return row
 
 
 @router.post("/bodies", status_code=201, response_model=BodyRead, operation_id="create_body",
@@ -85,7 +90,7 @@ async def post_body(session: SessionDep, store: StoreDep, settings: SettingsDep,
     data = await _read_capped(file, settings.max_upload_bytes)
     # parsing a mesh takes seconds of GIL-holding work: in a process of its own (the
     # thread only waits for it), so the event loop keeps serving meanwhile
-    row = await run_in_threadpool(_create_body_committed, session, store, settings, name,
+    row = await run_in_threadpool(create_body, session, store, settings, name,
                                   file.filename or "", data, units, transform, tenant,
                                   parser)
     response.headers["Location"] = f"/api/v1/bodies/{row.id}"
@@ -108,23 +113,26 @@ def read_body(session: SessionDep, tenant: TenantDep, body_id: str) -> BodyRow:
 
 @router.delete("/bodies/{body_id}", status_code=204, operation_id="delete_body",
                responses=responses(NotFound, Conflict))
-def remove_body(session: SessionDep, artifacts: ArtifactsDep, tenant: TenantDep,
+def remove_body(uow: UnitOfWorkDep, artifacts: ArtifactsDep, tenant: TenantDep,
                 body_id: str) -> Response:
     """Delete a body with its MP sets, fixture parts and finished jobs; refused while a job
     uses it."""
-    jobs = delete_body(session, body_id, tenant)
-    session.commit()
-    for job_id in jobs:  # only once the rows are gone
-        artifacts.forget(job_id)
+    jobs = delete_body(uow.session, body_id, tenant)
+    uow.after_commit(lambda: forget_all(artifacts, jobs))  # only once the rows are gone
     return Response(status_code=204)
 
 
-def _create_fixture_committed(session: Session, *args: Any) -> FixtureRow:
+def forget_all(artifacts: Artifacts, jobs: list[str]) -> None:
+    """Drop the stored artifacts of ``jobs``."""
+    for job_id in jobs:
+        artifacts.forget(job_id)
+
+
+def _create_fixture_flushed(session: Session, *args: Any) -> FixtureRow:
     try:
         row = create_fixture(session, *args)
-        session.commit()
+        session.flush()  # the unique name is checked here, by the database
     except IntegrityError as exc:  # a concurrent upload took the name after the check
-        session.rollback()
         raise Conflict("the body has a fixture part of this name already", "name") from exc
     return row
 
@@ -152,7 +160,7 @@ async def post_fixture(session: SessionDep, store: StoreDep, settings: SettingsD
     than its clearance. Refused, and nothing stored, when the file does not parse, holds no
     triangles, lies far from the body, or the body reaches into it."""
     data = await _read_capped(file, settings.max_upload_bytes)
-    row = await run_in_threadpool(_create_fixture_committed, session, store, settings, body_id,
+    row = await run_in_threadpool(_create_fixture_flushed, session, store, settings, body_id,
                                   name, file.filename or "", data, units, transform, tenant,
                                   parser)
     response.headers["Location"] = f"/api/v1/bodies/{body_id}/fixtures/{row.id}"
@@ -173,14 +181,7 @@ def remove_fixture(session: SessionDep, tenant: TenantDep, body_id: str,
                    fixture_id: str) -> Response:
     """Detach a fixture part (jobs made before keep the scene they were made with)."""
     delete_fixture(session, body_id, fixture_id, tenant)
-    session.commit()
     return Response(status_code=204)
-
-
-def _create_mp_set_committed(session: Session, *args: Any) -> MPSetRow:
-    row = create_mp_set(session, *args)
-    session.commit()
-    return row
 
 
 @router.post("/bodies/{body_id}/mp-sets", status_code=201, response_model=MPSetSummary,
@@ -225,7 +226,7 @@ async def post_mp_set(request: Request, session: SessionDep, settings: SettingsD
             raise Invalid(f"expected JSON {{name, points}}: {reason}" if not field else reason,
                           field or "body") from exc
         name, points = payload.name, payload.points
-    row = await run_in_threadpool(_create_mp_set_committed, session, settings, body_id, name,
+    row = await run_in_threadpool(create_mp_set, session, settings, body_id, name,
                                   points, tenant)
     response.headers["Location"] = f"/api/v1/mp-sets/{row.id}"
     return row

@@ -7,8 +7,15 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal
 from fastapi import APIRouter, Header, Query, Response
 from fastapi.responses import HTMLResponse, PlainTextResponse
 
-from app.deps import ArtifactsDep, DatabaseDep, RunnerDep, SessionDep, StoreDep, TenantDep
-from app.jobs.queue import request_cancel
+from app.deps import (
+    ArtifactsDep,
+    RunnerDep,
+    SessionDep,
+    StoreDep,
+    TenantDep,
+    UnitOfWorkDep,
+)
+from app.jobs.queue import cancel
 from app.jobs.runner import hand_to_runner
 from app.models import JobRow
 from app.problems import Conflict, Invalid, NotFound, links, responses
@@ -16,19 +23,21 @@ from app.schemas import JobCreate, JobRead, JobStatus, Page
 from app.service import (
     get_job,
     get_mp_set,
+    job_config,
     job_inputs,
     job_result,
-    load_result,
     submit_job,
 )
 from app.service import list_jobs as list_stored_jobs
 from planner.config import PlanConfig
+from planner.errors import InputError
+from planner.pipeline.kinds import Result
+from planner.pipeline.load import load_result
 from planner.points import MPSet
 
 if TYPE_CHECKING:
-    from planner.cell import CellResult
+
     from planner.io.dmis import DmisOptions
-    from planner.planning import PlanResult
 
 router = APIRouter(tags=["jobs"])
 
@@ -39,15 +48,15 @@ router = APIRouter(tags=["jobs"])
                                 "get_job_program", "get_job_programs", "get_job_report",
                                 "get_job_picture",
                                 "get_job_scene", "get_job_view", "get_job_summary")})
-def post_job(session: SessionDep, runner: RunnerDep, tenant: TenantDep, response: Response,
+def post_job(uow: UnitOfWorkDep, runner: RunnerDep, tenant: TenantDep, response: Response,
              request: JobCreate,
              idempotency_key: Annotated[str | None, Header(max_length=200)] = None) -> JobRow:
     """Queue a planning job. Resubmitting with the same ``Idempotency-Key`` returns the
     same job. The job is handed to the runner only after its row has committed."""
-    row, new = submit_job(session, request, idempotency_key, tenant)
-    session.commit()  # the request's own transaction: a failed commit enqueues nothing
-    if new:
-        hand_to_runner(runner, row.id)
+    row, new = submit_job(uow.session, request, idempotency_key, tenant)
+    if new:  # a failed commit enqueues nothing
+        job_id = row.id
+        uow.after_commit(lambda: hand_to_runner(runner, job_id))
     response.headers["Location"] = f"/api/v1/jobs/{row.id}"
     return row
 
@@ -69,10 +78,10 @@ def read_job(session: SessionDep, tenant: TenantDep, job_id: str) -> JobRow:
 
 @router.post("/jobs/{job_id}/cancel", response_model=JobRead, operation_id="cancel_job",
              responses=responses(NotFound))
-def cancel_job(session: SessionDep, db: DatabaseDep, tenant: TenantDep, job_id: str) -> JobRow:
+def cancel_job(session: SessionDep, tenant: TenantDep, job_id: str) -> JobRow:
     """Stop a job: a queued one at once, a running one at its next progress report."""
     get_job(session, job_id, tenant)
-    request_cancel(db, job_id)
+    cancel(session, job_id)
     session.expire_all()
     return get_job(session, job_id, tenant)
 
@@ -85,14 +94,14 @@ def read_plan(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, 
 
 
 def _program_inputs(session: SessionDep, tenant: str, job_id: str
-                    ) -> tuple[PlanResult | CellResult, MPSet, PlanConfig, DmisOptions]:
+                    ) -> tuple[Result, MPSet, PlanConfig, DmisOptions]:
     """What a job's DMIS programs are written from: its result, MPs, configuration, and
     the options naming the program after the job (404, or 409 while not succeeded)."""
     from planner.io.dmis import DmisOptions
     data = job_result(session, job_id, tenant)
     job = get_job(session, job_id, tenant)
     mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
-    return (load_result(data), mps, PlanConfig.from_dict(job.config),
+    return (load_result(data), mps, job_config(job),
             DmisOptions(program_name=f"JOB_{job_id[:12]}"))
 
 
@@ -105,29 +114,18 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
                  ) -> PlainTextResponse:
     """The optimised plan as a DMIS 5.x program (``text/plain``, with a file name). A
     cell's job has one per machine: name it with ``machine`` (``programs.zip`` has all)."""
-    from planner.cell import CellResult, machine_program
-    from planner.cell.outputs import IdleMachineError
-    from planner.io.dmis import write_dmis
+    from planner.cell import IdleMachineError
     result, mps, config, options = _program_inputs(session, tenant, job_id)
-    if isinstance(result, CellResult):
-        names = ", ".join(m.name for m in result.machines)
-        if machine is None:
-            raise Invalid(f"this job plans a cell of machines {names}: name one "
-                          f"(?machine=NAME), or get programs.zip", "machine")
-        try:
-            result.machine(machine)
-        except KeyError as exc:
-            raise NotFound(str(exc.args[0]), "machine") from exc
-        try:
-            text = machine_program(result, machine, mps, options)
-        except IdleMachineError as exc:
-            raise Conflict(str(exc), "machine") from exc
-        filename = f"probepath-{job_id}-{machine}.dms"
-    else:
-        if machine is not None:
-            raise Invalid("this job plans one machine: leave machine out", "machine")
-        text = write_dmis(result.plan, mps, config, options, result.scene)
-        filename = f"probepath-{job_id}.dms"
+    try:
+        text = result.program(mps, config, machine, options)
+    except InputError as exc:
+        raise Invalid(exc.reason + (" (?machine=NAME), or get programs.zip"
+                                    if machine is None else ""), "machine") from exc
+    except KeyError as exc:
+        raise NotFound(str(exc.args[0]), "machine") from exc
+    except IdleMachineError as exc:
+        raise Conflict(str(exc), "machine") from exc
+    filename = f"probepath-{job_id}" + (f"-{machine}" if machine else "") + ".dms"
     return PlainTextResponse(text, headers={
         "Content-Disposition": f'attachment; filename="{filename}"'})
 
@@ -140,15 +138,9 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
 def read_programs(session: SessionDep, tenant: TenantDep, job_id: str) -> Response:
     """Every machine's DMIS program in one zip: ``<machine>.dms`` for a cell's job,
     ``program.dms`` for one machine's."""
-    from planner.cell import CellResult, programs_zip
-    from planner.cell.outputs import zip_texts
-    from planner.io.dmis import write_dmis
+    from planner.io.outputs import zip_texts
     result, mps, config, options = _program_inputs(session, tenant, job_id)
-    if isinstance(result, CellResult):
-        payload = programs_zip(result, mps, options)
-    else:
-        text = write_dmis(result.plan, mps, config, options, result.scene)
-        payload = zip_texts({"program.dms": text})
+    payload = zip_texts(result.programs(mps, config, options))
     return Response(payload, media_type="application/zip", headers={
         "Content-Disposition": f'attachment; filename="probepath-{job_id}.zip"'})
 
@@ -160,15 +152,9 @@ def read_programs(session: SessionDep, tenant: TenantDep, job_id: str) -> Respon
 def read_report(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
                 tenant: TenantDep, job_id: str) -> HTMLResponse:
     """A one-page report: Table 4 against the baseline, gap, pictures, MPs left out."""
-    from planner.cell import CellResult, cell_report_html
-    from planner.report.html import report_html
-
     def make() -> bytes:
         result, body, mps = job_inputs(session, store, tenant, job_id)
-        title = f"probepath job {job_id}"
-        if isinstance(result, CellResult):
-            return cell_report_html(result, body, mps, title=title).encode()
-        return report_html(result, body, mps, title=title).encode()
+        return result.report(body, mps, title=f"probepath job {job_id}").encode()
 
     job_result(session, job_id, tenant)  # 404 / 409 before anything is rendered or read
     return HTMLResponse(artifacts.get_or_make(job_id, "report.html", make))
@@ -182,17 +168,9 @@ def read_picture(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
                  tenant: TenantDep, job_id: str,
                  view: Literal["side", "top", "front", "iso"] = "side") -> Response:
     """The body, MPs and path from a standard view, as PNG."""
-    from planner.cell import COLOURS, CellResult
-    from planner.report.pictures import render
-
     def make() -> bytes:
         result, body, mps = job_inputs(session, store, tenant, job_id)
-        if isinstance(result, CellResult):
-            paths = [(m.name, m.result.plan, c) for m, c in zip(result.machines, COLOURS,
-                                                               strict=False)
-                     if m.result is not None]
-            return render(body, mps, None, view, paths=paths)
-        return render(body, mps, result.plan, view)
+        return result.picture(body, mps, view)
 
     job_result(session, job_id, tenant)
     return Response(artifacts.get_or_make(job_id, f"{view}.png", make), media_type="image/png")
@@ -203,14 +181,8 @@ def read_picture(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
 def read_scene(session: SessionDep, store: StoreDep, tenant: TenantDep,
                job_id: str) -> dict[str, Any]:
     """What the 3D view draws: the body decimated for display, MPs, path legs, rotations."""
-    from planner.cell import COLOURS, CellResult
-    from planner.report.scene import scene_data
     result, body, mps = job_inputs(session, store, tenant, job_id)
-    if isinstance(result, CellResult):
-        return scene_data(body, mps, None, paths=[
-            (m.name, m.result.plan, c) for m, c in zip(result.machines, COLOURS, strict=False)
-            if m.result is not None])
-    return scene_data(body, mps, result.plan)
+    return result.scene_data(body, mps)
 
 
 @router.get("/jobs/{job_id}/view", operation_id="get_job_view", response_class=HTMLResponse,
@@ -240,26 +212,6 @@ table { border-collapse: collapse; } td, th { border: 1px solid #ddd; padding: 2
 @router.get("/jobs/{job_id}/summary", operation_id="get_job_summary",
             responses=responses(NotFound, Conflict))
 def read_summary(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, Any]:
-    """Table-4 metrics of the plan and the baseline, improvement rates, gap, stage times."""
-    from planner.cell import CellResult
-    data = job_result(session, job_id, tenant)
-    result = load_result(data)
-    if isinstance(result, CellResult):
-        return {"makespan": result.makespan, "plane_split_makespan":
-                result.plane_split_makespan, "plane": data["plane"], "split": data["split"],
-                "trials": data["trials"],
-                "machines": [{"name": m.name, "total_time": m.total_time,
-                              "measured": m.measured, "inaccessible": m.inaccessible,
-                              "summary": d["summary"], "comparison": [
-                                  {"metric": k, "baseline": b, "optimised": o,
-                                   "change_percent": r}
-                                  for k, b, o, r in m.result.comparison()]
-                              if m.result is not None else []}
-                             for m, d in zip(result.machines, data["machines"], strict=True)],
-                "stage_seconds": result.stage_seconds}
-    return {"plan": data["plan"]["summary"], "baseline": data["baseline"]["summary"],
-            "comparison": [{"metric": m, "baseline": b, "optimised": o, "change_percent": r}
-                           for m, b, o, r in result.comparison()],
-            "solver": result.solver, "tour_cost": result.tour_cost,
-            "lower_bound": result.lower_bound, "gap": result.gap,
-            "stage_seconds": result.stage_seconds}
+    """Table-4 metrics of the plan and the baseline, improvement rates, gap, stage times
+    (a cell's: the makespan, the splits tried and each machine's)."""
+    return load_result(job_result(session, job_id, tenant)).figures()

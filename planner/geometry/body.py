@@ -252,6 +252,41 @@ def load_body(
         When the format is unknown, the file cannot be parsed or holds no triangles, or
         a glTF file's external buffers cannot be read (always so when given as bytes).
     """
+    data, kind, folder = _read_source(source, file_type, field)
+    if up not in UP_AXES:
+        raise InputError("up", f"unknown up axis {up!r}; use one of {UP_AXES}")
+    if kind in CAD_FORMATS:
+        if units != "mm":
+            raise InputError("units", "a STEP file declares its own length unit: leave units "
+                                      "at mm")
+        mesh = _parse_step(data, tessellation, field)
+    else:
+        _check_external_buffers(data, kind, folder, field)
+        mesh = _parse_mesh(data, kind, folder, field)
+    vertices = np.asarray(mesh.vertices, dtype=np.float64)
+    if up == "y":
+        vertices = vertices @ Y_UP_TO_Z_UP.T
+    vertices, faces = _merged(vertices, np.asarray(mesh.faces, dtype=np.int64))
+    try:
+        body = body_from_arrays(vertices, faces, units=units, transform=transform)
+    except InputError as exc:
+        if field == "body" or exc.field in ("units", "transform"):
+            raise
+        raise InputError(field, exc.reason) from exc
+    return replace(body, frame=describe_frame(units, up, transform))
+
+
+def _read_source(source: str | Path | bytes, file_type: str | None, field: str
+                 ) -> tuple[bytes, str, Path | None]:
+    """The file's bytes (gunzipped), its format, and the folder it lies in (None for
+    bytes).
+
+    Raises
+    ------
+    InputError
+        When bytes come without ``file_type``, the file is missing, the gzip is broken or
+        the format unknown.
+    """
     folder: Path | None = None
     if isinstance(source, bytes):
         if file_type is None:
@@ -274,36 +309,21 @@ def load_body(
     kind = kind.rsplit(".", 1)[-1]
     if kind not in MESH_FORMATS:
         raise InputError("file_type", f"unsupported mesh format {kind!r}; use {MESH_FORMATS}")
-    if up not in UP_AXES:
-        raise InputError("up", f"unknown up axis {up!r}; use one of {UP_AXES}")
-    if kind in CAD_FORMATS:
-        if units != "mm":
-            raise InputError("units", "a STEP file declares its own length unit: leave units "
-                                      "at mm")
-        mesh = _parse_step(data, tessellation, field)
-    else:
-        _check_external_buffers(data, kind, folder, field)
-        mesh = _parse_mesh(data, kind, folder, field)
-    vertices = np.asarray(mesh.vertices, dtype=np.float64)
-    if up == "y":
-        vertices = vertices @ Y_UP_TO_Z_UP.T
-    # STL (and some exporters' OBJ and glTF) repeat a vertex for every triangle that uses it;
-    # refined as they are, every shared edge would give its nodes twice (the example's STL:
-    # 1.55 M nodes for 1.0 M positions).
-    # Coincident vertices become one, kept in the order they first appear.
+    return data, kind, folder
+
+
+def _merged(vertices: FloatArray, faces: IntArray) -> tuple[FloatArray, IntArray]:
+    """Coincident vertices made one, kept in the order they first appear.
+
+    STL (and some exporters' OBJ and glTF) repeat a vertex for every triangle that uses
+    it; refined as they are, every shared edge would give its nodes twice (the example's
+    STL: 1.55 M nodes for 1.0 M positions).
+    """
     _, first, inverse = np.unique(vertices, axis=0, return_index=True, return_inverse=True)
     order = np.argsort(first)
     rank = np.empty_like(order)
     rank[order] = np.arange(len(order))
-    faces = rank[inverse.reshape(-1)][np.asarray(mesh.faces, dtype=np.int64)]
-    vertices = vertices[first[order]]
-    try:
-        body = body_from_arrays(vertices, faces, units=units, transform=transform)
-    except InputError as exc:
-        if field == "body" or exc.field in ("units", "transform"):
-            raise
-        raise InputError(field, exc.reason) from exc
-    return replace(body, frame=describe_frame(units, up, transform))
+    return vertices[first[order]], rank[inverse.reshape(-1)][faces]
 
 
 def _check_external_buffers(data: bytes, kind: str, folder: Path | None,

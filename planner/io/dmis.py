@@ -15,8 +15,8 @@ from typing import Any, Literal
 import numpy as np
 
 from planner.config import PlanConfig
-from planner.machine.model import head_frame, place_parts
-from planner.paths.assembly import Plan
+from planner.machine.model import HeadFrame, head_frame, place_parts
+from planner.paths.assembly import TRAVEL, MoveKind, Plan
 from planner.points import MeasuringPoint, MPSet, MPType
 from planner.probe.feature_clearance import ZONE_MARGIN
 from planner.probe.touches import measuring_path, sheet_thickness
@@ -126,7 +126,7 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
         For the probe (stylus length, tip), the speed and the safety distance.
     options : DmisOptions, optional
     scene : mapping, optional
-        The plan's fixture and table (:attr:`planner.planning.PlanResult.scene`): the
+        The plan's fixture and table (:attr:`planner.pipeline.PlanResult.scene`): the
         ``$$`` header names each fixture part with its file's digest, and the table.
 
     Returns
@@ -147,6 +147,39 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
     else:
         w.add(f"FEDRAT/POSVEL,PCENT,{w.num(opt.feedrate_percent)}")
     frame = head_frame(config.machine, mps.normals)
+    _machine_lines(w, config, frame)
+    _scene_lines(w, scene or {})
+    w.approach_distance(config.safety_distance - probe.tip_diameter / 2)
+    orientations = [config.home_angles]
+    for m in plan.moves:
+        if m.angles is not None and m.angles not in orientations:
+            orientations.append(m.angles)
+    for a, b in orientations:
+        b_out = -b if opt.angle_convention == "b_negated" else b
+        w.add(f"S({sensor_label((a, b))})=SNSDEF/PROBE,INDEX,POL,{w.num(a)},{w.num(b_out)},"
+              f"0,0,1,{w.num(probe.stylus_length)},{w.num(probe.tip_diameter)}")
+        w.lines.append("$$ stylus direction " + ",".join(
+            f"{x:.6f}" for x in frame.stylus([a, b]) + 0.0))
+    w.add(f"SNSLCT/S({sensor_label(config.home_angles)})")
+    w.add(f"GOTO/CART,{w.vec(np.asarray(config.home, dtype=np.float64))}")  # start at home
+    measured: set[str] = set()
+    for m in plan.moves:
+        if m.kind == MoveKind.ROTATE:
+            assert m.angles is not None
+            w.add(f"SNSLCT/S({sensor_label(m.angles)})")
+        elif m.kind in TRAVEL:
+            w.add(f"GOTO/CART,{w.vec(np.array(m.end))}")
+        elif m.mp is not None and m.mp not in measured:
+            measured.add(m.mp)
+            _feature(w, by_id[m.mp], labels[m.mp], config, opt)
+    w.add("ENDFIL")
+    return "\n".join(w.lines) + "\n"
+
+
+def _machine_lines(w: _Writer, config: PlanConfig, frame: HeadFrame) -> None:
+    """The machine, head frame, probe parts and opening model in the ``$$`` header: what
+    an independent replay rebuilds every pose from (README, "The program's `$$` header")."""
+    probe = config.probe
     parts = place_parts(np.zeros(3), frame.stylus([0.0, 0.0]), frame, config)
     w.lines.append(f"$$ machine {config.machine.kind.value}, ram direction e3")
     w.lines.append("$$ stylus s = sinA sinB e1 - sinA cosB e2 - cosA e3")
@@ -168,32 +201,6 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
         w.lines.append(f"$$ stem zone (depth + {probe.stylus_diameter / 2:.4g} + {c.touch:.4g} + "
                        f"{ZONE_MARGIN:.4g}) / cos(tilt) mm from the tip")
         w.lines.append("$$   checked against the opening there, against the mesh beyond")
-    _scene_lines(w, scene or {})
-    w.approach_distance(config.safety_distance - probe.tip_diameter / 2)
-    orientations = [config.home_angles]
-    for m in plan.moves:
-        if m.angles is not None and m.angles not in orientations:
-            orientations.append(m.angles)
-    for a, b in orientations:
-        b_out = -b if opt.angle_convention == "b_negated" else b
-        w.add(f"S({sensor_label((a, b))})=SNSDEF/PROBE,INDEX,POL,{w.num(a)},{w.num(b_out)},"
-              f"0,0,1,{w.num(probe.stylus_length)},{w.num(probe.tip_diameter)}")
-        w.lines.append("$$ stylus direction " + ",".join(
-            f"{x:.6f}" for x in frame.stylus([a, b]) + 0.0))
-    w.add(f"SNSLCT/S({sensor_label(config.home_angles)})")
-    w.add(f"GOTO/CART,{w.vec(np.asarray(config.home, dtype=np.float64))}")  # start at home
-    measured: set[str] = set()
-    for m in plan.moves:
-        if m.kind == "rotate":
-            assert m.angles is not None
-            w.add(f"SNSLCT/S({sensor_label(m.angles)})")
-        elif m.kind in ("transition", "dummy"):
-            w.add(f"GOTO/CART,{w.vec(np.array(m.end))}")
-        elif m.mp is not None and m.mp not in measured:
-            measured.add(m.mp)
-            _feature(w, by_id[m.mp], labels[m.mp], config, opt)
-    w.add("ENDFIL")
-    return "\n".join(w.lines) + "\n"
 
 
 def _scene_lines(w: _Writer, scene: Mapping[str, Any]) -> None:

@@ -23,6 +23,7 @@ P back ``head_length`` along r; the ram, a square section ``ram_width`` wide for
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 import numpy.typing as npt
@@ -119,6 +120,17 @@ def head_frame(machine: MachineConfig, normals: FloatArray | None = None) -> Hea
     return HeadFrame(np.array([e1, e2, e3]))
 
 
+class PartShape(StrEnum):
+    """The solid a part of the probe assembly is."""
+
+    SPHERE = "sphere"
+    """The tip's ball."""
+    CYLINDER = "cylinder"
+    """The stem, the probe body, the head."""
+    BOX = "box"
+    """The ram's square section."""
+
+
 @dataclass(frozen=True)
 class Part:
     """One solid of the assembly in a pose: a sphere, a cylinder or a square-section box.
@@ -127,7 +139,7 @@ class Part:
     ----------
     name : str
         One of :data:`PART_NAMES`.
-    shape : {"sphere", "cylinder", "box"}
+    shape : PartShape
     centre : (3,) float
     rotation : (3, 3) float
         Columns: the solid's local x, y and z (its axis) in the machine frame.
@@ -140,7 +152,7 @@ class Part:
     """
 
     name: str
-    shape: str
+    shape: PartShape
     centre: FloatArray
     rotation: FloatArray
     radius: float
@@ -200,19 +212,21 @@ def place_parts(tip: FloatArray, stylus: FloatArray, frame: HeadFrame,
                                 0.0)))
     stem_length = probe.stylus_length - covered
     parts = [
-        Part("tip", "sphere", t, along_s, probe.tip_diameter / 2, 0.0,
+        Part("tip", PartShape.SPHERE, t, along_s, probe.tip_diameter / 2, 0.0,
              max(c.tip - probe.tip_diameter / 2, 0.0)),
-        Part("stem", "cylinder", t - (covered + stem_length / 2) * s, along_s,
+        Part("stem", PartShape.CYLINDER, t - (covered + stem_length / 2) * s, along_s,
              probe.stylus_diameter / 2, stem_length, c.stem),
-        Part("probe_body", "cylinder", t - (probe.stylus_length + probe.body_length / 2) * s,
-             along_s, probe.body_diameter / 2, probe.body_length, c.probe_body),
+        Part("probe_body", PartShape.CYLINDER,
+             t - (probe.stylus_length + probe.body_length / 2) * s, along_s,
+             probe.body_diameter / 2, probe.body_length, c.probe_body),
     ]
     if probe.head_length > 0:
-        parts.append(Part("head", "cylinder", p + probe.head_length / 2 * r, along_r,
+        parts.append(Part("head", PartShape.CYLINDER, p + probe.head_length / 2 * r, along_r,
                           probe.head_diameter / 2, probe.head_length, c.head))
     if machine.ram_length > 0:
-        parts.append(Part("ram", "box", p + (probe.head_length + machine.ram_length / 2) * r,
-                          along_r, machine.ram_width / 2, machine.ram_length, c.ram))
+        parts.append(Part("ram", PartShape.BOX,
+                          p + (probe.head_length + machine.ram_length / 2) * r, along_r,
+                          machine.ram_width / 2, machine.ram_length, c.ram))
     return parts
 
 
@@ -233,9 +247,9 @@ def farthest_along(part: Part, n: FloatArray) -> float:
     not included."""
     axis = part.rotation[:, 2]
     along = abs(float(n @ axis))
-    if part.shape == "sphere":
+    if part.shape == PartShape.SPHERE:
         reach = part.radius
-    elif part.shape == "cylinder":
+    elif part.shape == PartShape.CYLINDER:
         reach = part.length / 2 * along + part.radius * float(np.sqrt(max(0.0, 1 - along ** 2)))
     else:
         reach = part.length / 2 * along + part.radius * (abs(float(n @ part.rotation[:, 0]))

@@ -24,6 +24,7 @@ from planner.machine.model import (
     PART_NAMES,
     HeadFrame,
     Part,
+    PartShape,
     pivot,
     place_parts,
     reach_from_pivot,
@@ -40,11 +41,11 @@ def grown_solid(part: Part, extra: float) -> fcl.CollisionGeometry:
     """An FCL solid containing every point within ``part.clearance + extra`` of the part
     (centred on the part, its axis along local z)."""
     c = part.clearance + extra
-    if part.shape == "sphere":
+    if part.shape == PartShape.SPHERE:
         return fcl.Sphere(part.radius + c)
-    if part.shape == "cylinder" and part.name in SLENDER:
+    if part.shape == PartShape.CYLINDER and part.name in SLENDER:
         return fcl.Capsule(part.radius + c, part.length)
-    if part.shape == "cylinder":
+    if part.shape == PartShape.CYLINDER:
         return fcl.Cylinder(part.radius + c, part.length + 2 * c)
     return fcl.Box(2 * (part.radius + c), 2 * (part.radius + c), part.length + 2 * c)
 

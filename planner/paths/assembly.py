@@ -7,6 +7,7 @@ import itertools
 import json
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
+from enum import StrEnum
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -26,8 +27,31 @@ if TYPE_CHECKING:
 TOUCH_BANDS = (0.0, 5.0, 15.0, 30.0, 45.0, 90.0)
 """Edges of the touch-angle bands the summary counts MPs in, deg."""
 
-MOVE_KINDS = ("rotate", "transition", "dummy", "touch", "retract", "position")
-"""``transition`` ends at an approach point or home, ``dummy`` at a dummy point."""
+class MoveKind(StrEnum):
+    """What a move of the probe does (plan.json's ``kind``)."""
+
+    ROTATE = "rotate"
+    """The head turns in place (from ``from_angles`` to ``angles``)."""
+    TRANSITION = "transition"
+    """Travel that ends at an approach point or home."""
+    DUMMY = "dummy"
+    """Travel that ends at a dummy point."""
+    POSITION = "position"
+    """From the approach point to a feature's pre-hit position."""
+    TOUCH = "touch"
+    """The measuring move onto the surface."""
+    RETRACT = "retract"
+    """Back off the surface after a touch."""
+
+
+MOVE_KINDS = tuple(k.value for k in MoveKind)
+"""Every :class:`MoveKind`'s value."""
+
+TRAVEL = (MoveKind.TRANSITION, MoveKind.DUMMY)
+"""The moves between MPs."""
+
+MEASURING = (MoveKind.POSITION, MoveKind.TOUCH, MoveKind.RETRACT)
+"""The moves at an MP, exempt from its clearance to the measured surface."""
 
 
 @dataclass(frozen=True)
@@ -36,8 +60,8 @@ class Move:
 
     Attributes
     ----------
-    kind : str
-        One of :data:`MOVE_KINDS`.
+    kind : MoveKind
+        (a string is taken as its value)
     end : (x, y, z)
         Where the tip centre is after the move (mm).
     length : float
@@ -51,7 +75,7 @@ class Move:
     from_angles : (A, B) or None
     """
 
-    kind: str
+    kind: MoveKind
     end: tuple[float, float, float]
     length: float
     time: float
@@ -147,7 +171,7 @@ class Plan:
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Plan:
         """The inverse of :meth:`to_dict`."""
-        moves = [Move(**{**m, "end": tuple(m["end"]),
+        moves = [Move(**{**m, "kind": MoveKind(m["kind"]), "end": tuple(m["end"]),
                          "angles": _pair(m["angles"]), "from_angles": _pair(m["from_angles"])})
                  for m in data["moves"]]
         return cls(data["name"], list(data["sequence"]), moves, Summary(**data["summary"]))
@@ -180,13 +204,14 @@ class PathBuilder:
         t = float(rotation_time(self.angles, angles, self.config))
         if tip_after is not None:
             self.position = np.asarray(tip_after, dtype=np.float64)
-        self.moves.append(Move("rotate", _pt(self.position), 0.0, t, mp, angles, self.angles))
+        self.moves.append(Move(MoveKind.ROTATE, _pt(self.position), 0.0, t, mp, angles,
+                               self.angles))
         self.angles = angles
 
-    def go(self, kind: str, point: FloatArray, mp: str | None) -> None:
+    def go(self, kind: MoveKind | str, point: FloatArray, mp: str | None) -> None:
         """A straight move to ``point``."""
         length = float(np.linalg.norm(point - self.position))
-        self.moves.append(Move(kind, _pt(point), length, length / self.config.speed, mp,
+        self.moves.append(Move(MoveKind(kind), _pt(point), length, length / self.config.speed, mp,
                                self.angles))
         self.position = np.asarray(point, dtype=np.float64)
 
@@ -212,13 +237,13 @@ class PathBuilder:
                  if c}
         def total(*kinds: str) -> float:
             return float(sum(m.time for m in self.moves if m.kind in kinds))
-        rot = [m for m in self.moves if m.kind == "rotate"]
-        trans = [m for m in self.moves if m.kind in ("transition", "dummy")]
+        rot = [m for m in self.moves if m.kind == MoveKind.ROTATE]
+        trans = [m for m in self.moves if m.kind in TRAVEL]
         return Summary(
             transition_time=total("transition", "dummy"),
             measuring_time=total("touch", "retract", "position"),
             rotation_time=total("rotate"), rotations=len(rot),
-            dummy_points=sum(m.kind == "dummy" for m in self.moves),
+            dummy_points=sum(m.kind == MoveKind.DUMMY for m in self.moves),
             probe_directions=len(self.directions), translation_segments=len(trans),
             total_time=float(sum(m.time for m in self.moves)), measured=measured,
             inaccessible=inaccessible,

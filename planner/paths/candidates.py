@@ -10,7 +10,7 @@ the exact local paths computed so far, and for every other pair its optimistic b
 straight line's time (a local path is a polyline through dummy points, never shorter than
 the straight line, and A_inf is dearer than any).
 
-What only the sequencing sees: :func:`planner.planning.sequence` solves on exact costs where
+What only the sequencing sees: :func:`planner.pipeline.tours.sequence` solves on exact costs where
 known and bounds elsewhere, computes every bounded leg its tour uses, and solves again until
 the tour uses exact legs only (lazy evaluation: with valid bounds, the tour a solver finds
 is one it could have found on the full matrix). Everything else sees a bounded pair as

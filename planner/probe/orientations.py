@@ -34,7 +34,6 @@ from planner.points import MPSet
 from planner.probe.head import direction_of, index_grid, rotation_time
 from planner.probe.pose import Pose, ProbeShape, in_travel, measuring_moves_free
 from planner.probe.touches import measuring_path, touch_cone
-from planner.sequencing.stop import passed
 from planner.tolerances import tol
 
 
@@ -247,6 +246,24 @@ def with_held_b(poses: Sequence[Pose], b_values: Sequence[float]) -> list[Pose]:
     return out
 
 
+class Turns:
+    """Rotation times between the orientations of a set of candidates, tabled once: the
+    local searches look them up for every place of every MP (computing |dA| + |dB| there
+    took most of their time)."""
+
+    def __init__(self, choices: Sequence[Sequence[Pose]], extra: Sequence[tuple[float, float]],
+                 config: PlanConfig) -> None:
+        keys = sorted({p.angles for c in choices for p in c if p.angles is not None}
+                      | set(extra))
+        self.index = {a: k for k, a in enumerate(keys)}
+        table = np.array(keys, dtype=np.float64)
+        self.time = rotation_time(table[:, None, :], table[None, :, :], config)  # (P, P)
+
+    def of(self, angles: Sequence[tuple[float, float]]) -> IntArray:
+        """Table indices of ``angles``."""
+        return np.array([self.index[a] for a in angles], dtype=np.int64)
+
+
 def least_rotation(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, float],
                    config: PlanConfig) -> FloatArray:
     """The rotation time between every two MPs, each in whichever of its candidates makes
@@ -265,7 +282,7 @@ def least_rotation(choices: Sequence[Sequence[Pose]], home_angles: tuple[float, 
     (n + 1, n + 1) float
         Home first; inf to and from MPs without candidates; 0 on the diagonal.
     """
-    turns = _Turns(choices, [home_angles], config)
+    turns = Turns(choices, [home_angles], config)
     between, index = turns.time, turns.index  # (P, P) over the distinct angles
     member = np.zeros((len(choices) + 1, len(index)), dtype=bool)
     member[0, index[home_angles]] = True
@@ -335,18 +352,6 @@ def pose_cost(poses: Sequence[Pose], config: PlanConfig) -> float:
     return sum(touch_cost(p, config) for p in poses) + direction_cost(poses, config)
 
 
-def improve(tour: Sequence[int], chosen: Sequence[Pose], choices: Sequence[Sequence[Pose]],
-            translation: FloatArray, home_angles: tuple[float, float],
-            config: PlanConfig, deadline: float | None = None
-            ) -> tuple[list[int], list[Pose]]:
-    """:func:`move_runs`, then :func:`reinsert`: runs, then single MPs, moved to better
-    places and orientations (parameters and returns as theirs)."""
-    order, poses = move_runs(tour, chosen, choices, translation, home_angles, config,
-                             deadline=deadline)
-    return reinsert(order, poses, choices, translation, home_angles, config,
-                    deadline=deadline)
-
-
 def direction_cost(poses: Sequence[Pose], config: PlanConfig) -> float:
     """What the probe directions of ``poses`` cost in the joint objective, s:
     ``direction_weight`` per distinct direction."""
@@ -400,286 +405,3 @@ def assign_orientations(tour: Sequence[int], choices: Sequence[Sequence[Pose]],
     for b in reversed(back):
         pick.append(int(b[pick[-1]]))
     return pick[::-1]
-
-
-class _Turns:
-    """Rotation times between the orientations of a set of candidates, tabled once: the
-    local searches look them up for every place of every MP (computing |dA| + |dB| there
-    took most of their time)."""
-
-    def __init__(self, choices: Sequence[Sequence[Pose]], extra: Sequence[tuple[float, float]],
-                 config: PlanConfig) -> None:
-        keys = sorted({p.angles for c in choices for p in c if p.angles is not None}
-                      | set(extra))
-        self.index = {a: k for k, a in enumerate(keys)}
-        table = np.array(keys, dtype=np.float64)
-        self.time = rotation_time(table[:, None, :], table[None, :, :], config)  # (P, P)
-
-    def of(self, angles: Sequence[tuple[float, float]]) -> IntArray:
-        """Table indices of ``angles``."""
-        return np.array([self.index[a] for a in angles], dtype=np.int64)
-
-
-NEAR_PLACES = 40
-"""Nodes an MP is tried next to in :func:`reinsert`: its nearest on the tour."""
-
-
-NEAR_BLOCK = 256
-"""Rows of the tour's translation :func:`nearest_on_tour` takes at a time (at 5,000 nodes the
-whole (n, n) sum and its partition took 0.6 GB at once)."""
-
-
-def nearest_on_tour(translation: FloatArray, nodes: IntArray, places: int) -> IntArray:
-    """Each node's nearest other nodes of ``nodes`` by translation both ways (there and
-    back summed), in blocks of :data:`NEAR_BLOCK` rows.
-
-    Parameters
-    ----------
-    translation : (N, N) float
-        Translation time between nodes (inf where no local path).
-    nodes : (n,) int
-        The nodes, distinct.
-    places : int
-        How many each (``n`` when larger).
-
-    Returns
-    -------
-    (n, min(places, n)) int
-        Row k: nodes nearest ``nodes[k]``, in no particular order (a partition, not a
-        sort). A node counts itself at inf, as far as the nodes it has no local path to or
-        from: it is among its own nearest only when fewer than ``places`` others are finite.
-    """
-    places = min(places, len(nodes))
-    nearest = np.empty((len(nodes), places), dtype=np.int64)
-    for lo in range(0, len(nodes), NEAR_BLOCK):
-        rows = nodes[lo:lo + NEAR_BLOCK]
-        both = translation[np.ix_(rows, nodes)] + translation[np.ix_(nodes, rows)].T
-        both[np.arange(len(rows)), np.arange(lo, lo + len(rows))] = np.inf  # not itself
-        nearest[lo:lo + len(rows)] = nodes[np.argpartition(both, places - 1,
-                                                           axis=1)[:, :places]]
-    return nearest
-
-
-def reinsert(tour: Sequence[int], chosen: Sequence[Pose],
-             choices: Sequence[Sequence[Pose]], translation: FloatArray,
-             home_angles: tuple[float, float], config: PlanConfig,
-             passes: int = 10, deadline: float | None = None
-             ) -> tuple[list[int], list[Pose]]:
-    """A local search that moves MPs and changes their orientation in one step: each MP in
-    turn is taken out of the tour and put back where, in whichever of its candidates, the
-    tour's time (translation plus rotation) plus its touch cost grows least; it moves when
-    that is cheaper than where it was. Passes repeat until none moves an MP.
-
-    The alternation of exact assignment and re-sequencing cannot make this move: an MP
-    measured among the wrong neighbours costs two turns, and neither its orientation alone
-    nor its place alone removes them.
-
-    Parameters
-    ----------
-    tour : sequence of int
-        Matrix nodes from home (0).
-    chosen : sequence of Pose
-        Per MP, the pose it has now (those off the tour are left as they are).
-    choices : sequence of sequences of Pose
-        Per MP, its candidates.
-    translation : (n + 1, n + 1) float
-        Translation time between nodes (inf where no local path).
-    home_angles : (A, B)
-    config : PlanConfig
-    passes : int
-        Most passes.
-    deadline : float, optional
-        ``time.monotonic()`` at which the search stops where it is (its moves so far kept).
-
-    Returns
-    -------
-    tour : list of int
-    chosen : list of Pose
-    """
-    order = [int(v) for v in tour]
-    poses = list(chosen)
-    turns = _Turns(choices, [home_angles, *(p.angles for p in poses if p.angles is not None)],
-                   config)
-    at = np.zeros(len(poses) + 1, dtype=np.int64)  # each node's orientation in the table
-    at[0] = turns.index[home_angles]
-    for i, p in enumerate(poses):
-        if p.angles is not None:
-            at[i + 1] = turns.index[p.angles]
-    rot = turns.time
-    weight = config.direction_weight
-    used = Counter(direction_of(poses[v - 1].angles) for v in order if v)
-    # per MP on the tour: its candidates' table indices (k,), touch costs (k,), directions
-    cands = {v: turns.of([c.angles for c in choices[v - 1] if c.angles is not None])
-             for v in order if v}
-    touches = {v: np.array([touch_cost(c, config) for c in choices[v - 1]])
-               for v in order if v}
-    directions = {v: [direction_of(c.angles) for c in choices[v - 1]] for v in order if v}
-    nodes = np.array(order)
-    # per MP, its NEAR_PLACES nearest nodes on the tour: it is tried next to those only (a
-    # place among far nodes costs more translation than any turn it saves)
-    nearest = nearest_on_tour(translation, nodes, NEAR_PLACES)
-    near = {int(v): nearest[k] for k, v in enumerate(nodes) if v}
-    where = np.zeros(len(poses) + 1, dtype=np.int64)
-    line = np.array(order, dtype=np.int64)  # the tour as an array: no list copies per MP
-    for _ in range(passes):
-        moved = False
-        where[line] = np.arange(len(line))
-        for v in [int(w) for w in line if w != 0]:
-            if passed(deadline):
-                break
-            size = len(line)
-            k = int(where[v])
-            a, b = int(line[k - 1]), int(line[(k + 1) % size])
-            pose = poses[v - 1]
-            mine = direction_of(pose.angles)
-            # the direction v alone uses goes with it; a direction no other MP uses comes
-            here = (translation[a, v] + translation[v, b] - translation[a, b]
-                    + rot[at[a], at[v]] + rot[at[v], at[b]] - rot[at[a], at[b]]
-                    + touch_cost(pose, config) + weight * (used[mine] == 1))
-            # the gaps beside each near node once v is out, by the place of the node
-            # before the gap (the place after v's skips it)
-            mid = where[near[v]]
-            mid = mid[mid != k]
-            before = (mid - 1) % size
-            before = np.where(before == k, (before - 1) % size, before)
-            p_at = np.unique(np.concatenate([mid, before]))
-            q_at = (p_at + 1) % size
-            q_at = np.where(q_at == k, (q_at + 1) % size, q_at)
-            p_nodes, q_nodes = line[p_at], line[q_at]
-            cand, lean = cands[v], touches[v]
-            if weight:
-                lean = lean + weight * np.array([used[d] - (d == mine) == 0
-                                                 for d in directions[v]])
-            ap, aq = at[p_nodes], at[q_nodes]
-            cost = ((translation[p_nodes, v] + translation[v, q_nodes]
-                     - translation[p_nodes, q_nodes] - rot[ap, aq])[:, None]
-                    + rot[ap[:, None], cand[None, :]] + rot[cand[:, None], aq[None, :]].T
-                    + lean[None])
-            with np.errstate(invalid="ignore"):
-                best = int(np.nanargmin(np.where(np.isfinite(cost), cost, np.inf)))
-            row, pick = divmod(best, len(cand))
-            if not cost[row, pick] < here - tol.time:
-                continue
-            gap = int(p_at[row]) - (int(p_at[row]) > k)  # the node before, in the tour without v
-            rest = np.delete(line, k)
-            line = np.concatenate([rest[:gap + 1], [v], rest[gap + 1:]])
-            where[line] = np.arange(len(line))
-            poses[v - 1] = choices[v - 1][pick]
-            at[v] = cand[pick]
-            used[mine] -= 1
-            used[direction_of(poses[v - 1].angles)] += 1
-            moved = True
-        if not moved:
-            break
-    order = line.tolist()
-    start = order.index(0)
-    return order[start:] + order[:start], poses
-
-
-def move_runs(tour: Sequence[int], chosen: Sequence[Pose],
-              choices: Sequence[Sequence[Pose]], translation: FloatArray,
-              home_angles: tuple[float, float], config: PlanConfig,
-              passes: int = 10, deadline: float | None = None
-              ) -> tuple[list[int], list[Pose]]:
-    """A local search over runs (maximal stretches of the tour measured in one
-    orientation): each run in turn is taken out and put back, forwards or reversed, in
-    whichever orientation every MP of the run has among its candidates, where the tour's
-    time plus touch cost grows least; it moves when that is cheaper than where it was.
-
-    This is the move the single-MP search (:func:`reinsert`) cannot make: a stretch measured
-    away from the other MPs that share its orientation costs two turns, and moving one of
-    its MPs at a time gains nothing until the last has moved.
-
-    Parameters and returns as :func:`reinsert`.
-    """
-    order = [int(v) for v in tour]
-    poses = list(chosen)
-
-    def angles_of(v: int) -> tuple[float, float]:
-        if v == 0:
-            return home_angles
-        angles = poses[v - 1].angles
-        assert angles is not None
-        return angles
-
-    turns = _Turns(choices, [home_angles, *(p.angles for p in poses if p.angles is not None)],
-                   config)
-    rot = turns.time
-    at = np.zeros(len(poses) + 1, dtype=np.int64)  # each node's orientation in the table
-    at[0] = turns.index[home_angles]
-    for v in order:
-        if v:
-            at[v] = turns.index[angles_of(v)]
-    weight = config.direction_weight
-    used = Counter(direction_of(angles_of(v)) for v in order if v)
-    # per MP on the tour: its candidates by angles, and their touch costs
-    by_angles = {v: {c.angles: c for c in choices[v - 1]} for v in order if v}
-    lean_at = {v: {c.angles: touch_cost(c, config) for c in choices[v - 1]}
-               for v in order if v}
-    for _ in range(passes):
-        moved = False
-        start = 1
-        while start < len(order):
-            if passed(deadline):
-                break
-            end = start
-            while end + 1 < len(order) and at[order[end + 1]] == at[order[start]]:
-                end += 1
-            run = order[start:end + 1]
-            rest = order[:start] + order[end + 1:]
-            a, b = order[start - 1], order[(end + 1) % len(order)]
-            held = angles_of(run[0])
-            mine = direction_of(held)
-            lean = (sum(touch_cost(poses[v - 1], config) for v in run)
-                    + weight * (used[mine] == len(run)))
-            inner = sum(translation[u, w] for u, w in itertools.pairwise(run))
-            flipped = sum(translation[w, u] for u, w in itertools.pairwise(run)) - inner
-            here = (translation[a, run[0]] + translation[run[-1], b] - translation[a, b]
-                    + rot[at[a], at[run[0]]] + rot[at[run[0]], at[b]] - rot[at[a], at[b]]
-                    + lean)
-            shared = set.intersection(*(set(by_angles[v]) for v in run))
-            best: tuple[float, int, tuple[float, float], bool] | None = None
-            p_nodes = np.array(rest)
-            q_nodes = np.roll(p_nodes, -1)
-            ap = at[p_nodes]
-            aq = np.roll(ap, -1)
-            base = translation[p_nodes, q_nodes] + rot[ap, aq]
-            for o in sorted(x for x in shared if x is not None):
-                lean_o = (sum(lean_at[v][o] for v in run)
-                          + weight * (used[direction_of(o)]
-                                      - len(run) * (direction_of(o) == mine) == 0))
-                oo = turns.index[o]
-                for flip in (False, True):
-                    first, last = (run[-1], run[0]) if flip else (run[0], run[-1])
-                    with np.errstate(invalid="ignore"):  # inf - inf: no local path
-                        cost = (translation[p_nodes, first] + translation[last, q_nodes]
-                                + rot[ap, oo] + rot[oo, aq]
-                                - base + lean_o + (flipped if flip else 0.0))
-                    cost = np.where(np.isfinite(cost), cost, np.inf)
-                    k = int(np.argmin(cost))
-                    if best is None or cost[k] < best[0]:
-                        best = (float(cost[k]), k, o, flip)
-            if best is None or not best[0] < here - tol.time:
-                start = end + 1
-                continue
-            _, k, o, flip = best
-            piece = run[::-1] if flip else run
-            order = [*rest[:k + 1], *piece, *rest[k + 1:]]
-            for v in run:
-                poses[v - 1] = by_angles[v][o]
-                at[v] = turns.index[o]
-            used[mine] -= len(run)
-            used[direction_of(o)] += len(run)
-            moved = True
-            # the scan goes on where the run was (what came after it is there now, or
-            # len(run) on when the run went in before it), from the start of the run
-            # that holds that place; the next pass sees the runs before it again
-            if k + 1 <= start:
-                start += len(run)
-            while 1 < start < len(order) and at[order[start - 1]] == at[order[start]]:
-                start -= 1
-        if not moved:
-            break
-    home = order.index(0)
-    return order[home:] + order[:home], poses
-

@@ -5,14 +5,47 @@ from __future__ import annotations
 
 import base64
 import html
+from typing import TYPE_CHECKING, Any, Protocol
 
 from planner.geometry.body import Body
 from planner.geometry.scene import Scene, as_scene
 from planner.paths.assembly import Summary
-from planner.planning import PlanResult
 from planner.points import MPSet
 from planner.probe.feature_clearance import worst_features
 from planner.report.pictures import VIEWS, View, render
+
+if TYPE_CHECKING:
+    from planner.paths.assembly import Plan
+
+
+class ReportedPlan(Protocol):
+    """What the report reads of a plan's result
+    (:class:`planner.pipeline.result.PlanResult` has it all)."""
+
+    @property
+    def plan(self) -> Plan: ...
+    @property
+    def baseline(self) -> Plan: ...
+    @property
+    def solver(self) -> str: ...
+    @property
+    def tour_cost(self) -> float: ...
+    @property
+    def lower_bound(self) -> float: ...
+    @property
+    def gap(self) -> float: ...
+    @property
+    def stage_seconds(self) -> dict[str, float]: ...
+    @property
+    def solver_comparison(self) -> list[dict[str, Any]]: ...
+    @property
+    def verification(self) -> dict[str, Any]: ...
+    @property
+    def features(self) -> list[dict[str, Any]]: ...
+    @property
+    def scene(self) -> dict[str, Any]: ...
+    def comparison(self) -> list[tuple[str, float, float, float]]: ...
+    def fixed_orientations(self) -> str: ...
 
 STYLE = """body { font-family: sans-serif; margin: 2em; color: #222; }
 table { border-collapse: collapse; margin: 1em 0; }
@@ -35,7 +68,7 @@ def html_page(title: str, content: str) -> str:
 """
 
 
-def report_html(result: PlanResult, body: Body | Scene, mps: MPSet, title: str = "probepath plan",
+def report_html(result: ReportedPlan, body: Body | Scene, mps: MPSet, title: str = "probepath plan",
                 views: tuple[str, ...] = ("side", "top", "iso")) -> str:
     """The report as one self-contained HTML page (pictures embedded as PNG).
 
@@ -56,7 +89,7 @@ def report_html(result: PlanResult, body: Body | Scene, mps: MPSet, title: str =
     return html_page(title, report_sections(result, body, mps, views))
 
 
-def report_sections(result: PlanResult, body: Body | Scene, mps: MPSet,
+def report_sections(result: ReportedPlan, body: Body | Scene, mps: MPSet,
                     views: tuple[str, ...] = ("side", "top", "iso"),
                     path_colour: str = "#333333") -> str:
     """The report's content below its title (what :func:`report_html` puts in its page;
@@ -114,7 +147,7 @@ Baseline {esc(result.baseline.summary.touch_line())}.<br>
 </table>"""
 
 
-def _fixture(result: PlanResult) -> str:
+def _fixture(result: ReportedPlan) -> str:
     """The fixture parts and table the plan keeps clear of, and the MPs they hide."""
     scene = result.scene
     if not scene:
@@ -145,7 +178,7 @@ def _fixture(result: PlanResult) -> str:
             f"{rows or '<tr><td colspan=2>none</td></tr>'}</table>")
 
 
-def _features(result: PlanResult) -> str:
+def _features(result: ReportedPlan) -> str:
     """The holes and slots nearest their rims: the five with the least stem distance."""
     if not result.features:
         return ""
@@ -161,7 +194,7 @@ def _features(result: PlanResult) -> str:
             f"{rows}</table>")
 
 
-def _verification(result: PlanResult) -> str:
+def _verification(result: ReportedPlan) -> str:
     """The verifier's table: least distance of each part per move kind, and its contacts."""
     v = result.verification
     if not v:

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import io
 from collections.abc import Sequence
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
 from planner.arrays import FloatArray
 from planner.geometry.body import Body
 from planner.geometry.scene import Scene, as_scene
-from planner.paths.assembly import Plan
+from planner.paths.assembly import TRAVEL, MoveKind, Plan
 from planner.points import MPSet, MPType
 from planner.report.scene import FIXTURE_COLOUR, TABLE_COLOUR, drawn_meshes
 
@@ -38,6 +38,26 @@ def _axes(view: View) -> FloatArray:
     right = np.cross(look, [0, 0, 1.0])
     right /= np.linalg.norm(right)
     return np.array([right, np.cross(right, look), look])
+
+
+def _draw_path(ax: Any, axes: FloatArray, drawn_plan: Plan, name: str, colour: str,
+               first: bool) -> None:
+    """One plan's path on ``ax``: its travel in ``colour``, its dummy points and head
+    rotations (named in the legend for the ``first`` plan only)."""
+    pts = np.array([m.end for m in drawn_plan.moves if m.kind in TRAVEL])
+    if len(pts):
+        path = pts @ axes.T
+        ax.plot(path[:, 0], path[:, 1], lw=0.6, c=colour, zorder=2, label=name)
+    dummies = np.array([m.end for m in drawn_plan.moves if m.kind == MoveKind.DUMMY]).reshape(-1, 3)
+    if len(dummies):
+        d = dummies @ axes.T
+        ax.scatter(d[:, 0], d[:, 1], marker="x", s=14, c="black", zorder=4,
+                   label="dummy points" if first else None)
+    turns = np.array([m.end for m in drawn_plan.moves if m.kind == MoveKind.ROTATE]).reshape(-1, 3)
+    if len(turns):
+        r = turns @ axes.T
+        ax.scatter(r[:, 0], r[:, 1], marker="^", s=22, c="#e377c2", zorder=4,
+                   label="head rotations" if first else None)
 
 
 def render(body: Body | Scene, mps: MPSet, plan: Plan | None, view: View = "side",
@@ -104,21 +124,7 @@ def render(body: Body | Scene, mps: MPSet, plan: Plan | None, view: View = "side
         ax.scatter(pos[bad, 0], pos[bad, 1], s=80, facecolors="none", edgecolors="red",
                    linewidths=1.5, label="inaccessible", zorder=4)
     for n_drawn, (name, drawn_plan, colour) in enumerate(drawn):
-        first = n_drawn == 0
-        pts = np.array([m.end for m in drawn_plan.moves if m.kind in ("transition", "dummy")])
-        if len(pts):
-            path = pts @ axes.T
-            ax.plot(path[:, 0], path[:, 1], lw=0.6, c=colour, zorder=2, label=name)
-        dummies = np.array([m.end for m in drawn_plan.moves if m.kind == "dummy"]).reshape(-1, 3)
-        if len(dummies):
-            d = dummies @ axes.T
-            ax.scatter(d[:, 0], d[:, 1], marker="x", s=14, c="black", zorder=4,
-                       label="dummy points" if first else None)
-        turns = np.array([m.end for m in drawn_plan.moves if m.kind == "rotate"]).reshape(-1, 3)
-        if len(turns):
-            r = turns @ axes.T
-            ax.scatter(r[:, 0], r[:, 1], marker="^", s=22, c="#e377c2", zorder=4,
-                       label="head rotations" if first else None)
+        _draw_path(ax, axes, drawn_plan, name, colour, first=n_drawn == 0)
     ax.set_aspect("equal")
     ax.autoscale_view()
     ax.axis("off")

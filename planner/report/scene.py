@@ -11,7 +11,7 @@ import numpy.typing as npt
 from planner.arrays import FloatArray
 from planner.geometry.body import Body
 from planner.geometry.scene import Scene, Table, as_scene
-from planner.paths.assembly import Plan
+from planner.paths.assembly import TRAVEL, MoveKind, Plan
 from planner.points import MPSet
 
 FIXTURE_COLOUR = "#d9a441"
@@ -104,11 +104,11 @@ def scene_data(body: Body | Scene, mps: MPSet, plan: Plan | None, max_faces: int
         tag = {"machine": name, "colour": colour} if name else {}
         pos = p.moves[-1].end if p.moves else None  # the path starts where it ends: home
         for m in p.moves:
-            if m.kind == "rotate":
+            if m.kind == MoveKind.ROTATE:
                 rotations.append({"at": list(m.end), "from": m.from_angles, "to": m.angles,
                                   **tag})
             elif pos is not None:
-                kind = m.kind if m.kind in ("transition", "dummy") else "approach"
+                kind = str(m.kind) if m.kind in TRAVEL else "approach"
                 legs.append({"from": list(pos), "to": list(m.end), "kind": kind, **tag})
             pos = m.end
     lo, hi = body.bounds

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from planner.arrays import FloatArray
-from planner.machine.model import Part
+from planner.machine.model import Part, PartShape
 from planner.points import MeasuringPoint
 from planner.tolerances import tol
 
@@ -110,7 +110,7 @@ class Sheet:
         """How far the part's surface keeps from the material, mm (a cylinder taken as the
         capsule around it: never farther than the cylinder is; along an axis a distance
         reached, the least at most :data:`EPS` less)."""
-        if part.shape == "sphere":
+        if part.shape == PartShape.SPHERE:
             return float(self.point_distance(part.centre[None])[0]) - part.radius
         axis = part.rotation[:, 2] * part.length / 2
         return self.axis_distance(part.centre - axis, part.centre + axis) - part.radius

@@ -20,7 +20,7 @@ from __future__ import annotations
 import itertools
 import time
 from collections.abc import Callable, Collection, Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import fcl
@@ -35,138 +35,22 @@ from planner.machine.model import (
     PART_NAMES,
     HeadFrame,
     Part,
+    PartShape,
     head_frame,
     pivot,
     place_parts,
     reach_from_pivot,
 )
 from planner.parallel import map_in_workers
-from planner.paths.assembly import Move, Plan
+from planner.paths.assembly import MEASURING, Move, MoveKind, Plan
 from planner.points import MeasuringPoint, MPSet, MPType
 from planner.probe.feature_clearance import ZONE_MARGIN
+from planner.verify.findings import MIN_STEP, Contact, Verification
 from planner.verify.openings import EPS, Sheet
-
-MIN_STEP = 0.05
-"""mm: the shortest advance; a clearance is certified to within this."""
 
 RIM_TOLERANCE = 1e-6
 """mm: a part inside a feature that keeps its clearance from the opening to within this
 keeps it (the smallest holes' pre-hit points keep exactly min_approach from the wall)."""
-
-@dataclass(frozen=True)
-class Contact:
-    """Where a part came closer to the body than its clearance.
-
-    Attributes
-    ----------
-    move : int
-        Index in the plan's moves.
-    kind : str
-        The move's kind.
-    mp : str or None
-    part : str
-    distance : float
-        The part's distance from the body there (0: touching or inside), mm.
-    clearance : float
-        What it should keep, mm.
-    tip : (x, y, z)
-        Where the tip centre was.
-    against : {"body", "keep-out", "opening", "fixture"}
-        What it came too close to: the body, the plane of the machine's keep-out (in a
-        cell, the other machine's side; ``distance`` is then to that plane, negative when
-        the part reaches across it), the rims and wall of the hole or slot it measures, or
-        a fixture part or the table.
-    obstacle : str
-        With ``against = "fixture"``: the fixture part's name, or ``"table"``.
-    """
-
-    move: int
-    kind: str
-    mp: str | None
-    part: str
-    distance: float
-    clearance: float
-    tip: tuple[float, float, float]
-    against: str = "body"
-    obstacle: str = ""
-
-
-@dataclass
-class Verification:
-    """The verifier's report on one plan.
-
-    Attributes
-    ----------
-    moves : int
-        Moves replayed.
-    contacts : list of Contact
-        The first contact of each move that has one.
-    min_distance : dict
-        Part name to move kind to the least distance measured (mm).
-    exempt : list of str
-        What was not checked, in words.
-    seconds : float
-    keep_out_distance : dict
-        Part name to the least distance it kept from the keep-out's plane on any move,
-        every part on every move (mm; empty without a keep-out).
-    rim_distance : dict
-        Hole, thread and slot MP id to the least distance the stem kept from the rims and
-        wall of its opening on the MP's measuring moves (mm; certified to within
-        :data:`planner.verify.openings.EPS`; empty with ``openings = "ignored"``).
-    fixture_distance : dict
-        Part name to the least distance it kept from the fixture and the table on any move,
-        every part on every move, no exemption (mm; empty without a fixture).
-    """
-
-    moves: int = 0
-    contacts: list[Contact] = field(default_factory=list)
-    min_distance: dict[str, dict[str, float]] = field(default_factory=dict)
-    exempt: list[str] = field(default_factory=list)
-    seconds: float = 0.0
-    keep_out_distance: dict[str, float] = field(default_factory=dict)
-    rim_distance: dict[str, float] = field(default_factory=dict)
-    fixture_distance: dict[str, float] = field(default_factory=dict)
-
-    @property
-    def ok(self) -> bool:
-        """True when no part came closer than its clearance on any move."""
-        return not self.contacts
-
-    def to_dict(self) -> dict[str, Any]:
-        """Plain data for JSON."""
-        return {"moves": self.moves,
-                "contacts": [{**vars(c), "tip": list(c.tip)} for c in self.contacts],
-                "min_distance": self.min_distance, "exempt": self.exempt,
-                "seconds": self.seconds, "min_step": MIN_STEP,
-                "keep_out_distance": self.keep_out_distance,
-                "rim_distance": self.rim_distance,
-                "fixture_distance": self.fixture_distance}
-
-    def summary(self) -> str:
-        """A few lines: contacts by move kind and part, least distance of each part."""
-        lines = [f"verifier: {self.moves} moves replayed with the whole probe assembly, "
-                 f"{len(self.contacts)} with a contact"]
-        counts: dict[tuple[str, str], int] = {}
-        for c in self.contacts:
-            counts[(c.kind, c.part)] = counts.get((c.kind, c.part), 0) + 1
-        for (kind, part), n in sorted(counts.items()):
-            lines.append(f"  {n} {kind} moves: {part} closer than its clearance")
-        hit = sorted({c.obstacle for c in self.contacts if c.against == "fixture"})
-        if hit:
-            lines.append(f"  fixture parts met: {', '.join(hit)}")
-        for part, kinds in self.min_distance.items():
-            least = min(kinds.values())
-            lines.append(f"  {part:10s} least distance {least:8.2f} mm")
-        for part, d in self.keep_out_distance.items():
-            lines.append(f"  {part:10s} least distance from the keep-out plane {d:8.2f} mm")
-        for part, d in self.fixture_distance.items():
-            lines.append(f"  {part:10s} least distance from the fixture and table {d:8.2f} mm")
-        if self.rim_distance:
-            worst = sorted(self.rim_distance.items(), key=lambda item: item[1])[:5]
-            lines.append(f"  stem from the rims of {len(self.rim_distance)} holes and slots, "
-                         "the least: " + ", ".join(f"{mp} {d:.2f} mm" for mp, d in worst))
-        return "\n".join(lines)
-
 
 class _Scene:
     """The body's triangles, the fixture's and the table, and one FCL solid per part,
@@ -207,9 +91,9 @@ class _Scene:
     def _solid(self, part: Part) -> fcl.CollisionObject:
         obj = self.solids.get(part.name)
         if obj is None:
-            if part.shape == "sphere":
+            if part.shape == PartShape.SPHERE:
                 geom = fcl.Sphere(part.radius)
-            elif part.shape == "cylinder":
+            elif part.shape == PartShape.CYLINDER:
                 geom = fcl.Cylinder(part.radius, part.length)
             else:
                 geom = fcl.Box(2 * part.radius, 2 * part.radius, part.length)
@@ -263,9 +147,9 @@ def _farthest(part: Part, n: FloatArray) -> float:
     """
     axis = part.rotation[:, 2]
     along = abs(float(n @ axis))
-    if part.shape == "sphere":
+    if part.shape == PartShape.SPHERE:
         reach = part.radius
-    elif part.shape == "cylinder":
+    elif part.shape == PartShape.CYLINDER:
         reach = part.length / 2 * along + part.radius * float(np.sqrt(max(0.0, 1 - along ** 2)))
     else:
         across = abs(float(n @ part.rotation[:, 0])) + abs(float(n @ part.rotation[:, 1]))
@@ -361,12 +245,12 @@ def _starts(plan: Plan, config: PlanConfig, frame: HeadFrame) -> list[tuple[Floa
     out = []
     for move in plan.moves:
         out.append((tip, angles))
-        if move.kind == "rotate":
+        if move.kind == MoveKind.ROTATE:
             assert move.angles is not None
             target = np.asarray(move.angles, dtype=np.float64)
             tip = pivot(tip, frame.stylus(angles), config) + reach * frame.stylus(target)
             angles = target
-        elif move.kind == "touch":
+        elif move.kind == MoveKind.TOUCH:
             tip = _contact_point(tip, np.asarray(move.end, dtype=np.float64),
                                  config.probe.tip_diameter / 2)
         else:
@@ -383,15 +267,16 @@ def _replay(state: Mapping[str, Any], stretch: tuple[int, int]) -> Verification:
         move = state["moves"][k]
         tip, angles = state["starts"][k]
         report.moves += 1
-        if move.kind == "rotate":
+        if move.kind == MoveKind.ROTATE:
             assert move.angles is not None
             _rotate(scene, report, k, move, tip, angles,
                     np.asarray(move.angles, dtype=np.float64), frame)
             continue
-        measuring = move.kind in ("position", "touch", "retract")
+        measuring = move.kind in MEASURING
         sheet = state["sheets"].get(move.mp or "") if measuring else None
         active = _active_parts(move, types.get(move.mp or ""), sheet is not None)
-        lowered = {"stem"} if move.kind in ("touch", "retract") or sheet is not None else set()
+        touching = move.kind in (MoveKind.TOUCH, MoveKind.RETRACT)
+        lowered = {"stem"} if touching or sheet is not None else set()
         end = (state["starts"][k + 1][0] if k + 1 < len(state["moves"])
                else np.asarray(move.end, dtype=np.float64))
         stylus = frame.stylus(angles)
@@ -444,12 +329,12 @@ def _contact_point(start: FloatArray, target: FloatArray, radius: float) -> Floa
 def _active_parts(move: Move, mp_type: MPType | None, modelled: bool) -> tuple[str, ...]:
     """The parts measured against the body's mesh on ``move``."""
     feature = mp_type is not None and mp_type.is_feature
-    if move.kind in ("position", "touch", "retract") and feature:
+    if move.kind in MEASURING and feature:
         # the mesh need not cut the opening: the tip never meets it there, the stem beyond
         # its zone when the opening is modelled
         skip = ("tip",) if modelled else ("tip", "stem")
         return tuple(p for p in PART_NAMES if p not in skip)
-    if move.kind in ("touch", "retract"):
+    if move.kind in (MoveKind.TOUCH, MoveKind.RETRACT):
         return tuple(p for p in PART_NAMES if p != "tip")
     return PART_NAMES
 

@@ -8,28 +8,15 @@ from collections.abc import Iterator
 import pytest
 import trimesh
 from fastapi.testclient import TestClient
-from sqlalchemy import create_engine, text
 
 from app.main import create_app
 from app.settings import Settings
 from tests.scenes import plate_with_wall
+from tests.services import pg_url, postgres_up, reset_postgres
 
-PG_URL = "postgresql+psycopg://postgres@127.0.0.1:5432/test"
-
-
-def _postgres_up() -> bool:
-    try:
-        with create_engine(PG_URL, connect_args={"connect_timeout": 2}).connect() as c:
-            c.execute(text("SELECT 1"))
-        return True
-    except Exception:
-        return False
-
-
-def _reset_postgres() -> None:
-    with create_engine(PG_URL).begin() as c:
-        c.execute(text("DROP SCHEMA public CASCADE"))
-        c.execute(text("CREATE SCHEMA public"))
+PG_URL = pg_url()  # this xdist worker's own database
+_postgres_up = postgres_up
+_reset_postgres = reset_postgres
 
 
 @pytest.fixture(params=["sqlite", "postgresql"])

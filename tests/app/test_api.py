@@ -303,7 +303,7 @@ def test_mp_uploads_report_rows_keep_valid_and_read_qif(client: TestClient) -> N
     r = client.post(f"/api/v1/bodies/{big.json()['id']}/mp-sets",
                     files={"file": ("t.csv", template.content)})
     assert r.status_code == 201 and r.json()["count"] == 6
-    from tests.test_mpimport import QIF
+    from tests.planner.io.test_mpimport import QIF
     if QIF.is_file():
         r = client.post(url, files={"file": ("plan.QIF", QIF.read_bytes())})
         assert r.status_code == 422 and "outside the body" in r.json()["detail"]
@@ -453,3 +453,25 @@ def test_an_mp_file_with_a_stray_carriage_return_is_a_4xx_naming_the_field(
     assert r.status_code == 422 and r.headers["content-type"] == PROBLEM, r.text
     assert "missing column" in r.json()["detail"]
     assert client.get(f"/api/v1/bodies/{body}/mp-sets").json()["total"] == 0
+
+
+def test_a_jobs_config_is_a_typed_plan_config_in_the_openapi_and_stored_whole(
+        client: TestClient) -> None:
+    """The OpenAPI document shows PlanConfig's fields under the job's config; a job made with
+    two of them stores and shows every field as resolved then, and a wrong type is a 422
+    naming the field."""
+    doc = client.get("/openapi.json").json()
+    ref = doc["components"]["schemas"]["JobCreate"]["properties"]["config"]
+    name = (ref.get("$ref") or ref["allOf"][0]["$ref"]).rsplit("/", 1)[1]
+    fields = doc["components"]["schemas"][name]["properties"]
+    assert {"clearance", "speed", "home", "orientations", "cell"} <= set(fields)
+    body = upload_body(client)
+    mps = add_mps(client, body)
+    job = _job(client, body, mps)
+    stored = client.get(f"/api/v1/jobs/{job['id']}").json()
+    assert stored["config"]["home"] == [100.0, 0.0, 300.0]
+    assert stored["config"]["clearance"] == 4.0 and stored["config"]["node_spacing"] == 4.0
+    assert stored["solver"]["time_limit"] == 1
+    r = client.post("/api/v1/jobs", json={"body_id": body, "mp_set_id": mps,
+                                          "config": {"clearance": "wide"}})
+    assert r.status_code == 422 and r.json()["field"] == "config.clearance", r.text

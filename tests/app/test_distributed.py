@@ -24,9 +24,10 @@ from planner.points import MPSet
 from tests.app.conftest import upload_body
 from tests.app.test_workers import _redis_up, _wait
 from tests.scenes import mp, plate_with_wall
+from tests.services import redis_url
 
 pytestmark = pytest.mark.skipif(not _redis_up(), reason="Redis is not reachable")
-URL = "redis://127.0.0.1:6379/14"
+URL = redis_url(1)
 CFG = PlanConfig(home=(100.0, 0.0, 300.0))
 
 
@@ -88,9 +89,9 @@ def test_a_large_job_on_two_celery_workers_succeeds(tmp_path) -> None:
     """With a distribution threshold of 0 every job shares its matrix; two real worker
     processes run it to success."""
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
-           "PROBEPATH_BROKER_URL": "redis://127.0.0.1:6379/13", "PROBEPATH_SEED_EXAMPLE": "0",
+           "PROBEPATH_BROKER_URL": redis_url(2), "PROBEPATH_SEED_EXAMPLE": "0",
            "PROBEPATH_DISTRIBUTE_PAIRS": "0", "PROBEPATH_CHUNK_HELPERS": "2"}
-    s = Settings(data_dir=tmp_path, runner="celery", broker_url="redis://127.0.0.1:6379/13",
+    s = Settings(data_dir=tmp_path, runner="celery", broker_url=redis_url(2),
                  seed_example=False)
     with TestClient(create_app(s)) as client:
         body = upload_body(client)
@@ -120,7 +121,7 @@ def test_scale_out_on_postgresql_redis_and_two_celery_workers_survives_a_sigkill
     if not _postgres_up():
         pytest.skip("PostgreSQL is not reachable on 127.0.0.1:5432")
     _reset_postgres()
-    broker = "redis://127.0.0.1:6379/12"
+    broker = redis_url(3)
     redis_lib.Redis.from_url(broker).flushdb()
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
            "PROBEPATH_BROKER_URL": broker, "PROBEPATH_SEED_EXAMPLE": "0",
@@ -180,7 +181,7 @@ def test_a_lazy_matrix_shares_its_candidate_legs_with_a_second_celery_worker(
     """On a lazy matrix the candidate graph's pairs are the helpers' unit of work: with two
     real worker processes both compute candidate legs (the ledger counts them per
     process), and the job succeeds having computed a fraction of the pairs."""
-    broker = "redis://127.0.0.1:6379/11"
+    broker = redis_url(4)
     redis_lib.Redis.from_url(broker).flushdb()
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
            "PROBEPATH_BROKER_URL": broker, "PROBEPATH_SEED_EXAMPLE": "0",

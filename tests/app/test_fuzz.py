@@ -87,6 +87,7 @@ TestWorkflow.settings = settings(max_examples=15, stateful_step_count=6, deadlin
 
 def test_zz_the_stateful_phase_reached_a_job() -> None:
     """The links took the stateful phase from a new job to its finished results (this test
-    runs after it)."""
+    runs after it): a 200 from any route that answers only for a succeeded job."""
     assert "job" in REACHED and REACHED & {"get_job_plan", "get_job_program", "get_job_summary",
-                                           "get_job_report", "get_job_scene"}, REACHED
+                                           "get_job_report", "get_job_scene", "get_job_picture",
+                                           "get_job_view", "get_job_programs"}, REACHED

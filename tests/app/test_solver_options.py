@@ -7,7 +7,7 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
-import planner.planning
+import planner.pipeline.tours
 from app.jobs.execution import work_loop
 from app.settings import Settings
 from planner.sequencing import SolverName
@@ -73,13 +73,14 @@ def test_valid_parameters_reach_the_solver(client: TestClient, settings: Setting
     """A job with SA parameters runs to success, and the sequencing stage's solve() receives
     them, completed with the defaults."""
     seen: list[tuple[str, Any]] = []
-    real = planner.planning.solve
+    real = planner.pipeline.tours.solve
 
     def spy(problem: Any, solver: Any, stop: Any, seed: int, params: Any) -> Any:
-        seen.append((solver, params))
+        # the job's stored options are validated once: the solver gets its params object
+        seen.append((solver, params if isinstance(params, dict) else params.model_dump()))
         return real(problem, solver, stop, seed, params)
 
-    monkeypatch.setattr(planner.planning, "solve", spy)
+    monkeypatch.setattr(planner.pipeline.tours, "solve", spy)
     r = _post(client, {"name": "sa", "time_limit": 1, "params": {"cooling": 0.5}})
     assert r.status_code == 202, r.text
     work_loop(settings, "test-worker", once=True)

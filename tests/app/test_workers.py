@@ -14,6 +14,7 @@ from fastapi.testclient import TestClient
 from app.main import create_app
 from app.settings import Settings
 from tests.app.conftest import add_mps, upload_body
+from tests.services import redis_url
 
 JOB = {"config": {"home": [100.0, 0.0, 300.0]}, "solver": {"time_limit": 1}}
 
@@ -68,11 +69,11 @@ def test_embedded_workers_run_a_job_and_survive_a_sigkill(tmp_path) -> None:
 
 def test_a_stage_that_stops_progressing_ends_its_worker_and_the_job_is_tried_again(
         tmp_path) -> None:
-    """The matrix stage hangs on the first attempt (the test hook): its worker renews no
+    """The matrix stage hangs on the first attempt (tests.app.hooks): its worker renews no
     lease without progress, gives the job back after stall_seconds and exits; the job
     succeeds on its second attempt."""
     s = Settings(data_dir=tmp_path, workers=1, seed_example=False, poll_seconds=0.1,
-                 stall_seconds=3, hang_stage="matrix")
+                 stall_seconds=6, progress_hook="tests.app.hooks:hang_in_matrix")
     with TestClient(create_app(s)) as client:
         runner = client.app.state.runner  # type: ignore[attr-defined]
         job = _submit(client)
@@ -86,14 +87,16 @@ def test_a_stage_that_stops_progressing_ends_its_worker_and_the_job_is_tried_aga
 def test_a_job_that_stalls_on_its_last_attempt_fails_naming_the_stage(tmp_path) -> None:
     """With one attempt allowed, the stalled job fails with the stage and the limit. (The
     limit leaves the body's preparation time between its reports: at 2 s a loaded
-    machine's worker pool start was taken for a stall.)"""
+    machine's worker pool start was taken for a stall, and at 5 s the preparation beside
+    another test's planning.)"""
     s = Settings(data_dir=tmp_path, workers=1, seed_example=False, poll_seconds=0.1,
-                 stall_seconds=5, hang_stage="matrix", max_attempts=1)
+                 stall_seconds=12, progress_hook="tests.app.hooks:hang_in_matrix",
+                 max_attempts=1)
     with TestClient(create_app(s)) as client:
         job = _submit(client)
         got = _wait(client, job, {"succeeded", "failed"}, seconds=60)
         assert got["status"] == "failed"
-        assert "stage matrix made no progress" in got["error"] and "limit 5 s" in got["error"]
+        assert "stage matrix made no progress" in got["error"] and "limit 12 s" in got["error"]
 
 
 def _redis_up() -> bool:
@@ -115,9 +118,9 @@ def test_a_celery_worker_runs_a_job_and_a_killed_one_leaves_it_to_a_new_worker(t
     job the service queued; a worker killed during a job leaves it to finish once on a
     restarted worker (the service sends it again after the lease)."""
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
-           "PROBEPATH_BROKER_URL": "redis://127.0.0.1:6379/15",
+           "PROBEPATH_BROKER_URL": redis_url(0),
            "PROBEPATH_SEED_EXAMPLE": "false", "PROBEPATH_JOB_LEASE_SECONDS": "3"}
-    s = Settings(data_dir=tmp_path, runner="celery", broker_url="redis://127.0.0.1:6379/15",
+    s = Settings(data_dir=tmp_path, runner="celery", broker_url=redis_url(0),
                  seed_example=False, job_lease_seconds=3)
     with TestClient(create_app(s)) as client:
         job = _submit(client)

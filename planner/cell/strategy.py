@@ -1,0 +1,184 @@
+"""Planning a cell: the MPs split between its two machines by the separating plane, each
+machine planned on its own, and the plane moved to balance the two programs.
+
+The programs run at the same time, so the cell's cycle time is the longer of the two (the
+makespan). Balancing moves the plane, and with it the MPs near it, from the longer
+program's side to the shorter's: the first move by the programs' mean time per MP, later
+ones by interpolating the time difference over the MPs moved (a secant on the MPs'
+order along the plane's normal). Every split tried is planned in full, and of those that
+measure the most MPs the one with the least makespan is kept (a split that hands an arm
+MPs it cannot reach is shorter, not better); the paper's split at ``plane_offset`` is the
+first tried, so the kept split never measures fewer MPs than it, and takes no longer unless
+it measures more.
+
+Written here, not taken from a library: the search is one-dimensional over this
+project's whole planner, which no packaged optimiser calls.
+"""
+
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, replace
+
+from planner.cell.balance import next_offset
+from planner.cell.layout import home_keeps_out, keep_out, machine_config, place_machines, sides
+from planner.cell.reach import movable_offsets
+from planner.cell.result import CellResult, CellTrial, MachinePlan
+from planner.config import CellConfig, CellMachine, PlanConfig
+from planner.errors import InputError, PlanningError
+from planner.geometry.collision import CollisionChecker
+from planner.geometry.dsv import NodeClearance
+from planner.paths.matrix import prepare
+from planner.pipeline.clock import Progress
+from planner.pipeline.machine import plan_machine
+from planner.pipeline.problem import PlanOptions, Problem
+from planner.points import MPSet
+from planner.sequencing import MaxRuntime, StoppingCriterion
+
+
+def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | None = None,
+              seed: int = 0, options: PlanOptions | None = None) -> CellResult:
+    """Plan ``problem`` with the two machines of ``config.cell``.
+
+    Each MP goes to the machine on whose side of the plane it lies; each machine is
+    planned by :func:`planner.pipeline.machine.plan_machine` with its own machine model,
+    home and keep-out (:mod:`planner.cell.layout`), so the verifier proves of each program
+    that no part reaches into the gap about the plane. With ``split = "balanced"`` the
+    plane then moves (:func:`planner.cell.balance.next_offset`) while the programs differ
+    by more than ``balance_tolerance`` of the makespan, for at most ``balance_rounds`` more
+    splits.
+
+    Parameters
+    ----------
+    problem : Problem
+        A scene's fixture and table are obstacles of both machines.
+    config : PlanConfig
+        With ``cell`` set; its other settings apply to both machines.
+    stop, seed : as :func:`planner.pipeline.plan`, for each machine.
+    options : PlanOptions, optional
+        As for one machine; ``progress`` gets each stage as ``"<machine> <stage>"``, and
+        ``checker`` (the body prepared for ``config``) shares its nodes with the machines.
+
+    Returns
+    -------
+    CellResult
+    """
+    if config.cell is None:
+        raise ValueError("config.cell is not set")
+    started = time.perf_counter()
+    options = options or PlanOptions()
+    report = options.progress or (lambda stage, f: None)
+    cell, machines = _placed(config, config.cell, problem)
+    report("prepare", 0.0)
+    checker = options.checker or prepare(problem.scene, config)
+    splits = _Splits(problem, config, cell, machines, stop or MaxRuntime(10.0), seed,
+                     options, checker)
+    seconds: dict[str, float] = {}
+    notes: list[str] = []
+    t = time.perf_counter()
+    trials = [splits.at(cell.plane_offset)]
+    seconds["split 0"] = time.perf_counter() - t
+    movable = None
+    if cell.split == "balanced" and cell.balance_rounds:
+        t = time.perf_counter()
+        report("reach", 0.0)
+        movable = movable_offsets(checker.bvh, problem.mps, config, cell, machines)
+        seconds["reach"] = time.perf_counter() - t
+        _balance(splits, trials, movable, seconds, notes)
+    # MPs measured first: a split that loses MPs is shorter, not better
+    kept = min(range(len(trials)), key=lambda k: (-trials[k].measured, trials[k].makespan))
+    report("done", 1.0)
+    seconds["total"] = time.perf_counter() - started
+    return CellResult(cell, trials, kept, seconds, movable, notes)
+
+
+def _placed(config: PlanConfig, cell: CellConfig, problem: Problem
+            ) -> tuple[CellConfig, tuple[CellMachine, CellMachine]]:
+    """The cell with its machines placed about the body; each must rest on its own side.
+
+    Raises
+    ------
+    InputError
+        Naming the machine whose home lies across the plane or within its gap.
+    """
+    machines = place_machines(cell, problem.scene.body.bounds)
+    placed = cell.model_copy(update={"machines": machines, "preset": None})
+    for side, machine in enumerate(machines):
+        if not home_keeps_out(config, machine, keep_out(placed, side, placed.plane_offset)):
+            where = (f"config.cell.machines.{side}.home" if cell.machines is not None
+                     else "config.cell")
+            raise InputError(where, f"machine {machine.name!r} rests at its home "
+                             f"{machine.home} across the separating plane or within its gap "
+                             f"(its side is the one the plane's normal points "
+                             f"{'away from' if side == 0 else 'to'})")
+    return placed, machines
+
+
+@dataclass(frozen=True)
+class _Splits:
+    """Plans a split of the MPs at a plane offset: each machine its side's MPs."""
+
+    problem: Problem
+    config: PlanConfig
+    cell: CellConfig
+    machines: tuple[CellMachine, CellMachine]
+    stop: StoppingCriterion
+    seed: int
+    options: PlanOptions
+    checker: CollisionChecker
+
+    def at(self, offset: float) -> CellTrial:
+        """Both machines' plans with the plane at ``offset``."""
+        mps = self.problem.mps
+        first = sides(mps.positions, self.cell, 0.0) < offset
+        nodes = (self.checker.dsv.nodes if isinstance(self.checker.dsv, NodeClearance)
+                 else None)
+        shares = []
+        for side, machine in enumerate(self.machines):
+            mine = [m for m, here in zip(mps, first if side == 0 else ~first, strict=True)
+                    if here]
+            ids = [m.id for m in mine]
+            cfg = machine_config(self.config, machine, keep_out(self.cell, side, offset))
+            if not mine:
+                shares.append(MachinePlan.of(machine.name, cfg, ids, None))
+                continue
+            options = replace(self.options, progress=_named(self.options.progress,
+                                                            machine.name),
+                              checker=CollisionChecker(self.problem.scene, cfg, nodes=nodes),
+                              chunk_runner=None, compare_seconds=None)
+            result = plan_machine(Problem(self.problem.scene, MPSet(mine)), cfg, self.stop,
+                                  self.seed, options)
+            shares.append(MachinePlan.of(machine.name, cfg, ids, result))
+        return CellTrial(offset, (shares[0], shares[1]))
+
+
+def _balance(splits: _Splits, trials: list[CellTrial], movable: list[float] | None,
+             seconds: dict[str, float], notes: list[str]) -> None:
+    """Move the plane towards equal programs, appending each split planned to ``trials``,
+    its time to ``seconds`` and what stopped the balancing early to ``notes``."""
+    cell = splits.cell
+    coordinate = sides(splits.problem.mps.positions, cell, 0.0)
+    for k in range(1, cell.balance_rounds + 1):
+        last = trials[-1]
+        if abs(last.difference) <= cell.balance_tolerance * last.makespan:
+            return
+        offset = next_offset(trials, coordinate, cell.plane_gap, movable)
+        if offset is None:
+            return
+        t = time.perf_counter()
+        try:
+            trials.append(splits.at(offset))
+        except PlanningError as exc:  # the splits planned stand; balancing stops here
+            notes.append(f"the split at {offset:.1f} mm could not be planned ({exc}); "
+                         f"balancing stopped there")
+            return
+        finally:
+            seconds[f"split {k}"] = time.perf_counter() - t
+
+
+def _named(report: Progress | None, name: str) -> Progress | None:
+    """``report`` with each stage named after the machine."""
+    if report is None:
+        return None
+    return lambda stage, f: report(f"{name} {stage}", f)

@@ -1,0 +1,71 @@
+"""The search's tuning constants, in one validated object.
+
+Each was measured where its description says (bench/README.md); a plan takes the defaults
+unless it is given another :class:`SearchBudget` (``PlanOptions.budget``).
+"""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class SearchBudget(BaseModel):
+    """How long and how widely each stage of a plan searches."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    lazy_rounds: int = Field(48, ge=1, le=10_000, description=(
+        "Solves on a lazy matrix before the pairs not computed are taken as A_inf."))
+    lazy_min_seconds: float = Field(5.0, ge=0, description=(
+        "Solving time the first lazy rounds may take to find the legs a tour uses even when "
+        "the budget is smaller (a budget of one short solve would otherwise leave the bounds "
+        "untested). A larger budget bounds their wall time, computing legs included; then "
+        "the solver has the computed legs alone."))
+    lazy_widen: int = Field(20, ge=0, description=(
+        "Near pairs computed around an end of a leg that came out dearer than its bound."))
+    lazy_region: int = Field(12, ge=0, description=(
+        "Each end's nearest whose pairs across a long leg that came out dearer than its "
+        "bound are computed (the other ways between the same two regions)."))
+    lazy_slack: float = Field(0.5, ge=0, description=(
+        "Seconds a computed leg may exceed its bound before its ends' near pairs are "
+        "computed (a leg past a flange by a dummy point or two is not a misleading bound)."))
+    lazy_share: float = Field(1 / 32, gt=0, le=1, description=(
+        "The share of the sequencing budget of each lazy solve that only finds which "
+        "bounded legs a tour would use (the solver has its whole budget once the tour uses "
+        "computed legs only)."))
+    candidate_share: float = Field(0.25, ge=0, le=1, description=(
+        "The share of the orientations stage's progress its candidates' checks report (the "
+        "joint search reports the rest)."))
+    joint_starts: int = Field(4, ge=1, le=64, description=(
+        "Tours on the optimistic matrix the joint search starts from (the solver's runs "
+        "differ, and which local optimum a start ends in varies more than the tour of one "
+        "solve)."))
+    joint_budget_share: float = Field(2.0, ge=0, description=(
+        "The joint search's whole budget, as a share of the sequencing budget. The "
+        "example's 4 starts take about 1.1 times a 10 s budget, so the limit binds only at "
+        "scale: at 5,000 MPs one round's local search alone took minutes."))
+    joint_solve_share: float = Field(1 / 32, gt=0, le=1, description=(
+        "The share of the sequencing budget each of the joint search's solves gets. On the "
+        "example's horizontal arm (8 runs each) 4 starts of 0.31 s solves gave tours of "
+        "1,579-1,626 s in 11.2 s, 2 starts of 1.25 s solves 1,578-1,631 s in 12.6 s: "
+        "starts are worth more than longer solves."))
+    polish_budget_share: float = Field(0.5, ge=0, description=(
+        "The realised polish's budget, as a share of the sequencing budget: on the example "
+        "its rounds take a few seconds; at 5,000 MPs each took tens."))
+    polish_rounds: int = Field(3, ge=0, le=100, description=(
+        "Rounds of the realised polish: each searches on what the realised legs taught and "
+        "realises the tour it finds."))
+    insert_tries: int = Field(60, ge=1, description=(
+        "Positions tried, cheapest first, when an MP is moved off an unsafe leg."))
+    fallback_tries: int = Field(12, ge=1, description=(
+        "Places tried for a moved MP in its chosen orientation before it falls back to the "
+        "fixed rule's pose (an unsafe place is the dearest to try: every route of its legs "
+        "is searched)."))
+    moves_per_mp: int = Field(5, ge=1, description=(
+        "Times an MP is moved off unsafe legs before it is left out."))
+    verify_rounds: int = Field(8, ge=0, le=100, description=(
+        "Times the tour is repaired after the verifier finds a contact, before planning "
+        "fails."))
+
+
+DEFAULT_BUDGET = SearchBudget()

@@ -1,0 +1,237 @@
+"""The orientations stage: each MP's head orientation chosen together with the order."""
+
+from __future__ import annotations
+
+import copy
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from planner.arrays import FloatArray
+from planner.config import PlanConfig
+from planner.geometry.collision import CollisionChecker
+from planner.machine import HeadFrame
+from planner.paths.matrix import TimeMatrix, with_poses
+from planner.pipeline.budget import DEFAULT_BUDGET, SearchBudget
+from planner.pipeline.clock import StageReport
+from planner.pipeline.tours import NoFiniteTourError, Sequencing, sequence
+from planner.points import MPSet
+from planner.probe.orientations import (
+    Candidates,
+    assign_orientations,
+    least_rotation,
+    orientation_candidates,
+    pose_cost,
+)
+from planner.probe.pose import Pose
+from planner.sequencing import (
+    MaxRuntime,
+    SolverParams,
+    StoppingCriterion,
+    passed,
+    tour_cost,
+)
+from planner.sequencing.joint_moves import improve
+from planner.tolerances import tol
+
+if TYPE_CHECKING:
+    from planner.pipeline.problem import Run
+
+
+@dataclass
+class _Search:
+    """What every start of the joint search shares: the matrix, the candidates, the solver
+    and the best tour so far (its poses, not its matrix: at 5,000 MPs each matrix's times
+    and rotations are 400 MB, and with_poses gives the same matrix again)."""
+
+    tm: TimeMatrix
+    mps: MPSet
+    candidates: Candidates
+    config: PlanConfig
+    solver: str
+    seconds: float | StoppingCriterion
+    params: SolverParams | Mapping[str, object] | None
+    deadline: float | None
+    best: Sequencing
+    history: list[float]
+    best_poses: list[Pose] | None = None
+
+    def objective(self, m: TimeMatrix, tour: list[int]) -> float:
+        """The tour's time on ``m`` plus its poses' :func:`pose_cost`."""
+        return tour_cost(tour, m.times) + pose_cost([m.poses[v - 1] for v in tour if v],
+                                                    self.config)
+
+    def keep(self, m: TimeMatrix, s: Sequencing, tour: list[int]) -> float:
+        """Record ``tour`` on ``m`` when it beats the best so far; its objective."""
+        value = self.objective(m, tour)
+        if value < self.history[-1] - tol.time:
+            self.best_poses = m.poses
+            self.best = replace(s, tour=tour,
+                                result=replace(s.result, cost=tour_cost(tour, m.times)))
+            self.history.append(value)
+        return value
+
+    def stop(self) -> StoppingCriterion:
+        """A fresh criterion for one solve."""
+        if isinstance(self.seconds, (int, float)):
+            return MaxRuntime(float(self.seconds))
+        fresh: StoppingCriterion = copy.deepcopy(self.seconds)
+        return fresh
+
+    def tour(self, m: TimeMatrix, seed: int) -> Sequencing:
+        """A tour on ``m`` without its bound."""
+        return sequence(m, self.mps, self.solver, self.stop(), seed, self.params, bound=False)
+
+    def first(self, least: FloatArray, seed: int) -> Sequencing | None:
+        """A start's tour on the optimistic matrix (every pair at its least rotation, which
+        a lazy matrix also bounds and patches its legs with); None when it finds no tour
+        of computed legs. Its times are made for this solve alone (200 MB at 5,000 MPs)."""
+        optimistic = replace(self.tm, times=self.tm.translation + least, rotation=least)
+        try:
+            return self.tour(optimistic, seed)
+        except NoFiniteTourError:
+            return None
+        finally:
+            del optimistic
+
+    def rounds(self, tour: Sequencing, seed: int, report: Callable[[int], None]) -> None:
+        """One start's rounds: exact orientations for the tour, a new tour on them, runs
+        and single MPs moved; until a round gains nothing."""
+        current = np.inf
+        for r in range(self.config.orientation_rounds):
+            if passed(self.deadline):
+                return
+            poses = list(self.tm.poses)
+            picks = assign_orientations(tour.tour, self.candidates.poses,
+                                        self.config.home_angles, self.config)
+            for v, k in zip([v for v in tour.tour if v != 0], picks, strict=True):
+                poses[v - 1] = self.candidates.poses[v - 1][k]
+            moved = with_poses(self.tm, poses, self.config)
+            self.keep(moved, tour, tour.tour)
+            try:
+                again = self.tour(moved, seed)
+            except NoFiniteTourError:
+                return
+            del moved  # one round's matrix at a time
+            order, polished = improve(again.tour, poses, self.candidates.poses,
+                                      self.tm.translation, self.config.home_angles,
+                                      self.config, self.deadline)
+            value = self.keep(with_poses(self.tm, polished, self.config), again, order)
+            report(r + 1)
+            if not value < current - tol.time:
+                return
+            current, tour = value, replace(again, tour=order)
+
+
+def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Candidates,
+                   config: PlanConfig, solver: str, seconds: float | StoppingCriterion,
+                   seed: int, params: SolverParams | Mapping[str, object] | None,
+                   report: Callable[[float], None] | None = None,
+                   budget: float | None = None, search: SearchBudget = DEFAULT_BUDGET
+                   ) -> tuple[TimeMatrix, Sequencing, list[float]]:
+    """Orientations chosen with the order.
+
+    A first tour is found on an optimistic matrix (every pair at its least rotation over
+    the two MPs' candidates, :func:`least_rotation`), so MPs that can share an orientation
+    come together (``search.joint_starts`` such tours). Then, from each, for
+    ``config.orientation_rounds`` rounds or until nothing gets cheaper: every MP's
+    orientation exactly for the current tour (:func:`assign_orientations`), a new tour on
+    the matrix those give, and runs then single MPs moved to better places and orientations
+    (:func:`planner.sequencing.joint_moves.improve`: moves the alternation cannot make),
+    whose tour starts the next round. The objective is the tour's time plus its poses'
+    :func:`pose_cost`; when nothing beats the fixed rule's tour ``seq``, that tour is kept.
+
+    Parameters
+    ----------
+    seconds : float or StoppingCriterion
+        The solver's budget for each tour (the plan gives each ``joint_solve_share`` of
+        its own), or a criterion (not yet used) each tour's solve gets a fresh copy of (a
+        plan stopped by iterations: its every solve is then as repeatable as the first).
+    budget : float, optional
+        Seconds the whole search may take (the plan gives it ``joint_budget_share`` of its
+        own): no round starts after it, and a local search running then stops where it is.
+        None: no limit.
+    search : SearchBudget
+
+    Returns
+    -------
+    tm : TimeMatrix
+        With the chosen orientations' angles and poses.
+    seq : Sequencing
+        The cheapest tour found, on ``tm``.
+    history : list of float
+        The objective of the fixed tour and of each kept improvement, s.
+    """
+    deadline = None if budget is None else time.monotonic() + budget
+    state = _Search(tm, mps, candidates, config, solver, seconds, params, deadline, seq, [])
+    state.history.append(state.objective(tm, seq.tour))
+    least = least_rotation(candidates.poses, config.home_angles, config)
+    starts, rounds = search.joint_starts, config.orientation_rounds
+    for start in range(starts):
+        if passed(deadline):
+            break
+        tour = state.first(least, seed + start)
+        if tour is None:  # this start found no tour of computed legs: the next
+            continue
+
+        def progress(r: int, k: int = start) -> None:
+            if report is not None:
+                report((k * rounds + r) / (starts * rounds))
+
+        state.rounds(tour, seed + start, progress)
+    best = tm if state.best_poses is None else with_poses(tm, state.best_poses, config)
+    return best, state.best, state.history
+
+
+@dataclass(frozen=True)
+class JointOrientations:
+    """What the orientations stage chose.
+
+    Attributes
+    ----------
+    tm : TimeMatrix
+        With the chosen orientations' angles and poses.
+    seq : Sequencing
+        The cheapest tour found, on ``tm``.
+    candidates : Candidates
+        Each MP's candidate poses (the polish and the joint bound read them again).
+    stats : dict
+        plan.json's orientation statistics.
+    """
+
+    tm: TimeMatrix
+    seq: Sequencing
+    candidates: Candidates
+    stats: dict[str, float]
+
+
+def choose_orientations(run: Run, tm: TimeMatrix, seq: Sequencing, checker: CollisionChecker,
+                        frame: HeadFrame, report: StageReport) -> JointOrientations:
+    """The orientations stage: each MP's candidate orientations (checked in the worker
+    pools), then :func:`joint_sequence` from the fixed rule's tour ``seq``.
+
+    With a time budget the search's solves get ``joint_solve_share`` of it each and the
+    whole search ``joint_budget_share``; a plan stopped otherwise gives every solve a
+    fresh copy of its criterion and the search no time limit.
+    """
+    budget = run.budget
+    share = budget.candidate_share
+    candidates = orientation_candidates(tm.points[1:], run.mps, tm.poses, run.config,
+                                        checker.bvh, frame, run.workers,
+                                        lambda f: report(share * f))
+    each = run.share(budget.joint_solve_share)
+    seconds: float | StoppingCriterion = each if each is not None else run.pristine_stop()
+    fixed_cost = seq.result.cost
+    tm, seq, history = joint_sequence(
+        tm, run.mps, seq, candidates, run.config, run.options.solver, seconds, run.seed,
+        run.options.params, lambda f: report(share + (1 - share) * f),
+        run.share(budget.joint_budget_share), budget)
+    stats = {"orientation_palette": len(candidates.palette),
+             "orientation_candidates": int(sum(candidates.counts)),
+             "orientation_rounds_kept": len(history) - 1,
+             "tour_cost_fixed_orientations": fixed_cost,
+             "tour_cost_joint_orientations": seq.result.cost}
+    return JointOrientations(tm, seq, candidates, stats)
