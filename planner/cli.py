@@ -21,8 +21,6 @@ from tqdm import tqdm
 
 from planner.config import CELL_PRESETS, CellConfig, CollisionMode, PlanConfig
 from planner.errors import InputError, PlanningError
-from planner.example import write_example
-from planner.example_fixture import write_example_fixture
 from planner.geometry.body import TESSELLATION, UNIT_SCALE, UP_AXES, load_body
 from planner.geometry.scene import FixturePart, Scene, Table, check_scene, load_fixture_part
 from planner.io.mps import read_mps_file
@@ -177,6 +175,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _example(args: argparse.Namespace) -> int:
+    # the generators only here: the other commands (and --help) start without them
+    from planner.example import write_example
+    from planner.example_fixture import write_example_fixture
     mesh, csv = write_example(args.outdir, seed=args.seed)
     print(f"wrote {mesh} and {csv}")
     if args.fixture:

@@ -68,7 +68,7 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
     (tmp_path / "ex" / "few.csv").write_text("\n".join(rows[:SUBSET + 1]) + "\n")
     planned = _run(bin_dir / "probepath", "plan", tmp_path / "ex" / "example_body.stl",
                    tmp_path / "ex" / "few.csv", "--time-limit", "1", "--bound-time", "1",
-                   "-o", tmp_path / "plan", cwd=tmp_path)
+                   "--workers", "1", "-o", tmp_path / "plan", cwd=tmp_path)
     assert planned.returncode == 0, planned.stderr[-2000:]
     assert "total inspection time" in (tmp_path / "plan" / "summary.txt").read_text()
     assert (tmp_path / "plan" / "program.dms").read_text().startswith("DMISMN/")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import pytest
 from fastapi.testclient import TestClient
 
 from app.jobs.execution import work_loop
@@ -162,6 +163,7 @@ def test_mp_set_from_json_and_csv_is_returned_as_stored(client: TestClient) -> N
     assert got["points"][0]["k"] == 1.0 and got["name"] == "from csv"
 
 
+@pytest.mark.slow
 def test_job_runs_to_success_with_plan_and_summary(client: TestClient,
                                                    settings: Settings) -> None:
     """A job is queued (202), run by a worker, and then serves its plan and summary."""

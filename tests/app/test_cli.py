@@ -67,6 +67,7 @@ def test_bad_input_names_the_file(tmp_path: Path) -> None:
     assert "probepath: error: body: no such file" in done.stderr
 
 
+@pytest.mark.slow
 def test_a_missing_mp_file_names_the_mps(tmp_path: Path) -> None:
     """A mesh that exists and an MP file that does not: exit 2 naming the MP file."""
     assert _run("example", "-o", str(tmp_path)).returncode == 0

@@ -117,6 +117,7 @@ def _claim_all(db_url: str, worker: str, start: float) -> list[str]:
     return got
 
 
+@pytest.mark.slow
 def test_parallel_claimer_processes_never_claim_one_job_twice(served) -> None:
     api, db_url = served
     ids = _body_and_mps(api)

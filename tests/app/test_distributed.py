@@ -26,7 +26,8 @@ from tests.app.test_workers import _redis_up, _wait
 from tests.scenes import mp, plate_with_wall
 from tests.services import redis_url
 
-pytestmark = pytest.mark.skipif(not _redis_up(), reason="Redis is not reachable")
+pytestmark = [pytest.mark.skipif(not _redis_up(), reason="Redis is not reachable"),
+              pytest.mark.slow]
 URL = redis_url(1)
 CFG = PlanConfig(home=(100.0, 0.0, 300.0))
 

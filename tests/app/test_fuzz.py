@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import functools
 import tempfile
 from pathlib import Path
 
+import pytest
 import schemathesis
 from fastapi.testclient import TestClient
 from hypothesis import HealthCheck, settings
+from hypothesis.stateful import run_state_machine_as_test
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
 from app.jobs.execution import work_loop
@@ -15,16 +18,24 @@ from app.main import create_app
 from app.settings import Settings
 from tests.app.conftest import MPS, plate_stl
 
+pytestmark = pytest.mark.slow
+
 _DATA = Path(tempfile.mkdtemp(prefix="probepath-fuzz-"))
 SETTINGS = Settings(data_dir=_DATA, workers=0, seed_example=False)
 APP = create_app(SETTINGS)
 _client = TestClient(APP)
 _client.__enter__()  # run the lifespan once: migrations, state
 schema = schemathesis.openapi.from_asgi("/openapi.json", APP)
-_plate = _client.post("/api/v1/bodies", files={"file": ("plate.stl", plate_stl())},
-                      data={"units": "mm"}).json()["id"]
-SEEDED = {"body_id": _plate, "mp_set_id": _client.post(
-    f"/api/v1/bodies/{_plate}/mp-sets", json={"name": "m", "points": MPS}).json()["id"]}
+
+
+@functools.cache
+def seeded() -> dict[str, str]:
+    """A stored plate with real MPs (made on first use, not while the suite is collected:
+    its upload starts the parser process)."""
+    plate = _client.post("/api/v1/bodies", files={"file": ("plate.stl", plate_stl())},
+                         data={"units": "mm"}).json()["id"]
+    return {"body_id": plate, "mp_set_id": _client.post(
+        f"/api/v1/bodies/{plate}/mp-sets", json={"name": "m", "points": MPS}).json()["id"]}
 
 
 @schema.parametrize()
@@ -47,18 +58,18 @@ class _Workflow(schema.as_state_machine()):  # type: ignore[misc]
         name = case.operation.definition.raw.get("operationId")
         if name == "create_mp_set":
             case.path_parameters = {**(case.path_parameters or {}),
-                                    "body_id": SEEDED["body_id"]}
+                                    "body_id": seeded()["body_id"]}
             case.body = {"name": "m", "points": MPS}
             case.media_type = "application/json"
         elif name == "delete_body" and (case.path_parameters or {}).get(
-                "body_id") == SEEDED["body_id"]:
+                "body_id") == seeded()["body_id"]:
             # the seeded plate stays: deleting it changed what later examples' links found
             # (GET /bodies then listed nothing), and hypothesis called the replays flaky
             case.path_parameters = {**case.path_parameters, "body_id": "kept-seeded-plate"}
         elif name == "create_job":
             # the fixed rule: this phase tests the HTTP surface, and the joint orientation
             # search's extra solves made the job's end (and so the links followed) vary
-            case.body = {**SEEDED, "config": {"home": [100.0, 0.0, 300.0],
+            case.body = {**seeded(), "config": {"home": [100.0, 0.0, 300.0],
                                               "orientations": "fixed"},
                          "solver": {"time_limit": 0.5}}
             case.media_type = "application/json"
@@ -80,14 +91,16 @@ class _Workflow(schema.as_state_machine()):  # type: ignore[misc]
 
 
 REACHED: set[str] = set()
-TestWorkflow = _Workflow.TestCase
-TestWorkflow.settings = settings(max_examples=15, stateful_step_count=6, deadline=None,
-                                 derandomize=True, suppress_health_check=list(HealthCheck))
 
 
-def test_zz_the_stateful_phase_reached_a_job() -> None:
-    """The links took the stateful phase from a new job to its finished results (this test
-    runs after it): a 200 from any route that answers only for a succeeded job."""
+def test_the_stateful_phase_reaches_a_finished_jobs_results() -> None:
+    """The state machine runs (links from a new job to its results), and its links took it
+    from a job to a 200 of a route that answers only for a succeeded job. (One test: the
+    check reads what the runs reached, in the same process whatever the workers.)"""
+    REACHED.clear()
+    run_state_machine_as_test(_Workflow, settings=settings(
+        max_examples=15, stateful_step_count=6, deadline=None, derandomize=True,
+        suppress_health_check=list(HealthCheck)))
     assert "job" in REACHED and REACHED & {"get_job_plan", "get_job_program", "get_job_summary",
                                            "get_job_report", "get_job_scene", "get_job_picture",
                                            "get_job_view", "get_job_programs"}, REACHED

@@ -16,6 +16,8 @@ from app.settings import Settings
 from tests.app.conftest import add_mps, upload_body
 from tests.services import redis_url
 
+pytestmark = pytest.mark.slow
+
 JOB = {"config": {"home": [100.0, 0.0, 300.0]}, "solver": {"time_limit": 1}}
 
 

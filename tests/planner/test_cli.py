@@ -49,6 +49,7 @@ def test_bad_input_gives_exit_code_2_and_names_the_field(tmp_path, capsys) -> No
     assert "config.speed" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_compare_prints_every_solver(tmp_path, capsys) -> None:
     """`probepath compare` prints a row per solver with cost, runtime and gap."""
     mesh, csv, cfg = _files(tmp_path)
@@ -180,6 +181,7 @@ def test_progress_into_a_log_is_a_line_per_stage_not_a_redraw_per_report() -> No
     assert len(tty.getvalue()) < 20_000  # redrawn at most every 0.2 s, not 1000 times
 
 
+@pytest.mark.slow
 def test_the_example_in_its_fixture_plans_from_the_cli_with_no_contact(tmp_path,
                                                                        capsys) -> None:
     """`probepath example --fixture` writes the sill fixture's parts and the plan command;

@@ -41,6 +41,7 @@ def test_same_seed_same_example_and_another_seed_differs() -> None:
     assert not np.array_equal(a.positions, c.positions)
 
 
+@pytest.mark.slow
 def test_about_a_million_nodes_at_l_4(example_side) -> None:
     """Refined to l = 4 mm the body has about one million nodes."""
     body, _ = example_side
@@ -84,6 +85,7 @@ def test_written_files_load_back(tmp_path, example_side) -> None:
     np.testing.assert_allclose(back.positions, mps.positions, atol=1e-5)
 
 
+@pytest.mark.slow
 def test_sampled_local_paths_on_the_example_clear_the_body_by_brute_force(example_side) -> None:
     """On a 40-MP slice of the example, the legs of sampled paths with dummy points keep
     every node (full scan) and the exact closest surface point farther than D0."""

@@ -25,6 +25,7 @@ needs_sedan = pytest.mark.skipif(not SEDAN.with_suffix(".bin").is_file(),
 
 
 @pytest.mark.skipif(not DRIVAER.is_file(), reason="shared DrivAer data not present")
+@pytest.mark.slow
 def test_drivaer_body_loads_in_metres_and_gives_a_sane_matrix() -> None:
     """The DrivAer body (metres) loads at car size; MPs on its roof and flank give a
     symmetric matrix with zero diagonal and finite entries between neighbouring roof MPs."""
@@ -107,6 +108,7 @@ def test_sedan_plans_through_the_command_line(tmp_path) -> None:
 
 
 @pytest.mark.skipif(not DRIVAER.is_file(), reason="shared DrivAer data not present")
+@pytest.mark.slow
 def test_drivaer_side_on_a_horizontal_arm_is_measured_and_replays_clean() -> None:
     """60 MPs sampled on the DrivAer body's -Y side (the paper's type mix), a horizontal arm
     on that side: at least 95% are measured and the verifier finds no contact. Their finite

@@ -99,6 +99,7 @@ _side = st.tuples(st.floats(10, 90), st.floats(-40, 40))
 
 @settings(max_examples=60, deadline=None)
 @given(_side, _side, st.sampled_from([0.0, 1.0]))
+@pytest.mark.slow
 def test_every_leg_of_every_found_path_is_free_by_brute_force(a, b, far_side: float) -> None:
     """Whatever pair of MPs is asked, each leg of the path found clears every node (full
     scan) and every sampled surface point by more than D0."""
