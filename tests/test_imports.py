@@ -113,3 +113,79 @@ def test_only_the_repository_and_the_job_queue_query_the_tables() -> None:
                     node.func.value.id in {"s", "session"}:
                 offenders.append(f"{name}:{node.lineno}: session.{node.func.attr}")
     assert offenders == []
+
+
+
+def _module_level(tree: ast.Module) -> list[ast.stmt]:
+    """The statements run when the module is imported: its body, into ``if`` and ``try``
+    blocks but not under ``if TYPE_CHECKING:`` (nor into functions or classes)."""
+    found: list[ast.stmt] = []
+    todo = list(tree.body)
+    while todo:
+        node = todo.pop(0)
+        if isinstance(node, ast.If):
+            if "TYPE_CHECKING" in ast.unparse(node.test):
+                todo[:0] = node.orelse
+            else:
+                todo[:0] = [*node.body, *node.orelse]
+        elif isinstance(node, ast.Try):
+            todo[:0] = [*node.body, *node.orelse, *node.finalbody,
+                        *(s for h in node.handlers for s in h.body)]
+        else:
+            found.append(node)
+    return found
+
+
+def runtime_graph(*packages: str, root: Path = ROOT) -> dict[str, set[str]]:
+    """Module -> what importing it runs first: the modules it imports at module level, and
+    the packages around them it is not inside itself (importing ``a.b.c`` runs ``a.b``'s
+    __init__ first unless the importer is inside ``a.b``, whose __init__ then already
+    runs)."""
+    modules = {n: p for pkg in packages for n, p in module_names(pkg, root).items()}
+    known = set(modules)
+    graph: dict[str, set[str]] = {}
+    for name, path in modules.items():
+        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        inside = {".".join(name.split(".")[:k]) for k in range(1, name.count(".") + 2)}
+        edges = set()
+        for node in _module_level(ast.parse(path.read_text(encoding="utf-8"))):
+            targets: list[str] = []
+            if isinstance(node, ast.Import):
+                targets = [alias.name for alias in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                base = node.module or ""
+                if node.level:
+                    anchor = (package.rsplit(".", node.level - 1)[0] if node.level > 1
+                              else package)
+                    base = f"{anchor}.{base}" if base else anchor
+                targets = [f"{base}.{a.name}" if f"{base}.{a.name}" in known else base
+                           for a in node.names]
+            for target in targets:
+                parts = target.split(".")
+                edges.update(".".join(parts[:k]) for k in range(1, len(parts) + 1))
+        graph[name] = {m for m in edges if m in known and m != name and m not in inside}
+    return graph
+
+
+def test_no_circle_when_any_module_is_imported_first() -> None:
+    """At import time (module-level imports, the packages around them run first) no chain
+    leads back to a module still being imported: so each module imports as the first of
+    its package in a new interpreter (``import planner.cell`` once failed that way: its
+    result imported planner.pipeline.kinds, whose package's __init__ imported the cell's
+    result back)."""
+    assert find_cycle(runtime_graph("planner", "app")) is None
+
+
+def test_the_import_time_check_finds_a_package_init_that_imports_back(tmp_path: Path) -> None:
+    """The check above can fail: ``a.cell.result`` imports ``a.pipe.kinds``, and ``a.pipe``'s
+    __init__ imports ``a.cell.result`` back."""
+    for folder, files in {"a": {"__init__.py": ""},
+                          "a/cell": {"__init__.py": "",
+                                     "result.py": "from a.pipe.kinds import K\n"},
+                          "a/pipe": {"__init__.py": "from a.cell.result import R\n",
+                                     "kinds.py": "K = 1\n"}}.items():
+        (tmp_path / folder).mkdir(parents=True)
+        for file, text in files.items():
+            (tmp_path / folder / file).write_text(text)
+    cycle = find_cycle(runtime_graph("a", root=tmp_path))
+    assert cycle is not None and "a.cell.result" in cycle and "a.pipe" in cycle

@@ -3,16 +3,13 @@
 from __future__ import annotations
 
 import html
-import json
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from planner.config import CellConfig, PlanConfig
 from planner.errors import InputError
-from planner.paths.assembly import save_json
-from planner.pipeline.kinds import ResultKind
+from planner.pipeline.kinds import JsonFile, ResultKind
 from planner.pipeline.result import PlanResult
 from planner.points import MPSet
 from planner.report.html import html_page, report_sections
@@ -129,7 +126,7 @@ class CellTrial:
 
 
 @dataclass(frozen=True)
-class CellResult:
+class CellResult(JsonFile):
     """A cell's plans: every split tried, and the one kept.
 
     Attributes
@@ -216,15 +213,6 @@ class CellResult:
         return cls(cell, trials, int(data["kept"]), dict(data["stage_seconds"]),
                    [float(x) for x in movable] if movable is not None else None,
                    list(data.get("notes", [])))
-
-    def save(self, path: str | Path) -> None:
-        """Write the result as JSON."""
-        save_json(self.to_dict(), path)
-
-    @classmethod
-    def load(cls, path: str | Path) -> CellResult:
-        """Read a result written by :meth:`save`."""
-        return cls.from_dict(json.loads(Path(path).read_text(encoding="utf-8")))
 
     kind = ResultKind.CELL
 

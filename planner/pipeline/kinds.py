@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import json
 from enum import StrEnum
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol, Self
 
 if TYPE_CHECKING:
     from planner.config import PlanConfig
@@ -78,3 +79,26 @@ class Result(Protocol):
 
     def figures(self) -> dict[str, Any]:
         """The figures of the service's summary (Table 4, gap or makespan, stage times)."""
+
+
+class JsonFile:
+    """:meth:`save` and :meth:`load` of a result, through its ``to_dict`` and
+    ``from_dict`` (plan.json)."""
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data for JSON."""
+        raise NotImplementedError
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Self:
+        """The inverse of :meth:`to_dict`."""
+        raise NotImplementedError
+
+    def save(self, path: str | Path) -> None:
+        """Write :meth:`to_dict` as indented JSON."""
+        Path(path).write_text(json.dumps(self.to_dict(), indent=1), encoding="utf-8")
+
+    @classmethod
+    def load(cls, path: str | Path) -> Self:
+        """Read a result written by :meth:`save`."""
+        return cls.from_dict(json.loads(Path(path).read_text(encoding="utf-8")))

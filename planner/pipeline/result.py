@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from planner.errors import InputError
-from planner.paths.assembly import Plan, Summary, save_json
-from planner.pipeline.kinds import ResultKind
+from planner.paths.assembly import Plan, Summary
+from planner.pipeline.kinds import JsonFile, ResultKind
 from planner.probe.feature_clearance import worst_features
 
 if TYPE_CHECKING:
@@ -22,7 +20,7 @@ if TYPE_CHECKING:
 
 
 @dataclass(frozen=True)
-class PlanResult:
+class PlanResult(JsonFile):
     """The optimised plan, the baseline, and how they were found.
 
     Attributes
@@ -149,15 +147,6 @@ class PlanResult:
                    list(data.get("solver_comparison", [])), dict(data.get("verification", {})),
                    dict(data.get("machine", {})), list(data.get("features", [])),
                    dict(data.get("scene", {})))
-
-    def save(self, path: str | Path) -> None:
-        """Write the result as JSON."""
-        save_json(self.to_dict(), path)
-
-    @classmethod
-    def load(cls, path: str | Path) -> PlanResult:
-        """Read a result written by :meth:`save`."""
-        return cls.from_dict(json.loads(Path(path).read_text(encoding="utf-8")))
 
     kind = ResultKind.MACHINE
 
