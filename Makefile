@@ -46,7 +46,7 @@ serve: $(VENV)/.installed web
 test: $(VENV)/.installed web
 	$(PY) -m ruff check planner app migrations tests bench
 	$(PY) -m mypy planner app
-	$(PY) -m pytest
+	$(PY) -m pytest -n 2
 
 bench: $(VENV)/.installed
 	$(PY) bench/bench_matrix.py
