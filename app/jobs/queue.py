@@ -40,20 +40,24 @@ def claim(db: Database, worker: str, lease_seconds: float, job_id: str | None = 
                       .values(status="failed", stage="failed", finished_at=now(),
                               error=f"its worker stopped reporting on each of "
                                     f"{max_attempts} attempts"))
-    with db.session() as s:
-        query = select(JobRow.id).where(_claimable(lease_seconds, job_id))
-        query = query.order_by(JobRow.created_at).limit(1)
-        if db.engine.dialect.name == "postgresql":
-            query = query.with_for_update(skip_locked=True)
-        found = s.scalar(query)
-        if found is None:
-            return None
-        t = now()
-        res = s.execute(update(JobRow).where(JobRow.id == found, _claimable(lease_seconds))
-                        .values(status="running", worker=worker, heartbeat_at=t,
-                                attempts=JobRow.attempts + 1, stage="starting",
-                                started_at=t))
-        return found if res.rowcount == 1 else None  # type: ignore[attr-defined]
+    while True:  # a lost race (another worker took the row between select and update)
+        with db.session() as s:  # tries the next claimable job, not a poll interval later
+            query = select(JobRow.id).where(_claimable(lease_seconds, job_id))
+            query = query.order_by(JobRow.created_at).limit(1)
+            if db.engine.dialect.name == "postgresql":
+                query = query.with_for_update(skip_locked=True)
+            found = s.scalar(query)
+            if found is None:
+                return None
+            t = now()
+            res = s.execute(update(JobRow).where(JobRow.id == found, _claimable(lease_seconds))
+                            .values(status="running", worker=worker, heartbeat_at=t,
+                                    attempts=JobRow.attempts + 1, stage="starting",
+                                    started_at=t))
+            if res.rowcount == 1:  # type: ignore[attr-defined]
+                return found
+            if job_id is not None:
+                return None
 
 
 def heartbeat(db: Database, job_id: str, worker: str, stage: str | None = None,

@@ -36,7 +36,14 @@ from scipy.spatial import cKDTree
 
 from planner.arrays import FloatArray, IntArray
 from planner.config import PlanConfig
-from planner.paths.chunks import ChunkResult, ChunkRunner, MatrixStats, compute_chunk, run_pairs
+from planner.paths.chunks import (
+    POOL_MIN_PAIRS,
+    ChunkResult,
+    ChunkRunner,
+    MatrixStats,
+    compute_chunk,
+    run_pairs,
+)
 from planner.paths.localpath import LocalPath, LocalPathSearch
 
 
@@ -47,11 +54,6 @@ class _Matrix(Protocol):
     times: FloatArray
     translation: FloatArray
     rotation: FloatArray
-
-POOL_MIN_PAIRS = 3000
-"""Fewer pairs than this are computed in this process: a pool's start costs about a second,
-a pair a quarter to one millisecond (measured on DrivAer: 80 pairs in 0.02 s), so up to
-this many are cheaper here."""
 
 DISTANCE_NEIGHBOURS = 4
 """Each node's nearest by distance alone, beside its nearest in the lower-bound metric: the

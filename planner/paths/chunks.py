@@ -18,6 +18,11 @@ from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
 
 Progress = Callable[[float], None]
 
+POOL_MIN_PAIRS = 3000
+"""Fewer pairs than this are computed in this process: a pool's start costs about a second,
+a pair a quarter to one millisecond (measured on DrivAer: 80 pairs in 0.02 s), so up to
+this many are cheaper here."""
+
 
 @dataclass
 class MatrixStats:
@@ -133,6 +138,8 @@ def run_pairs(checker: CollisionChecker, config: PlanConfig, points: FloatArray,
                normals: FloatArray, pairs: IntArray, workers: int,
                progress: Progress | None,
                chunk_runner: ChunkRunner | None) -> Iterator[ChunkResult]:
+    if len(pairs) < POOL_MIN_PAIRS and chunk_runner is None:
+        workers = 1
     rng = np.random.default_rng(0)
     order = rng.permutation(len(pairs))  # spread the expensive pairs over the chunks
     size = max(16, min(1000, len(pairs) // (workers * 64) + 1))

@@ -37,6 +37,11 @@ Progress = Callable[[float], None]
 HOME = 0
 """Index of the home position in the matrix."""
 
+POOL_MIN_POSES = 100
+"""Fewer MPs than this have their poses chosen in this process: a pool's start (a fork
+server importing the planner, the body's BVH rebuilt in each worker) costs one to three
+seconds, an MP's pose some 15 ms (136 of the example's MPs in 1.9 s)."""
+
 
 @dataclass
 class TimeMatrix:
@@ -358,6 +363,8 @@ def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet,
     # one frame for all: a horizontal arm's default ram direction comes from every normal
     state = {"bvh": checker.bvh, "q": q, "mps": mps, "config": config,
              "frame": head_frame(config.machine, mps.normals)}
+    if len(mps) < POOL_MIN_POSES:
+        workers = 1
     pieces = min(len(mps), 4 * workers) if workers > 1 else 1
     chunks = [c for c in np.array_split(np.arange(len(mps)), pieces) if len(c)]
     poses = [p for chunk in map_in_workers(_pose_chunk, chunks, state, workers) for p in chunk]

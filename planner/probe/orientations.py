@@ -75,6 +75,10 @@ FEATURE_COVER = 16.0
 """deg: the cone of the holes' and slots' own cover in the palette, within what clears a rim
 (about 20 deg with the defaults' 1 mm sheet, less in thicker ones)."""
 
+POOL_MIN_MPS = 300
+"""Fewer MPs than this have their candidate poses checked in this process: a pool's start
+costs one to three seconds, an MP's candidates some 5 ms (136 of the example's MPs in 0.61 s)."""
+
 
 @dataclass(frozen=True)
 class Candidates:
@@ -166,6 +170,8 @@ def orientation_candidates(approach: FloatArray, mps: MPSet, fixed: Sequence[Pos
     state = {"approach": approach, "mps": mps, "fixed": list(fixed), "config": config,
              "bvh": bvh, "frame": frame, "palette": palette}
     # chunks of about 50 MPs (at least four per worker): progress moves at scale
+    if len(mps) < POOL_MIN_MPS:
+        workers = 1
     pieces = max(min(len(mps), 4 * workers), len(mps) // 50) if workers > 1 else 1
     chunks = [c for c in np.array_split(np.arange(len(mps)), pieces) if len(c)]
     found: list[list[Pose]] = []

@@ -52,6 +52,11 @@ RIM_TOLERANCE = 1e-6
 """mm: a part inside a feature that keeps its clearance from the opening to within this
 keeps it (the smallest holes' pre-hit points keep exactly min_approach from the wall)."""
 
+POOL_MIN_MOVES = 200
+"""Plans of fewer moves than this are replayed in this process: a pool's start costs one to
+three seconds, a move some 7 ms (563 moves of 136 example MPs in 4.0 s)."""
+
+
 class _Scene:
     """The body's triangles, the fixture's and the table, and one FCL solid per part,
     moved pose by pose."""
@@ -214,6 +219,8 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body | Scene, config: PlanConfig,
         report.exempt.append("nothing from the fixture and the table: every part keeps its "
                              "own clearance from them on every move")
     n = len(plan.moves)
+    if n < POOL_MIN_MOVES:
+        workers = 1
     pieces = max(1, min(n, 4 * workers)) if workers > 1 else 1
     bounds = np.linspace(0, n, pieces + 1).round().astype(int)
     stretches = [(int(a), int(b)) for a, b in itertools.pairwise(bounds) if b > a]

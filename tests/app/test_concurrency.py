@@ -11,13 +11,11 @@ import threading
 import time
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
-from pathlib import Path
 
 import httpx
 import pytest
 
-from app.db import Database
-from app.jobs.queue import claim
+from tests.app.claimers import claim_all
 from tests.app.conftest import MPS, PG_URL, _postgres_up, _reset_postgres, plate_stl
 
 JOB = {"config": {"home": [100.0, 0.0, 300.0]}, "solver": {"time_limit": 1}}
@@ -29,9 +27,13 @@ def _free_port() -> int:
         return int(s.getsockname()[1])
 
 
-@pytest.fixture(params=["sqlite", "postgresql"])
-def served(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[tuple[str, str]]:
-    """(API base URL, database URL) of a `probepath serve` process with no workers."""
+@pytest.fixture(scope="module", params=["sqlite", "postgresql"])
+def served(request: pytest.FixtureRequest,
+           tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[str, str]]:
+    """(API base URL, database URL) of a `probepath serve` process with no workers, one per
+    database for the module's tests (each test makes its own body; a process takes seconds
+    to start)."""
+    tmp_path = tmp_path_factory.mktemp("served")
     url = f"sqlite:///{tmp_path / 'probepath.db'}"
     if request.param == "postgresql":
         if not _postgres_up():
@@ -83,13 +85,14 @@ def _together(n: int, call) -> list:  # type: ignore[no-untyped-def]
 def test_concurrent_posts_with_one_idempotency_key_get_one_job_and_no_5xx(served) -> None:
     api, _ = served
     ids = _body_and_mps(api)
+    before = httpx.get(f"{api}/jobs", timeout=30).json()["total"]
     replies = _together(20, lambda c: c.post(f"{api}/jobs", json={**ids, **JOB},
                                              headers={"Idempotency-Key": "same-key"}))
     assert [r.status_code for r in replies if r.status_code >= 500] == []
     assert {r.status_code for r in replies} <= {200, 202}
     assert len({r.json()["id"] for r in replies}) == 1
     listed = httpx.get(f"{api}/jobs", timeout=30).json()
-    assert listed["total"] == 1
+    assert listed["total"] == before + 1
 
 
 def test_a_job_is_visible_on_another_connection_when_its_202_arrives(served) -> None:
@@ -105,29 +108,24 @@ def test_a_job_is_visible_on_another_connection_when_its_202_arrives(served) -> 
     assert _together(10, post_then_look) == [(202, 200)] * 10
 
 
-def _claim_all(db_url: str, worker: str, start: float) -> list[str]:
-    """A claimer process: claims until nothing is left (starting at the same moment as the
-    others)."""
-    db = Database(db_url)
-    time.sleep(max(0.0, start - time.time()))
-    got = []
-    while (job := claim(db, worker, 600)) is not None:
-        got.append(job)
-        time.sleep(0.05)  # as if starting the job: the others claim meanwhile
-    return got
-
-
 @pytest.mark.slow
 def test_parallel_claimer_processes_never_claim_one_job_twice(served) -> None:
     api, db_url = served
     ids = _body_and_mps(api)
     jobs = {httpx.post(f"{api}/jobs", json={**ids, **JOB}, timeout=30).json()["id"]
             for _ in range(24)}
-    start = time.time() + 2.0
-    with mp.get_context("spawn").Pool(4) as pool:
-        per_worker = pool.starmap(_claim_all, [(db_url, f"w{k}", start) for k in range(4)])
-    claimed = [j for got in per_worker for j in got]
-    assert sorted(claimed) == sorted(jobs), "a job was claimed twice or not at all"
+    ctx = mp.get_context("spawn")
+    gate, out = ctx.Barrier(4), ctx.Queue()
+    claimers = [ctx.Process(target=claim_all, args=(db_url, f"w{k}", gate, out))
+                for k in range(4)]
+    for claimer in claimers:
+        claimer.start()
+    per_worker = [out.get(timeout=300)[1] for _ in claimers]
+    for claimer in claimers:
+        claimer.join(timeout=30)
+    claimed = [j for got in per_worker for j in got]  # with the module's earlier jobs
+    assert len(claimed) == len(set(claimed)), "a job was claimed twice"
+    assert jobs <= set(claimed), "a job was not claimed"
     assert sum(1 for got in per_worker if got) >= 2, "the claimers did not overlap"
 
 

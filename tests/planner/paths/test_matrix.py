@@ -8,9 +8,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
+from planner import parallel
 from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.geometry.body import body_from_arrays
+from planner.paths import chunks
+from planner.paths import matrix as matrix_module
 from planner.paths.matrix import HOME, build_time_matrix, prepare
 from planner.points import MPSet
 from planner.probe.head import rotation_time
@@ -75,8 +78,11 @@ def test_wall_pair_has_dummy_points_and_rotation(matrix) -> None:
     assert matrix.stats.with_dummies > 0 and matrix.stats.direct > 0
 
 
-def test_two_workers_give_the_same_matrix_and_paths() -> None:
-    """The forked pool computes exactly what one process does."""
+def test_two_workers_give_the_same_matrix_and_paths(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The pool computes exactly what one process does (its poses and pairs in two workers
+    however few they are)."""
+    monkeypatch.setattr(chunks, "POOL_MIN_PAIRS", 0)
+    monkeypatch.setattr(matrix_module, "POOL_MIN_POSES", 0)
     body, mps = _scene()
     checker = prepare(body, CFG)
     one = build_time_matrix(checker, mps, CFG, workers=1)
@@ -85,6 +91,23 @@ def test_two_workers_give_the_same_matrix_and_paths() -> None:
     assert one.paths.keys() == two.paths.keys()
     for key, path in one.paths.items():
         assert np.array_equal(path.dummies, two.paths[key].dummies)
+
+
+def test_a_small_matrix_starts_no_worker_pool(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Below the pools' thresholds (:data:`planner.paths.chunks.POOL_MIN_PAIRS`,
+    :data:`planner.paths.matrix.POOL_MIN_POSES`) two workers compute in this process: a
+    pool's start would cost more than the work."""
+    def no_pool() -> None:
+        raise AssertionError("a worker pool was started")
+
+    body, mps = _scene()
+    checker = prepare(body, CFG)
+    monkeypatch.setattr(parallel, "_context", no_pool)
+    assert len(mps) < matrix_module.POOL_MIN_POSES
+    build_time_matrix(checker, mps, CFG, workers=2)
+    monkeypatch.setattr(matrix_module, "POOL_MIN_POSES", 0)  # the check can fail
+    with pytest.raises(AssertionError, match="a worker pool was started"):
+        build_time_matrix(checker, mps, CFG, workers=2)
 
 
 def test_progress_rises_to_one() -> None:

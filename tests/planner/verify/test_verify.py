@@ -10,7 +10,7 @@ from planner.config import PlanConfig
 from planner.geometry.collision import CollisionChecker
 from planner.paths.assembly import Move, Plan, Summary
 from planner.points import MPSet
-from planner.verify import verify_plan
+from planner.verify import replay, verify_plan
 from tests.scenes import combine, mp, plate_with_wall, rectangle
 
 LOW_WALL = plate_with_wall(120.0)  # plate z = 0, x 0..200, |y| <= 50; wall x = 100 to z = 120
@@ -99,9 +99,11 @@ def test_a_touch_stops_where_the_ball_meets_the_material() -> None:
     assert "tip" not in report.min_distance
 
 
-def test_the_verifier_reports_its_progress_stretch_by_stretch() -> None:
-    """Replaying in stretches, the share of moves done rises to 1 (the verify stage of a
-    job moves while it runs)."""
+def test_the_verifier_reports_its_progress_stretch_by_stretch(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """Replaying in stretches (in two workers, however few the moves), the share of moves
+    done rises to 1 (the verify stage of a job moves while it runs)."""
+    monkeypatch.setattr(replay, "POOL_MIN_MOVES", 0)
     config = _config((-100.0, 0.0, 200.0), AWAY_FROM_WALL)
     moves = [Move("transition", (-100.0 + 10 * k, 0.0, 200.0), 10.0, 0.1, "A", AWAY_FROM_WALL)
              for k in range(1, 9)]
