@@ -19,6 +19,10 @@ from tests.services import redis_url
 pytestmark = pytest.mark.slow
 
 JOB = {"config": {"home": [100.0, 0.0, 300.0]}, "solver": {"time_limit": 1}}
+STALL = 6.0
+"""s: the stall tests' limit. A plate's stages report within a second or two; at 2 s a loaded
+machine's worker pool start was taken for a stall, and at 5 to 12 s the pools' starts beside
+the other test worker's planning, when every small job still started pools."""
 
 
 def _wait(client: TestClient, job: str, statuses: set[str], seconds: float = 90) -> dict:
@@ -75,7 +79,7 @@ def test_a_stage_that_stops_progressing_ends_its_worker_and_the_job_is_tried_aga
     lease without progress, gives the job back after stall_seconds and exits; the job
     succeeds on its second attempt."""
     s = Settings(data_dir=tmp_path, workers=1, seed_example=False, poll_seconds=0.1,
-                 stall_seconds=20, progress_hook="tests.app.hooks:hang_in_matrix")
+                 stall_seconds=STALL, progress_hook="tests.app.hooks:hang_in_matrix")
     with TestClient(create_app(s)) as client:
         runner = client.app.state.runner  # type: ignore[attr-defined]
         job = _submit(client)
@@ -87,18 +91,16 @@ def test_a_stage_that_stops_progressing_ends_its_worker_and_the_job_is_tried_aga
 
 
 def test_a_job_that_stalls_on_its_last_attempt_fails_naming_the_stage(tmp_path) -> None:
-    """With one attempt allowed, the stalled job fails with the stage and the limit. (The
-    limit leaves the body's preparation time between its reports: at 2 s a loaded
-    machine's worker pool start was taken for a stall, and at 5 to 12 s the preparation
-    beside the other test worker's planning.)"""
+    """With one attempt allowed, the stalled job fails with the stage and the limit."""
     s = Settings(data_dir=tmp_path, workers=1, seed_example=False, poll_seconds=0.1,
-                 stall_seconds=20, progress_hook="tests.app.hooks:hang_in_matrix",
+                 stall_seconds=STALL, progress_hook="tests.app.hooks:hang_in_matrix",
                  max_attempts=1)
     with TestClient(create_app(s)) as client:
         job = _submit(client)
         got = _wait(client, job, {"succeeded", "failed"}, seconds=120)
         assert got["status"] == "failed"
-        assert "stage matrix made no progress" in got["error"] and "limit 20 s" in got["error"]
+        assert "stage matrix made no progress" in got["error"]
+        assert f"limit {STALL:g} s" in got["error"]
 
 
 def _redis_up() -> bool:
