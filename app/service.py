@@ -27,7 +27,8 @@ from app.settings import Settings
 from app.storage import MeshStore
 from planner.config import PlanConfig
 from planner.errors import InputError
-from planner.geometry.body import MESH_FORMATS, UNIT_SCALE, Body, load_body
+from planner.geometry.body import Body, load_body
+from planner.geometry.units import MESH_FORMATS, UNIT_SCALE
 from planner.geometry.scene import Scene, Table, load_fixture_part
 from planner.io.mps import CSV_COLUMNS, OPTIONAL_COLUMNS, read_mp_file
 from planner.pipeline.kinds import Result

@@ -10,13 +10,14 @@ load the whole library (trimesh, numba, scipy) with it.
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from planner.exports import lazy_exports
 
 if TYPE_CHECKING:
     from planner.config import CollisionMode, PlanConfig, ProbeConfig
     from planner.errors import InputError
-    from planner.example import example, write_example
+    from planner.example import write_example
     from planner.geometry.body import Body, body_from_arrays, load_body
     from planner.geometry.collision import CollisionChecker
     from planner.geometry.scene import FixturePart, Scene, Table, check_scene, load_fixture_part
@@ -36,7 +37,6 @@ _EXPORTS = {
     "choose_poses": "planner.probe.pose",
     "CollisionChecker": "planner.geometry.collision",
     "CollisionMode": "planner.config",
-    "example": "planner.example",
     "FixturePart": "planner.geometry.scene",
     "HOME": "planner.paths.matrix",
     "InputError": "planner.errors",
@@ -95,7 +95,6 @@ __all__ = [
     "build_time_matrix",
     "check_scene",
     "choose_poses",
-    "example",
     "load_body",
     "load_fixture_part",
     "plan",
@@ -106,15 +105,4 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str) -> Any:
-    """The public name ``name``, imported from its module on first use."""
-    module = _EXPORTS.get(name)
-    if module is None:
-        raise AttributeError(f"module 'planner' has no attribute {name!r}")
-    value = getattr(importlib.import_module(module), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *__all__})
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -14,27 +14,18 @@ import sys
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TextIO
-
-import numpy as np
-from tqdm import tqdm
+from typing import TYPE_CHECKING, TextIO
 
 from planner.config import CELL_PRESETS, CellConfig, CollisionMode, PlanConfig
 from planner.errors import InputError, PlanningError
-from planner.geometry.body import TESSELLATION, UNIT_SCALE, UP_AXES, load_body
-from planner.geometry.scene import FixturePart, Scene, Table, check_scene, load_fixture_part
-from planner.io.mps import read_mps_file
-from planner.io.outputs import write_outputs
-from planner.paths.matrix import build_time_matrix, prepare
-from planner.pipeline import Problem, plan, sequence
-from planner.points import MPSet
-from planner.sequencing import (
-    SOLVERS,
-    MaxRuntime,
-    SolverName,
-    TourProblem,
-    tour_bound,
-)
+from planner.geometry.units import TESSELLATION, UNIT_SCALE, UP_AXES
+from planner.sequencing.params import SolverName
+
+if TYPE_CHECKING:  # the commands import what they run: --help starts in a fraction of a second
+    from tqdm import tqdm
+
+    from planner.geometry.scene import FixturePart, Scene
+    from planner.points import MPSet
 
 Command = Callable[[argparse.Namespace], int]
 
@@ -62,7 +53,8 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction[
                         "report.html and summary.txt",
                         description="Plan the probe path of a body and its MPs.")
     _inputs(pl)
-    pl.add_argument("--solver", choices=sorted(SOLVERS), default="default")
+    pl.add_argument("--solver", choices=sorted(name.value for name in SolverName),
+                    default="default")
     pl.add_argument("--time-limit", type=float, default=10.0, help="sequencing budget, s")
     pl.add_argument("--solver-params", type=Path, metavar="FILE",
                     help="the solver's parameters, a JSON or TOML table (for sa: t0_fraction, "
@@ -178,6 +170,7 @@ def _example(args: argparse.Namespace) -> int:
     # the generators only here: the other commands (and --help) start without them
     from planner.example import write_example
     from planner.example_fixture import write_example_fixture
+    from planner.geometry.body import load_body
     mesh, csv = write_example(args.outdir, seed=args.seed)
     print(f"wrote {mesh} and {csv}")
     if args.fixture:
@@ -189,6 +182,10 @@ def _example(args: argparse.Namespace) -> int:
 
 
 def _load(args: argparse.Namespace) -> tuple[PlanConfig, Scene, MPSet]:
+    from planner.geometry.body import load_body
+    from planner.geometry.scene import Scene, Table, check_scene
+    from planner.io.mps import read_mps_file
+
     config = PlanConfig.from_file(args.config) if args.config else PlanConfig()
     body = load_body(args.body, units=args.units, transform=args.transform, up=args.up,
                      tessellation=args.tessellation)
@@ -211,6 +208,8 @@ FIXTURE_KEYS = ("name", "units", "up", "transform")
 def _fixture_part(spec: list[str], args: argparse.Namespace) -> FixturePart:
     """One ``--fixture FILE [KEY=VALUE ...]``: the file, read with the body's units, up axis
     and transform unless the keys say otherwise."""
+    from planner.geometry.scene import load_fixture_part
+
     path, options = Path(spec[0]), {}
     for item in spec[1:]:
         key, sep, value = item.partition("=")
@@ -239,6 +238,10 @@ def _fixture_part(spec: list[str], args: argparse.Namespace) -> FixturePart:
 
 
 def _matrix(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from planner.paths.matrix import build_time_matrix, prepare
+
     config, body, mps = _load(args)
     if args.mode:
         config = config.model_copy(update={"collision_mode": CollisionMode(args.mode)})
@@ -285,6 +288,7 @@ class _Bar:
             self.close()
             self.stage, self.started = stage, time.perf_counter()
             if self.tty:
+                from tqdm import tqdm
                 self.bar = tqdm(total=1.0, desc=stage, file=self.stream, mininterval=0.2,
                                 bar_format="{l_bar}{bar}| {elapsed}")
             else:
@@ -303,6 +307,10 @@ class _Bar:
 
 
 def _plan(args: argparse.Namespace) -> int:
+    from planner.io.outputs import write_outputs
+    from planner.pipeline import Problem, plan
+    from planner.sequencing import SOLVERS, MaxRuntime
+
     params = None
     if args.solver_params is not None:  # read before the inputs: a bad file fails at once
         params = SOLVERS[SolverName(args.solver)].params.from_file(args.solver_params)
@@ -326,6 +334,12 @@ def _plan(args: argparse.Namespace) -> int:
 
 
 def _compare(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from planner.paths.matrix import build_time_matrix, prepare
+    from planner.pipeline import sequence
+    from planner.sequencing import MaxRuntime, TourProblem, tour_bound
+
     config, body, mps = _load(args)
     checker = prepare(body, config)
     bar = _Bar()

@@ -7,7 +7,6 @@ import io
 import json
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Literal
 from urllib.parse import unquote
 
 import numpy as np
@@ -16,29 +15,18 @@ import trimesh
 
 from planner.arrays import FloatArray, IntArray
 from planner.errors import InputError
+from planner.geometry.units import (
+    CAD_FORMATS,
+    MESH_FORMATS,
+    TESSELLATION,
+    UNIT_SCALE,
+    UP_AXES,
+    Units,
+    Up,
+)
 from planner.tolerances import tol
 
-Units = Literal["mm", "m", "inch"]
-Up = Literal["y", "z"]
-
-UP_AXES: tuple[Up, ...] = ("z", "y")
-"""Up axes a mesh file may use: ``z`` is the machine's frame; ``y`` (glTF's) is turned
-into it by +90 deg about X (file +Y becomes machine +Z, file +Z becomes machine -Y)."""
-
 Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
-
-UNIT_SCALE: dict[str, float] = {"mm": 1.0, "m": 1000.0, "inch": 25.4}
-"""Factor that turns a length in each unit into millimetres."""
-
-MESH_FORMATS = ("stl", "obj", "ply", "gltf", "glb", "step", "stp")
-"""File types :func:`load_body` reads, each also as ``.gz`` (STEP needs the ``cad`` extra)."""
-
-CAD_FORMATS = ("step", "stp")
-"""CAD formats: tessellated on reading by OpenCASCADE (the ``cascadio`` package)."""
-
-TESSELLATION = 0.05
-"""mm: the default largest distance of a STEP file's triangles from its exact surfaces."""
-
 
 MAX_COORDINATE = 1e6
 """Largest coordinate accepted, mm (a kilometre: anything beyond is a unit mistake)."""

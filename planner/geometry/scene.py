@@ -26,7 +26,8 @@ import trimesh
 
 from planner.arrays import FloatArray, IntArray
 from planner.errors import InputError
-from planner.geometry.body import MAX_COORDINATE, TESSELLATION, Body, Units, Up, load_body
+from planner.geometry.body import MAX_COORDINATE, Body, load_body
+from planner.geometry.units import TESSELLATION, Units, Up
 
 TABLE_DEPTH = 100.0
 """mm: how deep below its top a table with an extent is a solid (a part never gets there

@@ -111,10 +111,10 @@ def test_sedan_plans_through_the_command_line(tmp_path) -> None:
 @pytest.mark.slow
 def test_drivaer_side_on_a_horizontal_arm_is_measured_and_replays_clean() -> None:
     """60 MPs sampled on the DrivAer body's -Y side (the paper's type mix), a horizontal arm
-    on that side: at least 95% are measured and the verifier finds no contact. Their finite
-    legs admit no tour (three MPs reach only each other and one more), so the planner joins
-    A_inf pairs through other approach points. (bench/bench_drivaer_side.py does the same
-    with 300 MPs and compares the bridge.)"""
+    on that side: at least 95% are measured and the verifier finds no contact. The body's
+    nodes are refined to l = 10 mm, not 4 (its preparation 6 s rather than 15): the verifier,
+    which uses no nodes, is the judge. (bench/bench_drivaer_side.py plans 300 MPs with the
+    defaults and compares the bridge.)"""
     from planner.body_mps import side_mps
     from planner.pipeline import Problem, plan
     from planner.sequencing import MaxRuntime
@@ -122,10 +122,10 @@ def test_drivaer_side_on_a_horizontal_arm_is_measured_and_replays_clean() -> Non
     body = load_body(DRIVAER, units="m")
     mps = side_mps(body, 60)
     lo, hi = body.bounds
-    config = PlanConfig(machine={"kind": "horizontal_arm"},
+    config = PlanConfig(machine={"kind": "horizontal_arm"}, node_spacing=10.0,
                         home=(float((lo[0] + hi[0]) / 2), float(lo[1] - 800),
                               float(hi[2] + 300)))
-    result = plan(Problem(body, mps), config, stop=MaxRuntime(3), workers=2)
+    result = plan(Problem(body, mps), config, stop=MaxRuntime(1), workers=2)
     assert result.plan.summary.measured >= 0.95 * len(mps), result.plan.summary.inaccessible
     assert result.verification["contacts"] == []
     assert result.machine["kind"] == "horizontal_arm"

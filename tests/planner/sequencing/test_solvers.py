@@ -196,7 +196,7 @@ def test_the_default_solver_finds_the_finite_optimum_where_a_2x_penalty_prefers_
     and through the asymmetric rewrite's offset and 16-bit cap only about 1.3 times), a tour
     with an A_inf leg is cheaper than every finite tour: the case that made the solver
     report "infeasible" (39 of 197 such instances before the fix)."""
-    from planner.sequencing.solve import _LIMIT, _integer_costs
+    from planner.sequencing.solvers import _LIMIT, _integer_costs
     checked = counterexamples = 0
     for c in _sparse_instances(80):
         best, _ = _brute_force(c)
