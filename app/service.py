@@ -28,8 +28,8 @@ from app.storage import MeshStore
 from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.geometry.body import Body, load_body
-from planner.geometry.units import MESH_FORMATS, UNIT_SCALE
 from planner.geometry.scene import Scene, Table, load_fixture_part
+from planner.geometry.units import MESH_FORMATS, UNIT_SCALE
 from planner.io.mps import CSV_COLUMNS, OPTIONAL_COLUMNS, read_mp_file
 from planner.pipeline.kinds import Result
 from planner.pipeline.load import load_result
