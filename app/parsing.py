@@ -10,15 +10,14 @@ in it shares it), started from a fork server on the first upload and kept until 
 from __future__ import annotations
 
 import atexit
-import multiprocessing as mp
 import threading
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any, TypeVar
 
+from app.processes import service_context
 from planner.geometry.body import Body, load_body
 from planner.geometry.scene import FixturePart, check_fixture_part, load_fixture_part
-from planner.parallel import PRELOAD
 
 T = TypeVar("T")
 
@@ -49,9 +48,7 @@ class MeshParser:
         """``function(*args, **options)`` in the parsing process."""
         with self._lock:
             if self._pool is None:
-                ctx = mp.get_context("forkserver")
-                ctx.set_forkserver_preload([*PRELOAD, "planner.geometry.body"])
-                self._pool = ProcessPoolExecutor(1, mp_context=ctx)
+                self._pool = ProcessPoolExecutor(1, mp_context=service_context())
             pool = self._pool
         return pool.submit(function, *args, **options).result()
 

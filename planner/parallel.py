@@ -19,6 +19,8 @@ import os
 import pickle
 import shutil
 import tempfile
+import threading
+import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import Any, TypeVar
 
@@ -30,6 +32,8 @@ Result = TypeVar("Result")
 PRELOAD = ["planner.paths.matrix", "planner.paths.legs", "planner.verify.replay"]
 """Imported once by the fork server, so each worker starts with them loaded."""
 
+_PRELOADED = list(PRELOAD)  # what the fork server imports: PRELOAD and what callers added
+
 _STATE: dict[str, Any] = {}
 _FAILED = "__probepath_state_failed__"
 
@@ -39,10 +43,20 @@ def worker_count(workers: int | None) -> int:
     return max(1, workers or os.cpu_count() or 1)
 
 
-def _context() -> mp.context.BaseContext:
+def forkserver_context(preload: Sequence[str] = ()) -> mp.context.ForkServerContext:
+    """The fork server's context: processes started from it are forked from a fresh
+    interpreter that has imported :data:`PRELOAD` and every module any caller named in
+    ``preload`` before the server started (once per process, on its first use; the service
+    names its workers' modules, so that starting one costs a fork, not seconds of imports).
+    """
+    _PRELOADED.extend(m for m in preload if m not in _PRELOADED)
     ctx = mp.get_context("forkserver")
-    ctx.set_forkserver_preload(PRELOAD)  # takes effect when the server starts (once)
+    ctx.set_forkserver_preload(list(_PRELOADED))  # takes effect when the server starts
     return ctx
+
+
+def _context() -> mp.context.BaseContext:
+    return forkserver_context()
 
 
 SHARED_BYTES = 8 * 1024 * 1024
@@ -74,13 +88,35 @@ class _StateUnpickler(pickle.Unpickler):
         return np.load(pid, mmap_mode="r")  # shared pages: every worker maps the same file
 
 
-def _load_state(path: str) -> None:
+OWNER_POLL = 1.0
+"""s between a worker's checks that the process that started its pool still runs."""
+
+
+def _watch_owner(owner: int) -> None:
+    """End this worker once ``owner`` has gone. A pool's workers wait for work for ever, and
+    each holds its fork server open: when the owner dies without closing the pool (a job's
+    worker killed, or ended with ``os._exit`` after a stall), they would stay, with the
+    call's state in their memory. (Their parent is the fork server, so ``os.getppid``
+    cannot tell; the owner's pid can.)"""
+    while True:
+        time.sleep(OWNER_POLL)
+        try:
+            os.kill(owner, 0)
+        except ProcessLookupError:
+            os._exit(1)
+        except PermissionError:  # it runs, as another user
+            pass
+
+
+def _load_state(path: str, owner: int) -> None:
     """Pool initializer: this worker's copy of the call's state (its large arrays mapped
-    read-only from the files beside it).
+    read-only from the files beside it), and a thread that ends the worker when ``owner``
+    (the process that started the pool) has gone.
 
     A failure is kept and raised by the worker's first item, so it reaches the caller: an
     initializer that raises would make the pool start replacement workers for ever.
     """
+    threading.Thread(target=_watch_owner, args=(owner,), daemon=True).start()
     _STATE.clear()
     try:
         with open(path, "rb") as f:
@@ -121,7 +157,7 @@ def map_in_workers(func: Callable[[Mapping[str, Any], Item], Result], items: Seq
         with open(name, "wb") as f:
             _StatePickler(f, folder).dump(dict(state))
         pool = _context().Pool(min(workers, len(items)), initializer=_load_state,
-                               initargs=(name,))
+                               initargs=(name, os.getpid()))
         try:
             run = pool.imap if ordered else pool.imap_unordered
             yield from run(_call, [(func, item) for item in items])

@@ -162,12 +162,24 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
                       lambda: execute(settings, inputs, lease.report, share_chunks))
 
 
+def _alive(pid: int) -> bool:
+    """Whether process ``pid`` still runs (a worker's parent is the fork server it was
+    forked from, not the service that asked for it: ``os.getppid`` cannot tell)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # it runs, as another user
+        return True
+    return True
+
+
 def work_loop(settings: Settings, worker: str, stop: threading.Event | None = None,
               once: bool = False, parent: int | None = None) -> None:
     """Claim and run jobs until ``stop`` is set, the ``parent`` process is gone, or (with
     ``once``) no job is waiting."""
     db = Database(settings.sqlalchemy_url)
-    while (stop is None or not stop.is_set()) and (parent is None or os.getppid() == parent):
+    while (stop is None or not stop.is_set()) and (parent is None or _alive(parent)):
         job_id = claim(db, worker, settings.job_lease_seconds,
                        max_attempts=settings.max_attempts)
         if job_id is not None:

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import logging
-import multiprocessing as mp
 import os
 import signal
 import threading
 from multiprocessing.process import BaseProcess
 from typing import Any, Protocol
 
+from app.processes import service_context
 from app.settings import Settings
 
 log = logging.getLogger("probepath.runner")
@@ -49,12 +49,11 @@ class EmbeddedRunner:
         self._started = 0
 
     def _spawn(self) -> tuple[BaseProcess, str]:
-        ctx = mp.get_context("spawn")
         self._started += 1
         name = f"embedded-{os.getpid()}-{self._started}"
         # not daemonic: a worker runs the matrix in a process pool of its own; it exits
         # by itself when the service's process goes away
-        p = ctx.Process(target=_embedded_worker,
+        p = service_context().Process(target=_embedded_worker,
                         args=(self.settings.model_dump(mode="json"), name, os.getpid()),
                         daemon=False, name=f"probepath-worker-{self._started}")
         p.start()

@@ -5,8 +5,12 @@ from __future__ import annotations
 import os
 import pickle
 import signal
+import subprocess
+import sys
 import threading
+import time
 from collections.abc import Callable, Mapping
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -15,7 +19,7 @@ import pytest
 from planner.config import PlanConfig
 from planner.geometry.body import body_from_arrays
 from planner.geometry.bvh import BodyBVH
-from planner.parallel import map_in_workers
+from planner.parallel import OWNER_POLL, map_in_workers
 
 LOCK = threading.Lock()
 
@@ -116,3 +120,48 @@ def test_large_state_arrays_are_mapped_from_one_file_not_copied_per_worker(tmp_p
     assert not os.path.exists(files.pop())
     small = list(map_in_workers(_array_view, [0, 1], {"big": np.ones((4, 2))}, 2))
     assert {g[0] for g in small} == {"ndarray"}
+
+
+def _note_pid_and_wait(state: Mapping[str, Any], item: int) -> int:
+    with open(os.path.join(state["folder"], f"{os.getpid()}.pid"), "w"):
+        pass
+    time.sleep(120)
+    return item
+
+
+_KILLED_OWNER = """
+from planner.parallel import OWNER_POLL, map_in_workers
+from tests.planner.test_parallel import _note_pid_and_wait
+list(map_in_workers(_note_pid_and_wait, [1, 2], {{"folder": {folder!r}}}, workers=2))
+"""
+
+
+def _running(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="reads process states from /proc")
+def test_pool_workers_end_when_the_process_that_started_them_is_killed(tmp_path) -> None:
+    """A job's worker killed (SIGKILL) in the middle of a pool leaves no worker behind:
+    each ends within seconds (before, they waited for work for ever, each holding its fork
+    server and the call's state)."""
+    root = Path(__file__).resolve().parents[2]
+    owner = subprocess.Popen([sys.executable, "-c", _KILLED_OWNER.format(folder=str(tmp_path))],
+                             cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    end = time.monotonic() + 60
+    while len(list(tmp_path.glob("*.pid"))) < 2:
+        assert owner.poll() is None, owner.stderr.read().decode()[-2000:] if owner.stderr else ""
+        assert time.monotonic() < end, "the pool's workers did not start"
+        time.sleep(0.1)
+    workers = [int(p.stem) for p in tmp_path.glob("*.pid")]
+    assert all(_running(pid) for pid in workers)
+    owner.kill()
+    owner.wait(10)
+    end = time.monotonic() + 10 * OWNER_POLL
+    while any(_running(pid) for pid in workers) and time.monotonic() < end:
+        time.sleep(0.2)
+    assert not any(_running(pid) for pid in workers), "a pool worker outlived its owner"
