@@ -10,6 +10,7 @@ in it shares it), started from a fork server on the first upload and kept until 
 from __future__ import annotations
 
 import atexit
+import os
 import threading
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
@@ -18,6 +19,7 @@ from typing import Any, TypeVar
 from app.processes import service_context
 from planner.geometry.body import Body, load_body
 from planner.geometry.scene import FixturePart, check_fixture_part, load_fixture_part
+from planner.parallel import end_with_owner
 
 T = TypeVar("T")
 
@@ -48,7 +50,11 @@ class MeshParser:
         """``function(*args, **options)`` in the parsing process."""
         with self._lock:
             if self._pool is None:
-                self._pool = ProcessPoolExecutor(1, mp_context=service_context())
+                # ended with its owner: a process that skips its exit handlers (os._exit,
+                # SIGKILL) would leave it waiting for ever
+                self._pool = ProcessPoolExecutor(1, mp_context=service_context(),
+                                                 initializer=end_with_owner,
+                                                 initargs=(os.getpid(),))
             pool = self._pool
         return pool.submit(function, *args, **options).result()
 

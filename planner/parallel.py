@@ -92,12 +92,20 @@ OWNER_POLL = 1.0
 """s between a worker's checks that the process that started its pool still runs."""
 
 
+def end_with_owner(owner: int) -> None:
+    """End this process (a pool's worker) once process ``owner`` has gone: a thread checks
+    every :data:`OWNER_POLL` s.
+
+    A pool's workers wait for work for ever, and each holds its fork server open: when the
+    owner dies without closing the pool (a job's worker killed, or ended with ``os._exit``
+    after a stall; a test runner's process that skips its exit handlers), they would stay,
+    with the call's state in their memory. Their parent is the fork server, so
+    ``os.getppid`` cannot tell; the owner's pid can.
+    """
+    threading.Thread(target=_watch_owner, args=(owner,), daemon=True).start()
+
+
 def _watch_owner(owner: int) -> None:
-    """End this worker once ``owner`` has gone. A pool's workers wait for work for ever, and
-    each holds its fork server open: when the owner dies without closing the pool (a job's
-    worker killed, or ended with ``os._exit`` after a stall), they would stay, with the
-    call's state in their memory. (Their parent is the fork server, so ``os.getppid``
-    cannot tell; the owner's pid can.)"""
     while True:
         time.sleep(OWNER_POLL)
         try:
@@ -116,7 +124,7 @@ def _load_state(path: str, owner: int) -> None:
     A failure is kept and raised by the worker's first item, so it reaches the caller: an
     initializer that raises would make the pool start replacement workers for ever.
     """
-    threading.Thread(target=_watch_owner, args=(owner,), daemon=True).start()
+    end_with_owner(owner)
     _STATE.clear()
     try:
         with open(path, "rb") as f:
