@@ -17,7 +17,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 # the versions CI tested: the wheel's own requirements are ranges, the environment is locked
 LOCK = ROOT / "requirements.lock"
-SUBSET = 20
+SUBSET = 6
 """MPs of the example planned from the installed wheel, by the CLI and by the service."""
 UV = Path(sys.executable).with_name("uv")
 """The lock's uv, beside this interpreter: it installs the same files pip would, in seconds

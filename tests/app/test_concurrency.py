@@ -18,6 +18,8 @@ import pytest
 from tests.app.claimers import claim_all
 from tests.app.conftest import MPS, PG_URL, _postgres_up, _reset_postgres, plate_stl
 
+pytestmark = pytest.mark.slow  # all first, together: one server per database for the module
+
 JOB = {"config": {"home": [100.0, 0.0, 300.0]}, "solver": {"time_limit": 1}}
 
 
@@ -108,7 +110,6 @@ def test_a_job_is_visible_on_another_connection_when_its_202_arrives(served) -> 
     assert _together(10, post_then_look) == [(202, 200)] * 10
 
 
-@pytest.mark.slow
 def test_parallel_claimer_processes_never_claim_one_job_twice(served) -> None:
     api, db_url = served
     ids = _body_and_mps(api)

@@ -2,17 +2,17 @@
 
 from __future__ import annotations
 
-import os
 import re
 import shutil
 import socket
 import subprocess
-import sys
+import threading
 import time
 from pathlib import Path
 
 import httpx
 import pytest
+import uvicorn
 from fastapi.testclient import TestClient
 
 from app.jobs.execution import work_loop
@@ -34,10 +34,13 @@ def _view(tmp_path: Path, job: str) -> tuple[dict[str, str], Path, str]:
     """The job's view page in headless Chromium: the body tag's data attributes, a
     screenshot, and the page's DOM."""
     port = _free_port()
-    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path / "data"), "PROBEPATH_WORKERS": "0",
-           "PROBEPATH_SEED_EXAMPLE": "0", "PROBEPATH_PORT": str(port)}
-    server = subprocess.Popen([sys.executable, "-m", "app.cli", "serve"], env=env,
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    # the service in a thread of this process (its own HTTP server on a port, as `probepath
+    # serve` runs it; the served process itself is tested in test_cli and test_concurrency)
+    settings = Settings(data_dir=tmp_path / "data", workers=0, seed_example=False)
+    server = uvicorn.Server(uvicorn.Config(create_app(settings), host="127.0.0.1", port=port,
+                                           log_level="warning"))
+    serving = threading.Thread(target=server.run, daemon=True)
+    serving.start()
     url = f"http://127.0.0.1:{port}/api/v1/jobs/{job}/view"
     flags = ["--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader",
              "--enable-unsafe-swiftshader", "--disable-quic", "--no-first-run",
@@ -58,8 +61,8 @@ def _view(tmp_path: Path, job: str) -> tuple[dict[str, str], Path, str]:
         subprocess.run([CHROMIUM, *flags, f"--screenshot={shot}", url], capture_output=True,
                        timeout=120)
     finally:
-        server.terminate()
-        server.wait(20)
+        server.should_exit = True
+        serving.join(20)
     tag = re.search(r"<body[^>]*>", dom)
     assert tag is not None, dom[:500]
     return dict(re.findall(r'data-(\w+)="([^"]*)"', tag.group(0))), shot, dom

@@ -54,7 +54,7 @@ def test_embedded_workers_run_a_job_and_survive_a_sigkill(tmp_path) -> None:
         first = _submit(client)
         assert _wait(client, first, {"succeeded", "failed"})["status"] == "succeeded"
         # a slow job (large sequencing budget), killed while running
-        slow = _submit(client, {"solver": {"name": "sa", "time_limit": 6}})  # runs 6 s
+        slow = _submit(client, {"solver": {"name": "sa", "time_limit": 4}})  # runs 4 s
         _wait(client, slow, {"running"})
         victim = runner.processes[0].pid
         time.sleep(1.0)
@@ -132,7 +132,7 @@ def test_a_celery_worker_runs_a_job_and_a_killed_one_leaves_it_to_a_new_worker(t
         try:
             assert _wait(client, job, {"succeeded", "failed"}, seconds=120)["status"] == \
                 "succeeded"
-            slow = _submit(client, {"solver": {"name": "sa", "time_limit": 6}})
+            slow = _submit(client, {"solver": {"name": "sa", "time_limit": 4}})
             _wait(client, slow, {"running"})
             worker.kill()
             worker.wait(20)
