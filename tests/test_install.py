@@ -35,7 +35,7 @@ def _install(python: Path, requirement: str | Path, cwd: Path
     return _run(UV, "pip", "install", "-q", "--python", python, "-c", LOCK, requirement, cwd=cwd)
 
 
-@pytest.mark.slow
+@pytest.mark.slow(seconds=40)
 def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path: Path) -> None:
     """The wheel installed without extras in a fresh venv: no fastapi, `probepath example` and
     `probepath plan` work, and `probepath serve` names the extra to install; with the service

@@ -117,7 +117,7 @@ def test_a_bad_cell_in_a_job_is_refused_naming_the_field(client: TestClient) -> 
     assert r.status_code == 422 and "config.cell" in r.text and "unknown cell preset" in r.text
 
 
-@pytest.mark.slow
+@pytest.mark.slow(seconds=13)
 def test_a_cell_job_runs_on_a_celery_worker(tmp_path) -> None:
     """The same cell job through Redis and a real Celery worker process."""
     import os

@@ -86,6 +86,7 @@ def test_helpers_and_a_dead_helper_still_give_the_exact_matrix() -> None:
     assert np.array_equal(got.times, ref.times)
 
 
+@pytest.mark.slow(seconds=17)
 def test_a_large_job_on_two_celery_workers_succeeds(tmp_path) -> None:
     """With a distribution threshold of 0 every job shares its matrix; two real worker
     processes run it to success."""
@@ -110,6 +111,7 @@ def test_a_large_job_on_two_celery_workers_succeeds(tmp_path) -> None:
         assert len(plan["plan"]["sequence"]) >= 36
 
 
+@pytest.mark.slow(seconds=20)
 def test_scale_out_on_postgresql_redis_and_two_celery_workers_survives_a_sigkill(
         tmp_path) -> None:
     """The documented scale-out, all real: PostgreSQL, Redis, two `probepath worker`
@@ -177,6 +179,7 @@ def test_scale_out_on_postgresql_redis_and_two_celery_workers_survives_a_sigkill
         assert listed["total"] == 1 and listed["items"][0]["status"] == "succeeded"
 
 
+@pytest.mark.slow(seconds=25)
 def test_a_lazy_matrix_shares_its_candidate_legs_with_a_second_celery_worker(
         tmp_path) -> None:
     """On a lazy matrix the candidate graph's pairs are the helpers' unit of work: with two

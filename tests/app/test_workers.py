@@ -117,6 +117,7 @@ def _celery_worker(env: dict[str, str]) -> subprocess.Popen[bytes]:
 
 
 @pytest.mark.skipif(not _redis_up(), reason="Redis is not reachable on 127.0.0.1:6379")
+@pytest.mark.slow(seconds=26)
 def test_a_celery_worker_runs_a_job_and_a_killed_one_leaves_it_to_a_new_worker(tmp_path) -> None:
     """With runner=celery, a real `probepath worker` process on the local Redis runs the
     job the service queued; a worker killed during a job leaves it to finish once on a

@@ -181,7 +181,7 @@ def test_progress_into_a_log_is_a_line_per_stage_not_a_redraw_per_report() -> No
     assert len(tty.getvalue()) < 20_000  # redrawn at most every 0.2 s, not 1000 times
 
 
-@pytest.mark.slow
+@pytest.mark.slow(seconds=12)
 def test_the_example_in_its_fixture_plans_from_the_cli_with_no_contact(tmp_path,
                                                                        capsys) -> None:
     """`probepath example --fixture` writes the sill fixture's parts and the plan command;

@@ -69,8 +69,8 @@ def test_sedan_gltf_with_external_buffer_loads_at_car_size_z_up() -> None:
     assert body.frame == "mm, Z up (as given: units m, up y, no transform)"
 
 
-@pytest.mark.slow
 @needs_sedan
+@pytest.mark.slow(seconds=12)
 def test_sedan_plans_through_the_command_line(tmp_path) -> None:
     """`probepath plan --units m --up y` on the sedan with eight MPs on its flank, for a
     horizontal arm on that side, exits 0, measures all eight, the verifier finds no contact,
@@ -108,7 +108,7 @@ def test_sedan_plans_through_the_command_line(tmp_path) -> None:
 
 
 @pytest.mark.skipif(not DRIVAER.is_file(), reason="shared DrivAer data not present")
-@pytest.mark.slow
+@pytest.mark.slow(seconds=16)
 def test_drivaer_side_on_a_horizontal_arm_is_measured_and_replays_clean() -> None:
     """60 MPs sampled on the DrivAer body's -Y side (the paper's type mix), a horizontal arm
     on that side: at least 95% are measured and the verifier finds no contact. The body's

@@ -75,7 +75,7 @@ height = st.floats(-6.0, 12.0)
 @settings(max_examples=30, deadline=None)
 @given(st.sampled_from(["hole", "round", "square"]), coordinate, coordinate, height,
        coordinate, coordinate, height)
-@pytest.mark.slow
+@pytest.mark.slow(seconds=12)
 def test_a_segments_distance_from_the_sheet_is_what_brute_force_finds(
         kind: str, x0: float, y0: float, z0: float, x1: float, y1: float, z1: float) -> None:
     """For holes, round and square slots the exact distance of any segment from the sheet
