@@ -8,15 +8,21 @@ LOCK := requirements.lock
 
 .PHONY: serve test bench example web lock clean
 
-# The environment is made anew whenever the lock or pyproject.toml changes (venv --clear), so
+# The environment is made anew whenever the lock, pyproject.toml or this Makefile changes
+# (venv --clear), so
 # nothing an older lock installed stays behind. pip, setuptools and uv come from the lock too;
 # uv installs the rest (the same packages pip would, from the same lock, in seconds rather than
 # minutes), and the editable build uses the locked setuptools (no build isolation: an isolated
-# build would take the newest setuptools of the day).
-$(VENV)/.installed: pyproject.toml $(LOCK)
+# build would take the newest setuptools of the day). --compile-bytecode writes every module's
+# .pyc at install, as pip does and uv does not by default: where PYTHONDONTWRITEBYTECODE is set
+# (this project's machines), a venv without them compiles numpy, scipy, trimesh and the
+# service's stack anew in every interpreter (about 9 s against 3.5 s to import the planner
+# and the service), and the suite starts dozens (workers, fork servers, CLI runs, servers).
+$(VENV)/.installed: pyproject.toml $(LOCK) Makefile
 	$(PYTHON) -m venv --clear $(VENV)
 	$(PY) -m pip install -q -c $(LOCK) pip setuptools uv
-	$(VENV)/bin/uv pip install -q --python $(PY) -c $(LOCK) --no-build-isolation -e ".[service,dev]"
+	$(VENV)/bin/uv pip install -q --python $(PY) -c $(LOCK) --no-build-isolation \
+	  --compile-bytecode -e ".[service,dev]"
 	touch $@
 
 # The newest versions within pyproject.toml's ranges, for Python 3.11 and later on any platform
@@ -46,7 +52,7 @@ serve: $(VENV)/.installed web
 test: $(VENV)/.installed web
 	$(PY) -m ruff check planner app migrations tests bench
 	$(PY) -m mypy planner app
-	$(PY) -m pytest -n 2
+	$(PY) -m pytest -n 2 --maxschedchunk 1
 
 bench: $(VENV)/.installed
 	$(PY) bench/bench_matrix.py

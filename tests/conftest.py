@@ -17,7 +17,11 @@ def _order(item: pytest.Item) -> tuple[bool, float]:
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     """Slow tests first, the longest first (``@pytest.mark.slow(seconds=S)``: about S s on
-    two workers here), so that xdist's first round, which deals the tests out one by one in
-    turn, gives each worker a share of the long ones; otherwise in collected order (the sort
-    is stable)."""
+    two workers here); otherwise in collected order (the sort is stable).
+
+    ``make test`` passes ``--maxschedchunk 1``: xdist's load scheduler then hands each worker
+    one or two tests at a time as it frees up, so the long tests spread over both workers and
+    the short ones fill in at the end. (Without it the first round gives each worker a block
+    of consecutive tests: one worker took every slow test and ran 110 s after the other had
+    finished.)"""
     items.sort(key=_order)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import socket
@@ -19,6 +20,10 @@ ROOT = Path(__file__).resolve().parents[1]
 LOCK = ROOT / "requirements.lock"
 SUBSET = 6
 """MPs of the example planned from the installed wheel, by the CLI and by the service."""
+CONFIG = {"node_spacing": 10.0}
+"""The plans' configuration: the body's nodes 10 mm apart (4 by default: a million nodes
+for the example, 5 s of the 16 s the CLI's plan took): what is tested is that the installed
+wheel plans, not how it does on a fine mesh."""
 UV = Path(sys.executable).with_name("uv")
 """The lock's uv, beside this interpreter: it installs the same files pip would, in seconds
 where pip took minutes (the wheel and its locked dependencies are what is tested)."""
@@ -31,8 +36,11 @@ def _run(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
 
 def _install(python: Path, requirement: str | Path, cwd: Path
              ) -> subprocess.CompletedProcess[str]:
-    """``requirement`` installed into the venv of ``python``, constrained by the lock."""
-    return _run(UV, "pip", "install", "-q", "--python", python, "-c", LOCK, requirement, cwd=cwd)
+    """``requirement`` installed into the venv of ``python``, constrained by the lock, with
+    its modules compiled as pip compiles them (uv does not by default; where
+    PYTHONDONTWRITEBYTECODE is set, each command would compile its imports anew)."""
+    return _run(UV, "pip", "install", "-q", "--compile-bytecode", "--python", python, "-c", LOCK,
+                requirement, cwd=cwd)
 
 
 @pytest.mark.slow(seconds=40)
@@ -66,8 +74,10 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
     rows = (tmp_path / "ex" / "example_mps.csv").read_text().splitlines()
     assert len(rows) == 544
     (tmp_path / "ex" / "few.csv").write_text("\n".join(rows[:SUBSET + 1]) + "\n")
+    (tmp_path / "config.json").write_text(json.dumps(CONFIG))
     planned = _run(bin_dir / "probepath", "plan", tmp_path / "ex" / "example_body.stl",
-                   tmp_path / "ex" / "few.csv", "--time-limit", "1", "--bound-time", "1",
+                   tmp_path / "ex" / "few.csv", "--config", tmp_path / "config.json",
+                   "--time-limit", "1", "--bound-time", "1",
                    "--workers", "1", "-o", tmp_path / "plan", cwd=tmp_path)
     assert planned.returncode == 0, planned.stderr[-2000:]
     assert "total inspection time" in (tmp_path / "plan" / "summary.txt").read_text()
@@ -102,13 +112,14 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
         few = httpx.post(f"{base}/api/v1/bodies/{body}/mp-sets", timeout=30, json={
             "name": "few", "points": points[:SUBSET]}).json()["id"]
         job = httpx.post(f"{base}/api/v1/jobs", timeout=30, json={
-            "body_id": body, "mp_set_id": few,
+            "body_id": body, "mp_set_id": few, "config": CONFIG,
             "solver": {"time_limit": 1, "bound_seconds": 1}}).json()["id"]
         end = time.monotonic() + 600
         while (got := httpx.get(f"{base}/api/v1/jobs/{job}", timeout=10).json())["status"] in (
                 "queued", "running") and time.monotonic() < end:
             time.sleep(1)
         assert got["status"] == "succeeded", got
+        assert got["config"]["node_spacing"] == CONFIG["node_spacing"]
         dmis = httpx.get(f"{base}/api/v1/jobs/{job}/program.dms", timeout=30)
         assert dmis.text.startswith("DMISMN/")
     finally:

@@ -60,6 +60,27 @@ def _draw_path(ax: Any, axes: FloatArray, drawn_plan: Plan, name: str, colour: s
                    label="head rotations" if first else None)
 
 
+def _triangles(body: Body, extra: Sequence[tuple[str, Body, str]], axes: FloatArray) -> Any:
+    """The body's triangles (decimated to :data:`MAX_FACES`) and the ``extra`` meshes' in
+    their colours, projected on ``axes`` and ordered far to near: a PolyCollection."""
+    from matplotlib.collections import PolyCollection
+    from matplotlib.colors import to_rgba_array
+
+    faces = body.faces
+    if len(faces) > MAX_FACES:
+        faces = faces[np.linspace(0, len(faces) - 1, MAX_FACES).astype(int)]
+    meshes = [(body.vertices[faces], BODY_COLOUR), *((m.vertices[m.faces], c)
+                                                      for _, m, c in extra)]
+    tri = np.concatenate([t for t, _ in meshes]) @ axes.T  # (m, 3, 3) screen x, y, depth
+    # RGBA rows (m, 4) rather than m colour names, which matplotlib would parse one by one
+    palette = to_rgba_array([c for _, c in meshes], alpha=0.6)
+    colours = palette[np.repeat(np.arange(len(meshes)), [len(t) for t, _ in meshes])]
+    order = np.argsort(-tri[:, :, 2].mean(axis=1), kind="stable")  # far to near
+    # an (m, 3, 2) array, not a list: matplotlib's fast path makes its paths from one template
+    flat: Any = tri[order][:, :, :2]
+    return PolyCollection(flat, facecolors=colours[order], edgecolors="none")
+
+
 def render(body: Body | Scene, mps: MPSet, plan: Plan | None, view: View = "side",
            size: tuple[int, int] = (1600, 900), path_colour: str = "#333333",
            paths: Sequence[tuple[str, Plan, str]] = ()) -> bytes:
@@ -89,25 +110,14 @@ def render(body: Body | Scene, mps: MPSet, plan: Plan | None, view: View = "side
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        from matplotlib.collections import PolyCollection
     except ImportError as exc:  # pragma: no cover
         raise ImportError("pictures need matplotlib: pip install matplotlib") from exc
     axes = _axes(view)
     extra = drawn_meshes(body)
-    body = as_scene(body).body
-    faces = body.faces
-    if len(faces) > MAX_FACES:
-        faces = faces[np.linspace(0, len(faces) - 1, MAX_FACES).astype(int)]
-    meshes = [(body.vertices[faces], BODY_COLOUR), *((m.vertices[m.faces], c)
-                                                      for _, m, c in extra)]
-    tri = np.concatenate([t for t, _ in meshes]) @ axes.T  # (m, 3, 3) screen x, y, depth
-    colours = np.concatenate([np.full(len(t), c) for t, c in meshes])
-    order = np.argsort(-tri[:, :, 2].mean(axis=1), kind="stable")  # far to near
     dpi = 100
     fig = plt.figure(figsize=(size[0] / dpi, size[1] / dpi), dpi=dpi)
     ax = fig.add_axes((0.01, 0.01, 0.98, 0.94))
-    ax.add_collection(PolyCollection(list(tri[order][:, :, :2]), facecolors=colours[order],
-                                     edgecolors="none", alpha=0.6))
+    ax.add_collection(_triangles(as_scene(body).body, extra, axes))
     for label, colour in (("fixture", FIXTURE_COLOUR), ("table", TABLE_COLOUR)):
         if any(c == colour for _, _, c in extra):  # a legend entry for what is drawn
             ax.fill([], [], color=colour, alpha=0.6, label=label)
