@@ -16,7 +16,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
-from planner.config import CELL_PRESETS, CellConfig, CollisionMode, PlanConfig
+from planner.config import CELL_PRESETS, CellConfig, CollisionMode, MachineKind, PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.units import TESSELLATION, UNIT_SCALE, UP_AXES
 from planner.sequencing.params import SolverName
@@ -121,6 +121,10 @@ def _inputs(p: argparse.ArgumentParser) -> None:
                    help=f"STEP files: the largest distance of a triangle from the exact "
                    f"surface (default {TESSELLATION:g} mm)")
     p.add_argument("--config", type=Path, help="plan configuration (JSON or TOML)")
+    p.add_argument("--machine", choices=[k.value for k in MachineKind],
+                   help="the machine that carries the head: a bridge (vertical ram from "
+                   "above) or a horizontal arm (its ram from the side the MPs face most); "
+                   "overrides the config's machine.kind (default: the config's, bridge)")
     p.add_argument("--workers", type=int, help="processes for the matrix (default: all cores)")
 
 
@@ -187,6 +191,13 @@ def _load(args: argparse.Namespace) -> tuple[PlanConfig, Scene, MPSet]:
     from planner.io.mps import read_mps_file
 
     config = PlanConfig.from_file(args.config) if args.config else PlanConfig()
+    if args.machine is not None:
+        if getattr(args, "cell", None) or config.cell is not None:
+            raise InputError("machine", "a cell (--cell or the config's cell) places its own "
+                             "machines; give either --machine or a cell")
+        data = config.model_dump(mode="json")  # validated again: the ram must suit the kind
+        config = PlanConfig.from_dict({**data, "machine": {**data["machine"],
+                                                           "kind": args.machine}})
     body = load_body(args.body, units=args.units, transform=args.transform, up=args.up,
                      tessellation=args.tessellation)
     parts = tuple(_fixture_part(spec, args) for spec in args.fixture or [])

@@ -49,6 +49,40 @@ def test_bad_input_gives_exit_code_2_and_names_the_field(tmp_path, capsys) -> No
     assert "config.speed" in capsys.readouterr().err
 
 
+def test_machine_option_plans_for_that_kind_and_names_it_in_the_outputs(tmp_path) -> None:
+    """`--machine horizontal_arm` plans for a horizontal arm without a config file's say: the
+    plan, the DMIS header and the report name it; the default is the config's, a bridge."""
+    mesh, csv, cfg = _files(tmp_path)
+    for kind in ("horizontal_arm", None):
+        out = tmp_path / f"out-{kind}"
+        args = ["plan", str(mesh), str(csv), "--config", str(cfg), "--workers", "1",
+                "--time-limit", "0.5", "--bound-time", "0.5", "-o", str(out)]
+        assert main(args + (["--machine", kind] if kind else [])) == 0
+        data = json.loads((out / "plan.json").read_text())
+        expected = kind or "bridge"
+        assert data["machine"]["kind"] == expected
+        header = [line for line in (out / "program.dms").read_text().splitlines()
+                  if line.startswith("$$ machine ")]
+        assert header and header[0].startswith(f"$$ machine {expected},")
+
+
+def test_an_unknown_machine_or_one_beside_a_cell_is_refused_naming_the_option(
+        tmp_path, capsys) -> None:
+    """An unknown kind exits 2 listing the kinds; --machine with --cell exits 2 naming
+    `machine` (the cell places its own machines), and nothing is written."""
+    mesh, csv, cfg = _files(tmp_path)
+    out = tmp_path / "out"
+    with pytest.raises(SystemExit) as exc:
+        main(["plan", str(mesh), str(csv), "--machine", "gantry", "-o", str(out)])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert "--machine" in err and "bridge" in err and "horizontal_arm" in err
+    assert main(["plan", str(mesh), str(csv), "--config", str(cfg), "--machine", "bridge",
+                 "--cell", "two-arms", "-o", str(out)]) == 2
+    assert "machine" in capsys.readouterr().err
+    assert not out.exists()
+
+
 @pytest.mark.slow
 def test_compare_prints_every_solver(tmp_path, capsys) -> None:
     """`probepath compare` prints a row per solver with cost, runtime and gap."""
