@@ -49,10 +49,15 @@ web: app/static/view.js
 serve: $(VENV)/.installed web
 	$(VENV)/bin/probepath serve
 
+# mypy (about 20 s on one core) runs beside the suite, which leaves a core idle about a quarter
+# of its time (its tests wait on servers, workers and subprocesses); its report is printed
+# after the suite's, and either failing fails the target.
 test: $(VENV)/.installed web
 	$(PY) -m ruff check planner app migrations tests bench
-	$(PY) -m mypy planner app
-	$(PY) -m pytest -n 2 --maxschedchunk 1
+	@$(PY) -m mypy planner app > $(VENV)/mypy.log 2>&1 & mypy=$$!; \
+	  $(PY) -m pytest -n 2 --maxschedchunk 1; tests=$$?; \
+	  wait $$mypy; typed=$$?; echo "mypy planner app:"; cat $(VENV)/mypy.log; \
+	  [ $$tests -eq 0 ] && [ $$typed -eq 0 ]
 
 bench: $(VENV)/.installed
 	$(PY) bench/bench_matrix.py
