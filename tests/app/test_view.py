@@ -30,9 +30,11 @@ def _free_port() -> int:
         return int(s.getsockname()[1])
 
 
-def _view(tmp_path: Path, job: str) -> tuple[dict[str, str], Path, str]:
+def _view(tmp_path: Path, job: str, screenshot: bool = True
+          ) -> tuple[dict[str, str], Path, str]:
     """The job's view page in headless Chromium: the body tag's data attributes, a
-    screenshot, and the page's DOM."""
+    screenshot (a second Chromium run, skipped when ``screenshot`` is False), and the
+    page's DOM."""
     port = _free_port()
     # the service in a thread of this process (its own HTTP server on a port, as `probepath
     # serve` runs it; the served process itself is tested in test_cli and test_concurrency)
@@ -58,8 +60,9 @@ def _view(tmp_path: Path, job: str) -> tuple[dict[str, str], Path, str]:
         dom = subprocess.run([CHROMIUM, *flags, "--dump-dom", url], capture_output=True,
                              text=True, timeout=120).stdout
         shot = tmp_path / "view.png"
-        subprocess.run([CHROMIUM, *flags, f"--screenshot={shot}", url], capture_output=True,
-                       timeout=120)
+        if screenshot:
+            subprocess.run([CHROMIUM, *flags, f"--screenshot={shot}", url],
+                           capture_output=True, timeout=120)
     finally:
         server.should_exit = True
         serving.join(20)
@@ -107,7 +110,7 @@ def test_a_cells_view_draws_each_arms_path_in_its_colour(tmp_path) -> None:
         job = submit_cell_job(c)
         work_loop(s, "w", once=True)
         scene = c.get(f"/api/v1/jobs/{job}/scene.json").json()
-    attrs, _, dom = _view(tmp_path, job)
+    attrs, _, dom = _view(tmp_path, job, screenshot=False)
     assert attrs.get("ready") == "1", attrs
     assert int(attrs["legs"]) == len(scene["legs"]) > 0
     assert attrs["machines"] == ",".join(f"{m['name']}:{m['colour']}"
