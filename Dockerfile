@@ -16,6 +16,9 @@ RUN pip install --no-cache-dir -c /wheels/requirements.lock "$(ls /wheels/probep
  && rm -rf /wheels
 USER probepath
 WORKDIR /home/probepath
+# the numba kernels compiled once, into this user's cache (site-packages is not theirs to
+# write): otherwise each worker process of the service compiles them on its first job (30 s)
+RUN python -m planner.kernels
 ENV PROBEPATH_DATA_DIR=/home/probepath/data PROBEPATH_HOST=0.0.0.0
 EXPOSE 8000
 CMD ["probepath", "serve"]

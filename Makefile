@@ -49,13 +49,22 @@ web: app/static/view.js
 serve: $(VENV)/.installed web
 	$(VENV)/bin/probepath serve
 
-# mypy (about 20 s on one core) runs beside the suite, which leaves a core idle about a quarter
-# of its time (its tests wait on servers, workers and subprocesses); its report is printed
-# after the suite's, and either failing fails the target.
+# mypy (about 20 s on one core) runs beside the kernels' compilation and the suite; its report
+# is printed after the suite's, and either failing fails the target.
+# - PYTHONDONTWRITEBYTECODE (set on this project's machines) is unset: with it, every process
+#   the suite starts (workers, fork servers, CLI runs, servers, Celery workers) compiled the
+#   planner and the service from source, and pytest rewrote the asserts of every plugin
+#   module it loads (hypothesis's, schemathesis's: 420 modules, 7 s a worker) and kept none.
+# - `python -m planner.kernels` compiles the numba kernels once into their cache (30 s on one
+#   core): on a new clone each of the suite's processes otherwise compiled them itself.
+# - Three pytest-xdist workers on two cores: the tests wait on servers, workers, leases and
+#   subprocesses for a fifth of their time, which the third fills. `--dist loadgroup` keeps
+#   the tests that share a module-scoped fixture on one worker (tests/conftest.py).
 test: $(VENV)/.installed web
 	$(PY) -m ruff check planner app migrations tests bench
 	@$(PY) -m mypy planner app > $(VENV)/mypy.log 2>&1 & mypy=$$!; \
-	  $(PY) -m pytest -n 2 --maxschedchunk 1; tests=$$?; \
+	  export PYTHONDONTWRITEBYTECODE=; $(PY) -m planner.kernels && \
+	  $(PY) -m pytest -n 3 --dist loadgroup; tests=$$?; \
 	  wait $$mypy; typed=$$?; echo "mypy planner app:"; cat $(VENV)/mypy.log; \
 	  [ $$tests -eq 0 ] && [ $$typed -eq 0 ]
 

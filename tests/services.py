@@ -3,7 +3,9 @@
 `make test` runs the suite in two worker processes (pytest-xdist). Tests that reset a database
 or flush a Redis database must not meet the other worker's: each worker gets its own
 PostgreSQL database (``test`` for the first, ``test_gw1`` for the second, made on first use)
-and its own Redis database numbers (a test names a slot, each worker has its own block).
+and its own Redis database numbers (a test names a slot, each worker has its own block; a
+worker runs one test at a time, so tests may share a slot when each starts from an empty one:
+:func:`fresh_redis_url`).
 """
 
 from __future__ import annotations
@@ -13,7 +15,8 @@ import os
 from sqlalchemy import create_engine, text
 
 PG_SERVER = "postgresql+psycopg://postgres@127.0.0.1:5432"
-REDIS_SLOTS = 6  # the Redis databases one worker may use (tests name slots 0 to 5)
+REDIS_SLOTS = 4  # the Redis databases one worker may use (tests name slots 0 to 3): four
+# workers fit in Redis's 16
 REDIS_DATABASES = 16  # Redis's default
 
 
@@ -53,7 +56,7 @@ def reset_postgres() -> None:
 
 
 def redis_url(slot: int) -> str:
-    """This worker's Redis database for `slot` (0 to 5): the top block of 16 for worker 0."""
+    """This worker's Redis database for `slot` (0 to 3): the top block of 16 for worker 0."""
     if not 0 <= slot < REDIS_SLOTS:
         raise ValueError(f"slot must be in 0..{REDIS_SLOTS - 1}, got {slot}")
     db = REDIS_DATABASES - 1 - slot - REDIS_SLOTS * worker_index()
@@ -62,3 +65,13 @@ def redis_url(slot: int) -> str:
                            f"{worker_index()} (run the suite with at most "
                            f"{REDIS_DATABASES // REDIS_SLOTS} workers)")
     return f"redis://127.0.0.1:6379/{db}"
+
+
+def fresh_redis_url(slot: int) -> str:
+    """:func:`redis_url` of `slot`, emptied first (nothing an earlier test queued there is
+    left for this test's workers)."""
+    import redis
+
+    url = redis_url(slot)
+    redis.Redis.from_url(url).flushdb()
+    return url

@@ -12,7 +12,7 @@ from fastapi.testclient import TestClient
 
 from app.jobs.execution import work_loop
 from app.settings import Settings
-from tests.services import redis_url
+from tests.services import fresh_redis_url
 
 PROBLEM = "application/problem+json"
 MPS = [{"id": "L1", "type": "surface", "x": -50, "y": -150, "z": 100, "i": 0, "j": -1, "k": 0},
@@ -130,7 +130,7 @@ def test_a_cell_job_runs_on_a_celery_worker(tmp_path) -> None:
     from tests.app.test_workers import _redis_up, _wait
     if not _redis_up():
         pytest.skip("Redis is not reachable")
-    broker = redis_url(5)
+    broker = fresh_redis_url(0)
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
            "PROBEPATH_BROKER_URL": broker, "PROBEPATH_SEED_EXAMPLE": "0"}
     s = Settings(data_dir=tmp_path, runner="celery", broker_url=broker, seed_example=False)

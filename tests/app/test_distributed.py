@@ -24,7 +24,7 @@ from planner.points import MPSet
 from tests.app.conftest import upload_body
 from tests.app.test_workers import _redis_up, _wait
 from tests.scenes import mp, plate_with_wall
-from tests.services import redis_url
+from tests.services import fresh_redis_url, redis_url
 
 pytestmark = [pytest.mark.skipif(not _redis_up(), reason="Redis is not reachable"),
               pytest.mark.slow]
@@ -58,6 +58,7 @@ def _run_on_celery_workers(client: TestClient, job: str, env: dict[str, str],
 def test_helpers_and_a_dead_helper_still_give_the_exact_matrix() -> None:
     """One helper thread takes chunks honestly, another takes one and dies; the
     coordinator re-queues the lost chunk after the lease and the matrix equals the local one."""
+    fresh_redis_url(1)
     body, mps = plate_with_wall(30.0), _grid_mps(30)
     checker = prepare(body, CFG)
     ref = build_time_matrix(checker, mps, CFG, workers=1)
@@ -90,10 +91,11 @@ def test_helpers_and_a_dead_helper_still_give_the_exact_matrix() -> None:
 def test_a_large_job_on_two_celery_workers_succeeds(tmp_path) -> None:
     """With a distribution threshold of 0 every job shares its matrix; two real worker
     processes run it to success."""
+    broker = fresh_redis_url(2)
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
-           "PROBEPATH_BROKER_URL": redis_url(2), "PROBEPATH_SEED_EXAMPLE": "0",
+           "PROBEPATH_BROKER_URL": broker, "PROBEPATH_SEED_EXAMPLE": "0",
            "PROBEPATH_DISTRIBUTE_PAIRS": "0", "PROBEPATH_CHUNK_HELPERS": "2"}
-    s = Settings(data_dir=tmp_path, runner="celery", broker_url=redis_url(2),
+    s = Settings(data_dir=tmp_path, runner="celery", broker_url=broker,
                  seed_example=False)
     with TestClient(create_app(s)) as client:
         body = upload_body(client)
@@ -124,8 +126,7 @@ def test_scale_out_on_postgresql_redis_and_two_celery_workers_survives_a_sigkill
     if not _postgres_up():
         pytest.skip("PostgreSQL is not reachable on 127.0.0.1:5432")
     _reset_postgres()
-    broker = redis_url(3)
-    redis_lib.Redis.from_url(broker).flushdb()
+    broker = fresh_redis_url(3)
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
            "PROBEPATH_BROKER_URL": broker, "PROBEPATH_SEED_EXAMPLE": "0",
            "PROBEPATH_DATABASE_URL": PG_URL, "PROBEPATH_DISTRIBUTE_PAIRS": "0",
@@ -185,8 +186,7 @@ def test_a_lazy_matrix_shares_its_candidate_legs_with_a_second_celery_worker(
     """On a lazy matrix the candidate graph's pairs are the helpers' unit of work: with two
     real worker processes both compute candidate legs (the ledger counts them per
     process), and the job succeeds having computed a fraction of the pairs."""
-    broker = redis_url(4)
-    redis_lib.Redis.from_url(broker).flushdb()
+    broker = fresh_redis_url(1)
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
            "PROBEPATH_BROKER_URL": broker, "PROBEPATH_SEED_EXAMPLE": "0",
            "PROBEPATH_DISTRIBUTE_PAIRS": "0", "PROBEPATH_CHUNK_HELPERS": "2"}

@@ -28,6 +28,23 @@ _client.__enter__()  # run the lifespan once: migrations, state
 schema = schemathesis.openapi.from_asgi("/openapi.json", APP)
 
 
+@pytest.fixture
+def app_schema(request: pytest.FixtureRequest) -> schemathesis.BaseSchema:
+    """The service's OpenAPI document, for the lazy loader below."""
+    # schemathesis's lazy loader reads and renames the item's `_nodeid` (for its subtests'
+    # reports), an attribute pytest 9 no longer has (it keeps the id in `_id`, as the
+    # `nodeid` property): the loader gets one holding the same id, and pytest's reports
+    # still read the property
+    request.node._nodeid = request.node.nodeid
+    return schema
+
+
+# Loaded when the test runs, not when the suite is collected: parametrizing the schema itself
+# builds every operation's coverage-phase cases at collection, about 6 s in each xdist worker
+# (all collect the whole suite; one runs the test).
+lazy_schema = schemathesis.pytest.from_fixture("app_schema")
+
+
 @functools.cache
 def seeded() -> dict[str, str]:
     """A stored plate with real MPs (made on first use, not while the suite is collected:
@@ -38,9 +55,9 @@ def seeded() -> dict[str, str]:
         f"/api/v1/bodies/{plate}/mp-sets", json={"name": "m", "points": MPS}).json()["id"]}
 
 
-@schema.parametrize()
 @settings(max_examples=25, deadline=None, derandomize=True,
-          suppress_health_check=list(HealthCheck))
+          suppress_health_check=list(HealthCheck))  # outside: the lazy loader reads it there
+@lazy_schema.parametrize()
 def test_no_5xx_and_every_response_matches_its_schema(case) -> None:
     """Generated requests never get a 5xx; status codes, content types and bodies are the
     ones the OpenAPI document declares. (Schema-valid requests may still be refused: a

@@ -14,7 +14,7 @@ from fastapi.testclient import TestClient
 from app.main import create_app
 from app.settings import Settings
 from tests.app.conftest import add_mps, upload_body
-from tests.services import redis_url
+from tests.services import fresh_redis_url
 
 pytestmark = pytest.mark.slow
 
@@ -122,10 +122,11 @@ def test_a_celery_worker_runs_a_job_and_a_killed_one_leaves_it_to_a_new_worker(t
     """With runner=celery, a real `probepath worker` process on the local Redis runs the
     job the service queued; a worker killed during a job leaves it to finish once on a
     restarted worker (the service sends it again after the lease)."""
+    broker = fresh_redis_url(0)
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_RUNNER": "celery",
-           "PROBEPATH_BROKER_URL": redis_url(0),
+           "PROBEPATH_BROKER_URL": broker,
            "PROBEPATH_SEED_EXAMPLE": "false", "PROBEPATH_JOB_LEASE_SECONDS": "3"}
-    s = Settings(data_dir=tmp_path, runner="celery", broker_url=redis_url(0),
+    s = Settings(data_dir=tmp_path, runner="celery", broker_url=broker,
                  seed_example=False, job_lease_seconds=3)
     with TestClient(create_app(s)) as client:
         job = _submit(client)

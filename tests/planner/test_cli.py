@@ -221,7 +221,8 @@ def test_the_example_in_its_fixture_plans_from_the_cli_with_no_contact(tmp_path,
     """`probepath example --fixture` writes the sill fixture's parts and the plan command;
     planning the MPs nearest the first locator with them and the table: exit 0, the verifier
     finds no contact against body or fixture, and plan.json, the program and the report name
-    every part. A bad fixture option exits 2 naming the file."""
+    every part. A bad fixture option exits 2 naming the file. (The body's nodes 10 mm apart,
+    not 4: 2 s of preparation rather than 12; the verifier, which uses no nodes, judges.)"""
     import re
 
     from planner.io.mps import read_mps_file
@@ -240,8 +241,11 @@ def test_the_example_in_its_fixture_plans_from_the_cli_with_no_contact(tmp_path,
     write_mps_csv(MPSet([m.model_dump(exclude_none=True) for m in near]), csv)
     out = tmp_path / "out"
     fixture = [a for f in files for a in ("--fixture", f)]
+    config = tmp_path / "config.toml"
+    config.write_text("node_spacing = 10.0\n")
     assert main(["plan", str(tmp_path / "example_body.stl"), str(csv), "--table-z", table,
-                 *fixture, "--time-limit", "1", "--bound-time", "1", "-o", str(out)]) == 0
+                 *fixture, "--config", str(config), "--time-limit", "1", "--bound-time", "1",
+                 "-o", str(out)]) == 0
     data = json.loads((out / "plan.json").read_text())
     assert data["verification"]["contacts"] == []
     assert min(data["verification"]["fixture_distance"].values()) > 0

@@ -125,7 +125,10 @@ def test_drivaer_side_on_a_horizontal_arm_is_measured_and_replays_clean() -> Non
     config = PlanConfig(machine={"kind": "horizontal_arm"}, node_spacing=10.0,
                         home=(float((lo[0] + hi[0]) / 2), float(lo[1] - 800),
                               float(hi[2] + 300)))
-    result = plan(Problem(body, mps), config, stop=MaxRuntime(1), workers=2)
+    # one process: the pools' start-up (each imports the planner) costs more CPU than it
+    # saves on 60 MPs, beside the suite's other workers (tests/planner/test_parallel.py
+    # tests the pools)
+    result = plan(Problem(body, mps), config, stop=MaxRuntime(1), workers=1)
     assert result.plan.summary.measured >= 0.95 * len(mps), result.plan.summary.inaccessible
     assert result.verification["contacts"] == []
     assert result.machine["kind"] == "horizontal_arm"

@@ -57,7 +57,9 @@ TREES: dict[str, cKDTree] = {}
 
 
 def _brute(kind: str, a: np.ndarray, b: np.ndarray) -> float:
-    tree = TREES.setdefault(kind, _surface_samples(kind))
+    if kind not in TREES:  # built once per kind (0.6 s each; a query takes 0.04 s)
+        TREES[kind] = _surface_samples(kind)
+    tree = TREES[kind]
     u = np.linspace(0.0, 1.0, 601)[:, None]
     points = a + u * (b - a)
     inside = (points[:, 2] <= 0) & (points[:, 2] >= -THICKNESS) & _outside(
@@ -75,7 +77,7 @@ height = st.floats(-6.0, 12.0)
 @settings(max_examples=30, deadline=None)
 @given(st.sampled_from(["hole", "round", "square"]), coordinate, coordinate, height,
        coordinate, coordinate, height)
-@pytest.mark.slow(seconds=12)
+@pytest.mark.slow(seconds=3)
 def test_a_segments_distance_from_the_sheet_is_what_brute_force_finds(
         kind: str, x0: float, y0: float, z0: float, x1: float, y1: float, z1: float) -> None:
     """For holes, round and square slots the exact distance of any segment from the sheet

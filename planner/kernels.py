@@ -1,0 +1,52 @@
+"""The planner's numba kernels compiled ahead of a run: ``python -m planner.kernels``.
+
+The kernels (the DSV node test, the local-path search, the bounds and the paper's
+metaheuristics) are compiled the first time a process calls them, about 30 s on one core
+here, and cached beside their modules (``__pycache__``, ``numba.njit(cache=True)``); a later
+process loads them from there in well under a second. Until the cache exists every new process
+compiles them itself: each worker of a test run or of the service, each command-line plan.
+Running this once after installing (the Dockerfile does; ``make test`` does before the suite)
+writes the cache. Numba compiles on first call only, so the kernels are reached here the way
+a plan reaches them: a three-MP plan of a plate with a wall, every solver compared.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import trimesh
+
+
+def compile_kernels() -> float:
+    """Plan a small scene through every stage and solver once, in this process.
+
+    Returns
+    -------
+    float
+        Seconds it took (about 30 on a cold cache, 1 to 2 on a warm one).
+    """
+    from planner.config import PlanConfig
+    from planner.geometry.body import body_from_arrays
+    from planner.pipeline import Problem, plan
+    from planner.points import MPSet
+    from planner.sequencing import MaxIterations
+
+    start = time.perf_counter()
+    plate = trimesh.creation.box((200.0, 100.0, 2.0))
+    plate.apply_translation((100.0, 0.0, -1.0))
+    wall = trimesh.creation.box((4.0, 100.0, 30.0))
+    wall.apply_translation((102.0, 0.0, 15.0))
+    both = trimesh.util.concatenate([plate, wall])
+    body = body_from_arrays(np.asarray(both.vertices), np.asarray(both.faces))
+    mps = MPSet([{"id": id_, "type": "surface", "x": x, "y": 0.0, "z": z,
+                  "i": i, "j": 0.0, "k": k}
+                 for id_, x, z, i, k in (("A", 50.0, 0.0, 0.0, 1.0), ("B", 150.0, 0.0, 0.0, 1.0),
+                                          ("W", 100.0, 15.0, -1.0, 0.0))])
+    plan(Problem(body, mps), PlanConfig(home=(100.0, 0.0, 300.0)), stop=MaxIterations(10),
+         workers=1, compare_seconds=0.2)
+    return time.perf_counter() - start
+
+
+if __name__ == "__main__":
+    print(f"planner kernels compiled or loaded in {compile_kernels():.1f} s")
