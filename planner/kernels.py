@@ -37,8 +37,8 @@ def compile_kernels() -> float:
     plate.apply_translation((100.0, 0.0, -1.0))
     wall = trimesh.creation.box((4.0, 100.0, 30.0))
     wall.apply_translation((102.0, 0.0, 15.0))
-    both = trimesh.util.concatenate([plate, wall])
-    body = body_from_arrays(np.asarray(both.vertices), np.asarray(both.faces))
+    body = body_from_arrays(np.vstack([plate.vertices, wall.vertices]),
+                            np.vstack([plate.faces, wall.faces + len(plate.vertices)]))
     mps = MPSet([{"id": id_, "type": "surface", "x": x, "y": 0.0, "z": z,
                   "i": i, "j": 0.0, "k": k}
                  for id_, x, z, i, k in (("A", 50.0, 0.0, 0.0, 1.0), ("B", 150.0, 0.0, 0.0, 1.0),
