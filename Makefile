@@ -13,16 +13,17 @@ LOCK := requirements.lock
 # nothing an older lock installed stays behind. pip, setuptools and uv come from the lock too;
 # uv installs the rest (the same packages pip would, from the same lock, in seconds rather than
 # minutes), and the editable build uses the locked setuptools (no build isolation: an isolated
-# build would take the newest setuptools of the day). --compile-bytecode writes every module's
-# .pyc at install, as pip does and uv does not by default: where PYTHONDONTWRITEBYTECODE is set
-# (this project's machines), a venv without them compiles numpy, scipy, trimesh and the
-# service's stack anew in every interpreter (about 9 s against 3.5 s to import the planner
-# and the service), and the suite starts dozens (workers, fork servers, CLI runs, servers).
+# build would take the newest setuptools of the day). Modules are compiled to bytecode as they
+# are first imported, not at install: where PYTHONDONTWRITEBYTECODE is set (this project's
+# machines) the targets below unset it, or every interpreter would compile numpy, scipy,
+# trimesh and the service's stack anew (9 s against 3.5 s to import the planner and the
+# service); compiling the whole venv at install (uv's --compile-bytecode) took 20 s on both
+# cores, mostly for modules nothing imports.
 $(VENV)/.installed: pyproject.toml $(LOCK) Makefile
 	$(PYTHON) -m venv --clear $(VENV)
 	$(PY) -m pip install -q -c $(LOCK) pip setuptools uv
 	$(VENV)/bin/uv pip install -q --python $(PY) -c $(LOCK) --no-build-isolation \
-	  --compile-bytecode -e ".[service,dev]"
+	  -e ".[service,dev]"
 	touch $@
 
 # The newest versions within pyproject.toml's ranges, for Python 3.11 and later on any platform
@@ -47,14 +48,14 @@ app/static/view.js: web/package.json web/package-lock.json web/src/view.js
 web: app/static/view.js
 
 serve: $(VENV)/.installed web
-	$(VENV)/bin/probepath serve
+	PYTHONDONTWRITEBYTECODE= $(VENV)/bin/probepath serve
 
 # mypy (about 20 s on one core) runs beside the kernels' compilation and the suite; its report
 # is printed after the suite's, and either failing fails the target.
 # - PYTHONDONTWRITEBYTECODE (set on this project's machines) is unset: with it, every process
-#   the suite starts (workers, fork servers, CLI runs, servers, Celery workers) compiled the
-#   planner and the service from source, and pytest rewrote the asserts of every plugin
-#   module it loads (hypothesis's, schemathesis's: 420 modules, 7 s a worker) and kept none.
+#   the suite starts (workers, fork servers, CLI runs, servers, Celery workers) compiled its
+#   imports from source, and pytest rewrote the asserts of every plugin module it loads
+#   (hypothesis's, schemathesis's: 420 modules, 7 s a worker) and kept none.
 # - `python -m planner.kernels` compiles the numba kernels once into their cache (30 s on one
 #   core): on a new clone each of the suite's processes otherwise compiled them itself.
 # - Three pytest-xdist workers on two cores: the tests wait on servers, workers, leases and
@@ -69,10 +70,10 @@ test: $(VENV)/.installed web
 	  [ $$tests -eq 0 ] && [ $$typed -eq 0 ]
 
 bench: $(VENV)/.installed
-	$(PY) bench/bench_matrix.py
+	PYTHONDONTWRITEBYTECODE= $(PY) bench/bench_matrix.py
 
 example: $(VENV)/.installed
-	$(VENV)/bin/probepath example -o examples/out
+	PYTHONDONTWRITEBYTECODE= $(VENV)/bin/probepath example -o examples/out
 
 clean:
 	rm -rf $(VENV) $(VENV)-lock .pytest_cache .mypy_cache .ruff_cache

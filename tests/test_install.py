@@ -29,17 +29,22 @@ UV = Path(sys.executable).with_name("uv")
 where pip took minutes (the wheel and its locked dependencies are what is tested)."""
 
 
+# Bytecode written as modules are first imported (where PYTHONDONTWRITEBYTECODE is set, as on
+# this project's machines, each command would compile its imports anew): the CLI's plan, the
+# server and its worker import a fraction of what is installed, and compiling all of it at
+# install (uv's --compile-bytecode) took 15 s more CPU than the whole test saves.
+BYTECODE = {"PYTHONDONTWRITEBYTECODE": ""}
+
+
 def _run(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
     return subprocess.run([str(a) for a in args], capture_output=True, text=True, cwd=cwd,
-                          timeout=900)
+                          timeout=900, env={**os.environ, **BYTECODE})
 
 
 def _install(python: Path, requirement: str | Path, cwd: Path
              ) -> subprocess.CompletedProcess[str]:
-    """``requirement`` installed into the venv of ``python``, constrained by the lock, with
-    its modules compiled as pip compiles them (uv does not by default; where
-    PYTHONDONTWRITEBYTECODE is set, each command would compile its imports anew)."""
-    return _run(UV, "pip", "install", "-q", "--compile-bytecode", "--python", python, "-c", LOCK,
+    """``requirement`` installed into the venv of ``python``, constrained by the lock."""
+    return _run(UV, "pip", "install", "-q", "--python", python, "-c", LOCK,
                 requirement, cwd=cwd)
 
 
@@ -93,7 +98,8 @@ def test_the_wheel_without_extras_plans_the_example_and_has_no_service(tmp_path:
     port = _free_port()
     empty = tmp_path / "empty"  # nothing of the source tree beside it
     empty.mkdir()
-    env = {**os.environ, "PROBEPATH_DATA_DIR": str(empty / "data"), "PROBEPATH_WORKERS": "1",
+    env = {**os.environ, **BYTECODE, "PROBEPATH_DATA_DIR": str(empty / "data"),
+           "PROBEPATH_WORKERS": "1",
            "PROBEPATH_SEED_EXAMPLE": "1", "PYTHONPATH": ""}
     server = subprocess.Popen([bin_dir / "probepath", "serve", "--port", str(port)], env=env,
                               cwd=empty, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
