@@ -57,7 +57,8 @@ serve: $(VENV)/.installed web
 #   imports from source, and pytest rewrote the asserts of every plugin module it loads
 #   (hypothesis's, schemathesis's: 420 modules, 7 s a worker) and kept none.
 # - `python -m planner.kernels` compiles the numba kernels once into their cache (30 s on one
-#   core): on a new clone each of the suite's processes otherwise compiled them itself.
+#   core, 17 s in its two processes): on a new clone each of the suite's processes otherwise
+#   compiled them itself.
 # - Three pytest-xdist workers on two cores: the tests wait on servers, workers, leases and
 #   subprocesses for a fifth of their time, which the third fills. `--dist loadgroup` keeps
 #   the tests that share a module-scoped fixture on one worker (tests/conftest.py).
