@@ -59,14 +59,15 @@ serve: $(VENV)/.installed web
 # - `python -m planner.kernels` compiles the numba kernels once into their cache (30 s on one
 #   core, 17 s in its two processes): on a new clone each of the suite's processes otherwise
 #   compiled them itself.
-# - Three pytest-xdist workers on two cores: the tests wait on servers, workers, leases and
-#   subprocesses for a fifth of their time, which the third fills. `--dist loadgroup` keeps
-#   the tests that share a module-scoped fixture on one worker (tests/conftest.py).
+# - Two pytest-xdist workers, one a core (three took 338 s against 345 s on two, the same
+#   tree and caches in one sitting, with 30 s more CPU: the suite is CPU-bound), with
+#   `--dist loadgroup`: the tests that share a module-scoped fixture run on one worker, the
+#   rest are handed out one or two at a time, slow ones first (tests/conftest.py).
 test: $(VENV)/.installed web
 	$(PY) -m ruff check planner app migrations tests bench
 	@$(PY) -m mypy planner app > $(VENV)/mypy.log 2>&1 & mypy=$$!; \
 	  export PYTHONDONTWRITEBYTECODE=; $(PY) -m planner.kernels && \
-	  $(PY) -m pytest -n 3 --dist loadgroup; tests=$$?; \
+	  $(PY) -m pytest -n 2 --dist loadgroup; tests=$$?; \
 	  wait $$mypy; typed=$$?; echo "mypy planner app:"; cat $(VENV)/mypy.log; \
 	  [ $$tests -eq 0 ] && [ $$typed -eq 0 ]
 

@@ -1,7 +1,7 @@
 """The suite's order and its grouping over pytest-xdist workers.
 
-``make test`` runs the suite on three pytest-xdist workers with ``--dist loadgroup``: a long
-test started last would keep one worker busy after the others have finished, and a
+``make test`` runs the suite on two pytest-xdist workers with ``--dist loadgroup``: a long
+test started last would keep one worker busy after the other has finished, and a
 module-scoped fixture (a served process, a plan) is set up once in every worker that runs one
 of its module's tests (tests/services.py gives each worker its own databases).
 """
@@ -25,7 +25,7 @@ def _module_fixture(item: pytest.Item) -> bool:
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     """Slow tests first, the longest first (``@pytest.mark.slow(seconds=S)``: about S s on
-    three workers here); otherwise in collected order (the sort is stable). The tests of a
+    the suite's workers here); otherwise in collected order (the sort is stable). The tests of a
     module that share a module-scoped fixture go to one worker (an ``xdist_group`` named
     after the module), which sets it up once.
 

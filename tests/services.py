@@ -1,8 +1,9 @@
 """The local PostgreSQL and Redis, one share of each per pytest-xdist worker.
 
-`make test` runs the suite in two worker processes (pytest-xdist). Tests that reset a database
-or flush a Redis database must not meet the other worker's: each worker gets its own
-PostgreSQL database (``test`` for the first, ``test_gw1`` for the second, made on first use)
+`make test` runs the suite in two worker processes (pytest-xdist). Tests that reset a
+database or flush a Redis database must not meet another worker's: each worker gets its own
+PostgreSQL database (``test`` for the first, ``test_gw1`` and so on for the others, made on
+first use)
 and its own Redis database numbers (a test names a slot, each worker has its own block; a
 worker runs one test at a time, so tests may share a slot when each starts from an empty one:
 :func:`fresh_redis_url`).
@@ -15,7 +16,7 @@ import os
 from sqlalchemy import create_engine, text
 
 PG_SERVER = "postgresql+psycopg://postgres@127.0.0.1:5432"
-REDIS_SLOTS = 4  # the Redis databases one worker may use (tests name slots 0 to 3): four
+REDIS_SLOTS = 4  # the Redis databases one worker may use (tests name slots 0 to 3): up to four
 # workers fit in Redis's 16
 REDIS_DATABASES = 16  # Redis's default
 
