@@ -59,15 +59,16 @@ serve: $(VENV)/.installed web
 # - `python -m planner.kernels` compiles the numba kernels once into their cache (30 s on one
 #   core, 17 s in its two processes): on a new clone each of the suite's processes otherwise
 #   compiled them itself.
-# - Two pytest-xdist workers, one a core (three took 338 s against 345 s on two, the same
-#   tree and caches in one sitting, with 30 s more CPU: the suite is CPU-bound), with
+# - Three pytest-xdist workers on two cores: on a clean clone's CI run the suite took 5 min 13 s
+#   and 5 min 23 s on three, 5 min 55 s on two (2026-12-22; with every cache warm, 338 s and
+#   345 s: the third fills the first minutes, when modules are compiled and servers start).
 #   `--dist loadgroup`: the tests that share a module-scoped fixture run on one worker, the
 #   rest are handed out one or two at a time, slow ones first (tests/conftest.py).
 test: $(VENV)/.installed web
 	$(PY) -m ruff check planner app migrations tests bench
 	@$(PY) -m mypy planner app > $(VENV)/mypy.log 2>&1 & mypy=$$!; \
 	  export PYTHONDONTWRITEBYTECODE=; $(PY) -m planner.kernels && \
-	  $(PY) -m pytest -n 2 --dist loadgroup; tests=$$?; \
+	  $(PY) -m pytest -n 3 --dist loadgroup; tests=$$?; \
 	  wait $$mypy; typed=$$?; echo "mypy planner app:"; cat $(VENV)/mypy.log; \
 	  [ $$tests -eq 0 ] && [ $$typed -eq 0 ]
 

@@ -1,7 +1,7 @@
 """The suite's order and its grouping over pytest-xdist workers.
 
-``make test`` runs the suite on two pytest-xdist workers with ``--dist loadgroup``: a long
-test started last would keep one worker busy after the other has finished, and a
+``make test`` runs the suite on three pytest-xdist workers with ``--dist loadgroup``: a long
+test started last would keep one worker busy after the others have finished, and a
 module-scoped fixture (a served process, a plan) is set up once in every worker that runs one
 of its module's tests (tests/services.py gives each worker its own databases).
 """

@@ -1,6 +1,6 @@
 """The local PostgreSQL and Redis, one share of each per pytest-xdist worker.
 
-`make test` runs the suite in two worker processes (pytest-xdist). Tests that reset a
+`make test` runs the suite in three worker processes (pytest-xdist). Tests that reset a
 database or flush a Redis database must not meet another worker's: each worker gets its own
 PostgreSQL database (``test`` for the first, ``test_gw1`` and so on for the others, made on
 first use)
