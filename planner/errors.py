@@ -22,9 +22,10 @@ class InputError(ValueError):
         self.field = field
         self.reason = reason
 
-    def __reduce__(self) -> tuple[type[InputError], tuple[str, str]]:
-        """Pickled with its field and reason (it crosses process boundaries)."""
-        return type(self), (self.field, self.reason)
+    def __reduce__(self) -> tuple[type[InputError], tuple[str, str], dict[str, Any]]:
+        """Pickled with its field and reason (it crosses process boundaries), and its
+        notes (where in another process it was raised)."""
+        return type(self), (self.field, self.reason), dict(vars(self))
 
 
 class PlanningError(RuntimeError):

@@ -17,10 +17,12 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import pickle
+import queue as queues
 import shutil
 import tempfile
 import threading
 import time
+import traceback
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import Any, TypeVar
 
@@ -182,3 +184,116 @@ def _call(work: tuple[Callable[[Mapping[str, Any], Any], Any], Any]) -> Any:
     if _FAILED in _STATE:
         raise RuntimeError("a worker could not load the shared state") from _STATE[_FAILED]
     return func(_STATE, item)
+
+
+Report = Callable[[str, float], None]
+"""A side's progress: (stage, fraction of it done)."""
+
+SIDE_POLL = 1.0
+"""s between the caller's checks that every side's process still runs."""
+
+
+def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
+                     items: Sequence[Item], state: Mapping[str, Any],
+                     progress: Report | None = None) -> list[Result]:
+    """``func(state, item, report)`` for every item at the same time, each in a process of
+    its own; their results in the order of ``items``.
+
+    Unlike :func:`map_in_workers` (a pool dealing out many small items), each item here is
+    a whole piece of work (a cell's arm) that runs its own pools and reports its progress:
+    ``report(stage, fraction)`` in a side reaches ``progress`` in this process, which may
+    raise to stop every side (a cancelled job). Processes are not daemons, so a side may
+    start pools of its own; a side whose caller is gone ends itself
+    (:func:`end_with_owner`), and on any error here every side is terminated.
+
+    Parameters
+    ----------
+    func : callable
+        A module-level function (sent to the processes by name).
+    items : sequence
+        Picklable; one process each.
+    state : mapping
+        What every side needs, pickled once (large arrays mapped, as for the pools).
+    progress : callable, optional
+        Gets every side's reports, in the order they arrive.
+
+    Returns
+    -------
+    list
+        ``func``'s results.
+
+    Raises
+    ------
+    Exception
+        The first side's exception that reaches this process (its own type when it
+        pickles), or :class:`RuntimeError` for a side that ended without a result.
+    """
+    if not items:
+        return []
+    folder = tempfile.mkdtemp(prefix="probepath-state-",
+                              dir="/dev/shm" if os.path.isdir("/dev/shm") else None)
+    name = os.path.join(folder, "state.pickle")
+    ctx = forkserver_context()
+    inbox = ctx.Queue()
+    sides = [ctx.Process(target=_side, args=(name, os.getpid(), k, func, item, inbox),
+                         name=f"probepath-side-{k}") for k, item in enumerate(items)]
+    try:
+        with open(name, "wb") as f:
+            _StatePickler(f, folder).dump(dict(state))
+        for side in sides:
+            side.start()
+        return _collect(sides, inbox, progress or (lambda stage, f: None))
+    finally:
+        for side in sides:
+            if side.is_alive():
+                side.terminate()
+            if side.pid is not None:
+                side.join()
+        inbox.close()
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def _collect(sides: list[Any], inbox: Any, progress: Report) -> list[Any]:
+    """Every side's result from ``inbox``, relaying their progress meanwhile."""
+    results: dict[int, Any] = {}
+    while len(results) < len(sides):
+        try:
+            kind, k, payload = inbox.get(timeout=SIDE_POLL)
+        except queues.Empty:
+            # a side that ended has flushed its messages: one more look, then it is lost
+            lost = [k for k, s in enumerate(sides) if k not in results and not s.is_alive()]
+            if lost and inbox.empty():
+                k = lost[0]
+                raise RuntimeError(f"side {k} of {len(sides)} ({sides[k].name}) ended with "
+                                   f"exit code {sides[k].exitcode} before its result") from None
+            continue
+        if kind == "progress":
+            progress(*payload)
+        elif kind == "result":
+            results[k] = payload
+        else:
+            raise payload
+    return [results[k] for k in range(len(sides))]
+
+
+def _side(path: str, owner: int, k: int, func: Callable[[Mapping[str, Any], Any, Report], Any],
+          item: Any, outbox: Any) -> None:
+    """A side's process: load the state, run ``func`` and send its result (or its error,
+    as a :class:`RuntimeError` with the traceback when the error does not pickle)."""
+    end_with_owner(owner)
+    try:
+        with open(path, "rb") as f:
+            state = _StateUnpickler(f).load()
+        result = func(state, item, lambda stage, f: outbox.put(("progress", k, (stage, f))))
+        outbox.put(("result", k, result))
+    except BaseException as exc:  # handed to the caller
+        exc.add_note(f"(in {os.getpid()}, side {k}:)\n{traceback.format_exc()}")
+        try:
+            pickle.dumps(exc)
+            error: BaseException = exc
+        except Exception:
+            error = RuntimeError(f"side {k}: {traceback.format_exc()}")
+        outbox.put(("error", k, error))
+    finally:
+        outbox.close()
+        outbox.join_thread()

@@ -93,9 +93,10 @@ def keep_out(cell: CellConfig, side: int, offset: float) -> KeepOut:
     return KeepOut(normal=(-n[0], -n[1], -n[2]), offset=-(offset + half))
 
 
-def machine_config(config: PlanConfig, machine: CellMachine, limit: KeepOut) -> PlanConfig:
+def machine_config(config: PlanConfig, machine: CellMachine, limit: KeepOut | None
+                   ) -> PlanConfig:
     """The configuration one machine of a cell is planned with: ``config`` with the
-    machine's own machine model, home and head angles, and its keep-out."""
+    machine's own machine model, home and head angles, and its keep-out (None: none)."""
     return config.model_copy(update={
         "machine": machine.machine.model_copy(update={"keep_out": limit}),
         "home": machine.home, "home_angles": machine.home_angles, "cell": None})

@@ -46,6 +46,9 @@ class MachinePlan:
         Its program's time, s (0 without MPs).
     measured : int
         MPs its program measures.
+    planned : (float, float), optional
+        When its planning started and ended (Unix time, s): a split's two machines are
+        planned at the same time where the cores allow (:mod:`planner.cell.arms`).
     """
 
     name: str
@@ -54,15 +57,17 @@ class MachinePlan:
     result: PlanResult | None
     total_time: float = 0.0
     measured: int = 0
+    planned: tuple[float, float] | None = None
 
     @classmethod
     def of(cls, name: str, config: PlanConfig, mp_ids: list[str],
-           result: PlanResult | None) -> MachinePlan:
+           result: PlanResult | None,
+           planned: tuple[float, float] | None = None) -> MachinePlan:
         """With its time and count taken from ``result``."""
         if result is None:
-            return cls(name, config, mp_ids, None)
+            return cls(name, config, mp_ids, None, planned=planned)
         s = result.plan.summary
-        return cls(name, config, mp_ids, result, s.total_time, s.measured)
+        return cls(name, config, mp_ids, result, s.total_time, s.measured, planned)
 
     @property
     def inaccessible(self) -> dict[str, str]:
@@ -84,6 +89,7 @@ class MachinePlan:
                 "home": list(self.config.home), "home_angles": list(self.config.home_angles),
                 "config": self.config.model_dump(mode="json"),
                 "keep_out_distance": verification.get("keep_out_distance", {}),
+                "planned": list(self.planned) if self.planned is not None else None,
                 "result": r.to_dict() if r is not None else None}
 
     @classmethod
@@ -92,7 +98,8 @@ class MachinePlan:
         result = data.get("result")
         return cls.of(data["name"], PlanConfig.from_dict(data["config"]),
                       list(data["mp_ids"]),
-                      PlanResult.from_dict(result) if result is not None else None)
+                      PlanResult.from_dict(result) if result is not None else None,
+                      _planned(data.get("planned")))
 
 
 @dataclass(frozen=True)
@@ -121,7 +128,8 @@ class CellTrial:
         """The split without the plans: offset, each machine's time and MPs, makespan."""
         return {"offset": self.offset, "makespan": self.makespan,
                 "machines": [{"name": m.name, "total_time": m.total_time,
-                              "measured": m.measured}
+                              "measured": m.measured,
+                              "planned": list(m.planned) if m.planned else None}
                              for m in self.machines]}
 
 
@@ -332,7 +340,9 @@ class CellResult(JsonFile):
 def _figures_only(t: Mapping[str, Any], like: tuple[MachinePlan, MachinePlan]) -> CellTrial:
     """A trial rebuilt from its figures (no plans: only the kept split keeps them)."""
     machines = [MachinePlan(m["name"], like[k].config, [], None, float(m["total_time"]),
-                            int(m["measured"])) for k, m in enumerate(t["machines"])]
+                            int(m["measured"]),
+                            _planned(m.get("planned")))
+                for k, m in enumerate(t["machines"])]
     return CellTrial(float(t["offset"]), (machines[0], machines[1]))
 
 
@@ -365,3 +375,8 @@ def cell_report_html(result: CellResult, body: Body | Scene, mps: MPSet,
 <table><tr><th>plane offset (mm)</th>{names}<th>makespan (s)</th><th></th></tr>{trials}
 </table>
 {"".join(sections)}""")
+
+
+def _planned(value: Any) -> tuple[float, float] | None:
+    """A machine's planning interval read back (absent in files written before it)."""
+    return (float(value[0]), float(value[1])) if value else None

@@ -19,8 +19,9 @@ project's whole planner, which no packaged optimiser calls.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
+from planner.cell.arms import Arm, plan_arms
 from planner.cell.balance import next_offset
 from planner.cell.layout import home_keeps_out, keep_out, machine_config, place_machines, sides
 from planner.cell.reach import movable_offsets
@@ -30,8 +31,6 @@ from planner.errors import InputError, PlanningError
 from planner.geometry.collision import CollisionChecker
 from planner.geometry.dsv import NodeClearance
 from planner.paths.matrix import prepare
-from planner.pipeline.clock import Progress
-from planner.pipeline.machine import plan_machine
 from planner.pipeline.problem import PlanOptions, Problem
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime, StoppingCriterion
@@ -83,7 +82,8 @@ def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | No
     if cell.split == "balanced" and cell.balance_rounds:
         t = time.perf_counter()
         report("reach", 0.0)
-        movable = movable_offsets(checker.bvh, problem.mps, config, cell, machines)
+        movable = movable_offsets(checker.bvh, problem.mps, config, cell, machines,
+                                  progress=lambda f: report("reach", f))
         seconds["reach"] = time.perf_counter() - t
         _balance(splits, trials, movable, seconds, notes)
     # MPs measured first: a split that loses MPs is shorter, not better
@@ -129,27 +129,29 @@ class _Splits:
     checker: CollisionChecker
 
     def at(self, offset: float) -> CellTrial:
-        """Both machines' plans with the plane at ``offset``."""
+        """Both machines' plans with the plane at ``offset`` (side by side where the cores
+        allow: :func:`planner.cell.arms.plan_arms`)."""
         mps = self.problem.mps
         first = sides(mps.positions, self.cell, 0.0) < offset
         nodes = (self.checker.dsv.nodes if isinstance(self.checker.dsv, NodeClearance)
                  else None)
-        shares = []
+        arms: list[Arm | None] = []
         for side, machine in enumerate(self.machines):
             mine = [m for m, here in zip(mps, first if side == 0 else ~first, strict=True)
                     if here]
-            ids = [m.id for m in mine]
             cfg = machine_config(self.config, machine, keep_out(self.cell, side, offset))
-            if not mine:
-                shares.append(MachinePlan.of(machine.name, cfg, ids, None))
+            arms.append(Arm(machine.name, cfg, MPSet(mine)) if mine else None)
+        planned = iter(plan_arms([a for a in arms if a is not None], self.problem.scene,
+                                 nodes, self.stop, self.seed, self.options))
+        shares = []
+        for side, (machine, arm) in enumerate(zip(self.machines, arms, strict=True)):
+            if arm is None:
+                cfg = machine_config(self.config, machine, keep_out(self.cell, side, offset))
+                shares.append(MachinePlan.of(machine.name, cfg, [], None))
                 continue
-            options = replace(self.options, progress=_named(self.options.progress,
-                                                            machine.name),
-                              checker=CollisionChecker(self.problem.scene, cfg, nodes=nodes),
-                              chunk_runner=None, compare_seconds=None)
-            result = plan_machine(Problem(self.problem.scene, MPSet(mine)), cfg, self.stop,
-                                  self.seed, options)
-            shares.append(MachinePlan.of(machine.name, cfg, ids, result))
+            done = next(planned)
+            shares.append(MachinePlan.of(machine.name, arm.config, [m.id for m in arm.mps],
+                                         done.result, (done.started, done.finished)))
         return CellTrial(offset, (shares[0], shares[1]))
 
 
@@ -175,10 +177,3 @@ def _balance(splits: _Splits, trials: list[CellTrial], movable: list[float] | No
             return
         finally:
             seconds[f"split {k}"] = time.perf_counter() - t
-
-
-def _named(report: Progress | None, name: str) -> Progress | None:
-    """``report`` with each stage named after the machine."""
-    if report is None:
-        return None
-    return lambda stage, f: report(f"{name} {stage}", f)

@@ -17,9 +17,10 @@ import numpy as np
 import pytest
 
 from planner.config import PlanConfig
+from planner.errors import InputError
 from planner.geometry.body import body_from_arrays
 from planner.geometry.bvh import BodyBVH
-from planner.parallel import OWNER_POLL, map_in_workers
+from planner.parallel import OWNER_POLL, map_in_workers, run_side_by_side
 
 LOCK = threading.Lock()
 
@@ -165,3 +166,72 @@ def test_pool_workers_end_when_the_process_that_started_them_is_killed(tmp_path)
     while any(_running(pid) for pid in workers) and time.monotonic() < end:
         time.sleep(0.2)
     assert not any(_running(pid) for pid in workers), "a pool worker outlived its owner"
+
+
+def _meet_the_other_side(state: Mapping[str, Any], k: int,
+                         report: Callable[[str, float], None]) -> tuple[int, bool]:
+    """Side ``k`` says it runs, then waits for the other: True when both ran at once."""
+    folder = Path(state["folder"])
+    (folder / f"side-{k}").touch()
+    report(f"side {k}", 0.5)
+    end = time.monotonic() + 30
+    while not (folder / f"side-{1 - k}").exists():
+        if time.monotonic() > end:
+            return k, False
+        time.sleep(0.05)
+    return k, True
+
+
+def test_sides_run_at_the_same_time_and_relay_their_progress(tmp_path) -> None:
+    seen: list[tuple[str, float]] = []
+    out = _within(60, lambda: run_side_by_side(_meet_the_other_side, [0, 1],
+                                               {"folder": str(tmp_path)},
+                                               lambda stage, f: seen.append((stage, f))))
+    assert out == [(0, True), (1, True)]
+    assert sorted(seen) == [("side 0", 0.5), ("side 1", 0.5)]
+
+
+def _fail_or_die(state: Mapping[str, Any], k: int,
+                 report: Callable[[str, float], None]) -> int:
+    if k == 1 and state["how"] == "raise":
+        raise InputError("config.cell", "side one's bad input")
+    if k == 1:
+        os._exit(7)  # as a side killed by the kernel's OOM killer
+    time.sleep(0.5)
+    return k
+
+
+def test_a_side_error_reaches_the_caller_with_its_type_and_where_it_was() -> None:
+    with pytest.raises(InputError) as err:
+        _within(60, lambda: run_side_by_side(_fail_or_die, [0, 1], {"how": "raise"}))
+    assert err.value.field == "config.cell"
+    assert any("side 1" in note and "_fail_or_die" in note
+               for note in getattr(err.value, "__notes__", []))
+
+
+def test_a_side_that_dies_without_a_result_is_an_error_not_a_hang() -> None:
+    with pytest.raises(RuntimeError, match="exit code 7"):
+        _within(60, lambda: run_side_by_side(_fail_or_die, [0, 1], {"how": "die"}))
+
+
+def _note_pid_and_sleep(state: Mapping[str, Any], k: int,
+                        report: Callable[[str, float], None]) -> int:
+    with open(os.path.join(state["folder"], f"{os.getpid()}.pid"), "w"):
+        pass
+    report("started", 0.0)
+    time.sleep(120)
+    return k
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="reads process states from /proc")
+def test_a_progress_callback_that_raises_ends_every_side(tmp_path) -> None:
+    """A job cancelled while its arms run: the relay's exception stops both sides."""
+    def cancel(stage: str, f: float) -> None:
+        if len(list(tmp_path.glob("*.pid"))) == 2:
+            raise KeyboardInterrupt("cancelled")
+
+    with pytest.raises(KeyboardInterrupt):
+        _within(60, lambda: run_side_by_side(_note_pid_and_sleep, [0, 1],
+                                             {"folder": str(tmp_path)}, cancel))
+    sides = [int(p.stem) for p in tmp_path.glob("*.pid")]
+    assert len(sides) == 2 and not any(_running(pid) for pid in sides)

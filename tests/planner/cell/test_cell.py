@@ -52,6 +52,22 @@ def _plan(mps: MPSet, **cell: object):  # type: ignore[no-untyped-def]
     return plan(Problem(BOX, mps), _config(**cell), stop=MaxRuntime(0.5), workers=1)
 
 
+def test_a_splits_arms_are_planned_at_the_same_time_and_plan_as_one_after_the_other() -> None:
+    top = [mp(f"T{s}{k}", (x, sign * 60, 200), (0, 0, 1))
+           for s, sign in (("L", -1), ("R", 1)) for k, x in enumerate((-100, 0, 100))]
+    mps = MPSet(_sides() + top)
+    together = plan(Problem(BOX, mps), _config(), stop=MaxRuntime(0.5), workers=2)
+    in_turn = _plan(mps)  # one core: the arms one after the other, in this process
+    (a0, a1), (b0, b1) = (m.planned for m in together.machines)
+    assert max(a0, b0) < min(a1, b1), "the two arms' planning did not overlap"
+    first, second = (m.planned for m in in_turn.machines)
+    assert first[1] <= second[0]
+    for a, b in zip(together.machines, in_turn.machines, strict=True):
+        assert (a.name, a.mp_ids, a.measured) == (b.name, b.mp_ids, b.measured)
+        assert a.total_time == pytest.approx(b.total_time, rel=1e-9)
+        assert a.result is not None and not a.result.verification["contacts"]
+
+
 def test_a_symmetric_body_gives_two_mirror_image_programs() -> None:
     top = [mp(f"T{s}{k}", (x, sign * 60, 200), (0, 0, 1))
            for s, sign in (("L", -1), ("R", 1)) for k, x in enumerate((-100, 0, 100))]
@@ -311,7 +327,7 @@ def test_a_home_across_the_plane_is_refused_naming_it() -> None:
 
 def test_a_split_that_cannot_be_planned_stops_the_balancing_and_keeps_the_first(
         monkeypatch: pytest.MonkeyPatch) -> None:
-    import planner.cell.strategy as cell_plan
+    import planner.cell.arms as cell_plan  # workers=1: the arms are planned in this process
     from planner.errors import PlanningError
     calls = []
     real = cell_plan.plan_machine

@@ -1,0 +1,94 @@
+"""Planning a split's two machines: at the same time, each in a process of its own with its
+share of the cores, or one after the other when there is one core to share.
+
+The two programs of a cell are independent once the plane is placed (each machine has its
+own MPs, home and keep-out), so nothing one machine's plan finds changes the other's: the
+only thing they share is the prepared body (its nodes), which each side maps from one file
+(:func:`planner.parallel.run_side_by_side`).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
+from typing import Any
+
+from planner.arrays import FloatArray
+from planner.config import PlanConfig
+from planner.geometry.collision import CollisionChecker
+from planner.geometry.scene import Scene
+from planner.parallel import Report, run_side_by_side, worker_count
+from planner.pipeline.clock import Progress
+from planner.pipeline.machine import plan_machine
+from planner.pipeline.problem import PlanOptions, Problem
+from planner.pipeline.result import PlanResult
+from planner.points import MPSet
+from planner.sequencing import StoppingCriterion
+
+
+@dataclass(frozen=True)
+class Arm:
+    """One machine's share of a split, as its plan is asked for."""
+
+    name: str
+    config: PlanConfig
+    mps: MPSet
+
+
+@dataclass(frozen=True)
+class ArmPlan:
+    """What planning an arm gave: its result and when it ran (Unix time, s)."""
+
+    result: PlanResult
+    started: float
+    finished: float
+
+
+def plan_arms(arms: Sequence[Arm], scene: Scene, nodes: FloatArray | None,
+              stop: StoppingCriterion, seed: int, options: PlanOptions) -> list[ArmPlan]:
+    """Each arm's plan; side by side when there are two and at least two cores.
+
+    Parameters
+    ----------
+    arms : sequence of Arm
+        The machines with MPs.
+    scene : Scene
+    nodes : (n, 3) float, optional
+        The body's nodes, prepared once for the cell (None without the node test).
+    stop, seed : as :func:`planner.pipeline.plan`, for each arm.
+    options : PlanOptions
+        The cell's: ``workers`` (all cores by default) are shared between the arms that
+        run at once; ``progress`` gets each stage as ``"<machine> <stage>"`` from both.
+
+    Returns
+    -------
+    list of ArmPlan
+        In the order of ``arms``.
+    """
+    workers = worker_count(options.workers)
+    state = {"scene": scene, "nodes": nodes, "stop": stop, "seed": seed,
+             "options": replace(options, progress=None, checker=None, chunk_runner=None,
+                                compare_seconds=None)}
+    if len(arms) < 2 or workers < 2:
+        report = options.progress or (lambda stage, f: None)
+        return [_plan_arm({**state, "workers": workers}, arm, report) for arm in arms]
+    share = {**state, "workers": max(1, workers // len(arms))}
+    return run_side_by_side(_plan_arm, list(arms), share, options.progress)
+
+
+def _plan_arm(state: Mapping[str, Any], arm: Arm, report: Report | Progress) -> ArmPlan:
+    """One arm's plan, with its own checker (its keep-out) on the cell's nodes."""
+    started = time.time()
+    options: PlanOptions = state["options"]
+    checker = CollisionChecker(state["scene"], arm.config, nodes=state["nodes"])
+    options = replace(options, progress=_named(report, arm.name), checker=checker,
+                      workers=state["workers"])
+    result = plan_machine(Problem(state["scene"], arm.mps), arm.config, state["stop"],
+                          state["seed"], options)
+    return ArmPlan(result, started, time.time())
+
+
+def _named(report: Report | Progress, name: str) -> Progress:
+    """``report`` with each stage named after the machine."""
+    return lambda stage, f: report(f"{name} {stage}", f)
