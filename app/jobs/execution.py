@@ -22,9 +22,11 @@ from app.schemas import SolverOptions
 from app.service import job_config, job_solver, load_scene, load_stored_body
 from app.settings import Settings
 from app.storage import MeshStore
+from planner.cell.arms import Arm, ArmPlan, ArmRunner, plan_arm
 from planner.config import PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.collision import CollisionChecker
+from planner.geometry.dsv import NodeClearance
 from planner.geometry.scene import Scene
 from planner.paths.chunks import ChunkRunner
 from planner.paths.localpath import LocalPathSearch
@@ -39,6 +41,10 @@ ChunkRunnerFactory = Callable[[str, CollisionChecker, PlanConfig], ChunkRunner]
 """Makes the chunk runner a large job shares its matrix through: called with the job's id,
 the prepared checker and the job's configuration. The runner that starts the worker hands
 it in (Celery's, see ``app.jobs.celery_app``); execution knows no queue."""
+
+ArmRunnerFactory = Callable[[str, Progress], ArmRunner]
+"""Makes the arm runner a cell job shares its two arms through: called with the job's id
+and its progress callback (Celery's, see ``app.jobs.celery_app``)."""
 
 
 _CACHES: dict[str, GeometryCache] = {}
@@ -94,10 +100,34 @@ def _checker(settings: Settings, inputs: JobInputs, scene: Scene,
     return _cache(settings).checker(key, scene, inputs.config, progress)
 
 
+def helper_arm(settings: Settings, context: dict[str, Any], arm: dict[str, Any],
+               report: Progress) -> ArmPlan:
+    """A helper's plan of one arm of a cell job (:mod:`app.jobs.arms`): the job's scene
+    from the database through this process's geometry cache, the arm's MPs out of the job's
+    MP set, the job's solver."""
+    inputs = read_job(Database(settings.sqlalchemy_url), str(context["job_id"]))
+    if inputs.body is None or inputs.mps is None:
+        raise InputError("job", "its body or MP set no longer exists")
+    store = MeshStore(settings.data_dir)
+    scene = load_scene(load_stored_body(inputs.body, store), inputs.scene, store)
+    checker = _checker(settings, inputs, scene)
+    nodes = checker.dsv.nodes if isinstance(checker.dsv, NodeClearance) else None
+    ids = set(arm["mp_ids"])
+    mine = Arm(str(arm["name"]), PlanConfig.model_validate(arm["config"]),
+               MPSet([m for m in MPSet(inputs.mps.points) if m.id in ids]))
+    solver = inputs.solver
+    options = PlanOptions(solver=solver.name, params=solver.params,
+                          bound_seconds=solver.bound_seconds)
+    return plan_arm(mine, scene, nodes, MaxRuntime(solver.time_limit), solver.seed, options,
+                    report)
+
+
 def execute(settings: Settings, inputs: JobInputs, report: Progress,
-            share_chunks: ChunkRunnerFactory | None = None) -> Result:
+            share_chunks: ChunkRunnerFactory | None = None,
+            share_arms: ArmRunnerFactory | None = None) -> Result:
     """Plan the job: its scene prepared through the geometry cache, its matrix shared
-    through ``share_chunks`` when it has more than ``settings.distribute_pairs`` pairs.
+    through ``share_chunks`` when it has more than ``settings.distribute_pairs`` pairs, a
+    cell's arms through ``share_arms``.
 
     Raises
     ------
@@ -119,10 +149,12 @@ def execute(settings: Settings, inputs: JobInputs, report: Progress,
         runner = share_chunks(inputs.job_id, checker, inputs.config)
     solver = inputs.solver
     # a cell plans each machine's matrix in this worker's own pool
+    arms = (share_arms(inputs.job_id, report)
+            if share_arms is not None and inputs.config.cell is not None else None)
     options = PlanOptions(solver=solver.name, params=solver.params, progress=report,
                           checker=checker, chunk_runner=runner,
                           compare_seconds=solver.compare_seconds,
-                          bound_seconds=solver.bound_seconds)
+                          bound_seconds=solver.bound_seconds, arm_runner=arms)
     return plan(Problem(body, mps), inputs.config, MaxRuntime(solver.time_limit), solver.seed,
                 options)
 
@@ -150,16 +182,19 @@ def record(db: Database, job_id: str, worker: str, work: Callable[[], Result]) -
 
 
 def run_job(db: Database, settings: Settings, job_id: str, worker: str,
-            share_chunks: ChunkRunnerFactory | None = None) -> str:
+            share_chunks: ChunkRunnerFactory | None = None,
+            share_arms: ArmRunnerFactory | None = None) -> str:
     """Plan the claimed job under its lease and record how it ended; the final status.
 
     With ``share_chunks``, a job of more than ``settings.distribute_pairs`` pairs computes
-    its matrix through the chunk runner it makes.
+    its matrix through the chunk runner it makes; with ``share_arms`` a cell job's arms
+    are planned through the arm runner it makes.
     """
     inputs = read_job(db, job_id)
     with Lease(db, settings, job_id, worker, inputs.attempt) as lease:
         return record(db, job_id, worker,
-                      lambda: execute(settings, inputs, lease.report, share_chunks))
+                      lambda: execute(settings, inputs, lease.report, share_chunks,
+                                      share_arms))
 
 
 def _alive(pid: int) -> bool:

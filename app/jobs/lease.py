@@ -65,7 +65,7 @@ class Lease:
         self.attempt = attempt
         self.stop = ""  # why the work must stop: "cancelled" or "taken over"
         self.hook = load_hook(settings.progress_hook)
-        self._last, self._last_stage = 0.0, ""
+        self._last, self._stages = 0.0, set[str]()
         self._progressed_at, self._progressed_in = time.monotonic(), "starting"
         self._lock = threading.Lock()
         self._done = threading.Event()
@@ -88,9 +88,11 @@ class Lease:
         self._progressed_at, self._progressed_in = t, stage
         if self.hook is not None:
             self.hook(self.job_id, self.attempt, stage, fraction)
-        if t - self._last < 0.25 and fraction < 1.0 and stage == self._last_stage:
-            return  # a new stage is always recorded
-        self._last, self._last_stage = t, stage
+        if t - self._last < 0.25 and fraction < 1.0 and stage in self._stages:
+            return  # a stage's first report is always recorded (a cell's two arms
+            # report in turn: alternating between them is not a new stage)
+        self._last = t
+        self._stages.add(stage)
         self._renew(stage, fraction)
         if self.stop:
             raise JobStopped(self.stop)

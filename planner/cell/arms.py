@@ -4,45 +4,28 @@ share of the cores, or one after the other when there is one core to share.
 The two programs of a cell are independent once the plane is placed (each machine has its
 own MPs, home and keep-out), so nothing one machine's plan finds changes the other's: the
 only thing they share is the prepared body (its nodes), which each side maps from one file
-(:func:`planner.parallel.run_side_by_side`).
+(:func:`planner.parallel.run_side_by_side`). An :data:`ArmRunner` plans them elsewhere
+instead (the service's Celery workers: ``app.jobs.arms``).
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Any
 
 from planner.arrays import FloatArray
-from planner.config import PlanConfig
 from planner.geometry.collision import CollisionChecker
 from planner.geometry.scene import Scene
 from planner.parallel import Report, run_side_by_side, worker_count
+from planner.pipeline.arm import Arm, ArmPlan, ArmRunner, PlanHere
 from planner.pipeline.clock import Progress
 from planner.pipeline.machine import plan_machine
 from planner.pipeline.problem import PlanOptions, Problem
-from planner.pipeline.result import PlanResult
-from planner.points import MPSet
 from planner.sequencing import StoppingCriterion
 
-
-@dataclass(frozen=True)
-class Arm:
-    """One machine's share of a split, as its plan is asked for."""
-
-    name: str
-    config: PlanConfig
-    mps: MPSet
-
-
-@dataclass(frozen=True)
-class ArmPlan:
-    """What planning an arm gave: its result and when it ran (Unix time, s)."""
-
-    result: PlanResult
-    started: float
-    finished: float
+__all__ = ["Arm", "ArmPlan", "ArmRunner", "PlanHere", "plan_arm", "plan_arms"]
 
 
 def plan_arms(arms: Sequence[Arm], scene: Scene, nodes: FloatArray | None,
@@ -59,7 +42,8 @@ def plan_arms(arms: Sequence[Arm], scene: Scene, nodes: FloatArray | None,
     stop, seed : as :func:`planner.pipeline.plan`, for each arm.
     options : PlanOptions
         The cell's: ``workers`` (all cores by default) are shared between the arms that
-        run at once; ``progress`` gets each stage as ``"<machine> <stage>"`` from both.
+        run at once (unless not ``side_by_side``); ``progress`` gets each stage as
+        ``"<machine> <stage>"`` from both.
 
     Returns
     -------
@@ -69,8 +53,11 @@ def plan_arms(arms: Sequence[Arm], scene: Scene, nodes: FloatArray | None,
     workers = worker_count(options.workers)
     state = {"scene": scene, "nodes": nodes, "stop": stop, "seed": seed,
              "options": replace(options, progress=None, checker=None, chunk_runner=None,
-                                compare_seconds=None)}
-    if len(arms) < 2 or workers < 2:
+                                compare_seconds=None, arm_runner=None)}
+    if options.arm_runner is not None and len(arms) > 1:
+        here = {**state, "workers": workers}
+        return options.arm_runner(arms, lambda arm, report: _plan_arm(here, arm, report))
+    if len(arms) < 2 or workers < 2 or not options.side_by_side:
         report = options.progress or (lambda stage, f: None)
         return [_plan_arm({**state, "workers": workers}, arm, report) for arm in arms]
     share = {**state, "workers": max(1, workers // len(arms))}
@@ -78,14 +65,19 @@ def plan_arms(arms: Sequence[Arm], scene: Scene, nodes: FloatArray | None,
 
 
 def _plan_arm(state: Mapping[str, Any], arm: Arm, report: Report | Progress) -> ArmPlan:
-    """One arm's plan, with its own checker (its keep-out) on the cell's nodes."""
+    return plan_arm(arm, state["scene"], state["nodes"], state["stop"], state["seed"],
+                    replace(state["options"], workers=state["workers"]), report)
+
+
+def plan_arm(arm: Arm, scene: Scene, nodes: FloatArray | None, stop: StoppingCriterion,
+             seed: int, options: PlanOptions, report: Report | Progress) -> ArmPlan:
+    """One arm's plan, with its own checker (its keep-out) on the cell's nodes; its
+    stages reported to ``report`` as ``"<machine> <stage>"``."""
     started = time.time()
-    options: PlanOptions = state["options"]
-    checker = CollisionChecker(state["scene"], arm.config, nodes=state["nodes"])
+    checker = CollisionChecker(scene, arm.config, nodes=nodes)
     options = replace(options, progress=_named(report, arm.name), checker=checker,
-                      workers=state["workers"])
-    result = plan_machine(Problem(state["scene"], arm.mps), arm.config, state["stop"],
-                          state["seed"], options)
+                      chunk_runner=None, compare_seconds=None, arm_runner=None)
+    result = plan_machine(Problem(scene, arm.mps), arm.config, stop, seed, options)
     return ArmPlan(result, started, time.time())
 
 

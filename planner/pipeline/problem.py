@@ -6,6 +6,7 @@ from __future__ import annotations
 import copy
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from planner.config import PlanConfig
 from planner.geometry.body import Body
@@ -16,6 +17,9 @@ from planner.pipeline.budget import DEFAULT_BUDGET, SearchBudget
 from planner.pipeline.clock import Progress
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime, SolverParams, StoppingCriterion
+
+if TYPE_CHECKING:
+    from planner.pipeline.arm import ArmRunner
 
 
 class Problem:
@@ -77,6 +81,14 @@ class PlanOptions:
         orientation get half each.
     budget : SearchBudget
         The search's tuning constants.
+    side_by_side : bool
+        Plan a cell's two machines at the same time, each in a process of its own with
+        half the workers (when there are at least two); False plans them one after the
+        other with all the workers each (as before 0ba740f; kept to measure the
+        difference).
+    arm_runner : callable, optional
+        Plans a cell's two machines elsewhere (:data:`planner.pipeline.arm.ArmRunner`: the
+        service's Celery workers); overrides ``side_by_side``.
     """
 
     solver: str = "default"
@@ -89,6 +101,8 @@ class PlanOptions:
     verify: bool = True
     bound_seconds: float | None = 30.0
     budget: SearchBudget = DEFAULT_BUDGET
+    side_by_side: bool = True
+    arm_runner: ArmRunner | None = None
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,41 @@
+"""A cell machine's share of a split as its plan is asked for (:class:`Arm`), what planning
+it gave (:class:`ArmPlan`), and the runner that plans a split's arms elsewhere
+(:data:`ArmRunner`; :mod:`planner.cell.arms` plans them here)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from planner.config import PlanConfig
+from planner.pipeline.clock import Progress
+from planner.pipeline.result import PlanResult
+from planner.points import MPSet
+
+
+@dataclass(frozen=True)
+class Arm:
+    """One machine's share of a split, as its plan is asked for."""
+
+    name: str
+    config: PlanConfig
+    mps: MPSet
+
+
+@dataclass(frozen=True)
+class ArmPlan:
+    """What planning an arm gave: its result and when it ran (Unix time, s)."""
+
+    result: PlanResult
+    started: float
+    finished: float
+
+
+PlanHere = Callable[[Arm, Progress], ArmPlan]
+"""Plans one arm in the calling process, its stages reported to the given callback."""
+
+ArmRunner = Callable[[Sequence[Arm], PlanHere], list[ArmPlan]]
+"""Plans a split's arms, some elsewhere: given the arms and how to plan one here, their
+plans in the order of the arms."""
+
+
