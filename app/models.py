@@ -132,6 +132,9 @@ class JobRow(Base):
     status: Mapped[str] = mapped_column(String(16), index=True, default="queued")
     stage: Mapped[str] = mapped_column(String(STAGE_LENGTH), default="queued")
     progress: Mapped[float] = mapped_column(Float, default=0.0)
+    arms: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
+    """A cell job's machines, each its last stage and progress ({name: {stage, progress}}):
+    its two arms are planned at the same time."""
     cancel_requested: Mapped[int] = mapped_column(Integer, default=0)
     attempts: Mapped[int] = mapped_column(Integer, default=0)
     worker: Mapped[str | None] = mapped_column(String(100), nullable=True)

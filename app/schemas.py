@@ -129,6 +129,13 @@ class JobCreate(BaseModel):
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
 
+class ArmProgress(BaseModel):
+    """One machine of a cell job: its last stage and the share of it done."""
+
+    stage: str
+    progress: float
+
+
 class JobRead(BaseModel):
     """A job's state."""
 
@@ -139,6 +146,9 @@ class JobRead(BaseModel):
     status: JobStatus
     stage: str
     progress: float
+    arms: dict[str, ArmProgress] | None = Field(None, description="a cell job's machines "
+                                               "while they are planned (at the same time): "
+                                               "each one's last stage and its progress")
     attempts: int
     error: str | None
     config: PlanConfig = Field(description="the configuration as stored: every field as "

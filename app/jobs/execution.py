@@ -191,7 +191,8 @@ def run_job(db: Database, settings: Settings, job_id: str, worker: str,
     are planned through the arm runner it makes.
     """
     inputs = read_job(db, job_id)
-    with Lease(db, settings, job_id, worker, inputs.attempt) as lease:
+    with Lease(db, settings, job_id, worker, inputs.attempt,
+               cell=inputs.config.cell is not None) as lease:
         return record(db, job_id, worker,
                       lambda: execute(settings, inputs, lease.report, share_chunks,
                                       share_arms))

@@ -16,6 +16,9 @@ from app.jobs.queue import finish, give_back, heartbeat
 from app.models import STAGE_LENGTH
 from app.settings import Settings
 
+CELL_STAGES = frozenset({"prepare", "reach", "done"})
+"""A cell's own stages; its others are "<machine> <stage>" (machine names have no spaces)."""
+
 log = logging.getLogger("probepath.worker")
 
 ProgressHook = Callable[[str, int, str, float], None]
@@ -60,9 +63,10 @@ class Lease:
     """
 
     def __init__(self, db: Database, settings: Settings, job_id: str, worker: str,
-                 attempt: int) -> None:
+                 attempt: int, cell: bool = False) -> None:
         self.db, self.settings, self.job_id, self.worker = db, settings, job_id, worker
-        self.attempt = attempt
+        self.attempt, self.cell = attempt, cell
+        self._arms: dict[str, dict[str, object]] = {}
         self.stop = ""  # why the work must stop: "cancelled" or "taken over"
         self.hook = load_hook(settings.progress_hook)
         self._last, self._stages = 0.0, set[str]()
@@ -80,7 +84,12 @@ class Lease:
         self._done.set()
 
     def report(self, stage: str, fraction: float) -> None:
-        """The work's progress (a cell's stages carry the machine's name)."""
+        """The work's progress (a cell's stages carry the machine's name: each machine's
+        last stage is kept in the job's ``arms``)."""
+        machine, _, own = stage.partition(" ")
+        if own and self.cell and machine not in CELL_STAGES:
+            with self._lock:
+                self._arms[machine] = {"stage": own, "progress": float(fraction)}
         stage = stage[:STAGE_LENGTH]
         if self.stop:
             raise JobStopped(self.stop)
@@ -100,7 +109,8 @@ class Lease:
     def _renew(self, stage: str | None = None, fraction: float | None = None) -> bool:
         """Renew the lease (with the progress); True when a cancel was asked for."""
         with self._lock:
-            ours, cancel = heartbeat(self.db, self.job_id, self.worker, stage, fraction)
+            ours, cancel = heartbeat(self.db, self.job_id, self.worker, stage, fraction,
+                                 dict(self._arms) if self._arms else None)
         if not ours:
             self.stop = "taken over"
         elif cancel:

@@ -61,8 +61,9 @@ def claim(db: Database, worker: str, lease_seconds: float, job_id: str | None = 
 
 
 def heartbeat(db: Database, job_id: str, worker: str, stage: str | None = None,
-              progress: float | None = None) -> tuple[bool, bool]:
-    """Record that the worker is alive (and its progress).
+              progress: float | None = None,
+              arms: dict[str, dict[str, object]] | None = None) -> tuple[bool, bool]:
+    """Record that the worker is alive (and its progress, and a cell's arms').
 
     Returns
     -------
@@ -76,6 +77,8 @@ def heartbeat(db: Database, job_id: str, worker: str, stage: str | None = None,
         values["stage"] = stage
     if progress is not None:
         values["progress"] = float(progress)
+    if arms is not None:
+        values["arms"] = arms
     with db.session() as s:
         res = s.execute(update(JobRow).where(JobRow.id == job_id, JobRow.worker == worker,
                                              JobRow.status == "running").values(**values))

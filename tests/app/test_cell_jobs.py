@@ -48,8 +48,13 @@ def test_a_cell_job_serves_both_arms_programs(client: TestClient, settings: Sett
     work_loop(settings, "test-worker", once=True)
     got = client.get(f"/api/v1/jobs/{job}").json()
     assert got["status"] == "succeeded", got
+    # each arm's own progress, planned at the same time, each to its end
+    assert got["arms"] == {"left": {"stage": "done", "progress": 1.0},
+                           "right": {"stage": "done", "progress": 1.0}}
 
     plan = client.get(f"/api/v1/jobs/{job}/plan").json()
+    (a0, a1), (b0, b1) = (m["planned"] for m in plan["machines"])
+    assert max(a0, b0) < min(a1, b1), "the embedded worker planned the arms one by one"
     machines = {m["name"]: m for m in plan["machines"]}
     assert sorted(machines) == ["left", "right"]
     # the longer of the two programs, as each program's own summary gives its time

@@ -100,3 +100,29 @@ def test_a_job_given_back_is_queued_until_its_last_attempt(client: TestClient,
     assert give_back(db, job, "w2", "stalled", max_attempts=2) == "failed"
     got = client.get(f"/api/v1/jobs/{job}").json()
     assert got["status"] == "failed" and got["error"] == "stalled (attempt 2 of 2)"
+
+
+def test_a_cells_two_arms_reporting_in_turn_are_recorded_each_and_not_on_every_turn(
+        client: TestClient, settings: Settings, monkeypatch) -> None:
+    import app.jobs.lease as lease_module
+    from app.jobs.lease import Lease
+    db = Database(settings.sqlalchemy_url)
+    job = _queued(client)
+    assert claim(db, "w1", 60.0) == job
+    writes: list[str | None] = []
+    real = lease_module.heartbeat
+
+    def counted(*args, **kwargs):  # type: ignore[no-untyped-def]
+        writes.append(args[3] if len(args) > 3 else kwargs.get("stage"))
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(lease_module, "heartbeat", counted)
+    with Lease(db, settings, job, "w1", 1, cell=True) as lease:
+        for k in range(200):  # both arms report in turn, within a fraction of a second
+            lease.report("left matrix" if k % 2 else "right legs", k / 200)
+        lease.report("left done", 1.0)
+    assert writes.count("left matrix") == 1 and writes.count("right legs") == 1
+    assert len([w for w in writes if w is not None]) <= 4
+    got = client.get(f"/api/v1/jobs/{job}").json()
+    assert got["arms"] == {"left": {"stage": "done", "progress": 1.0},
+                           "right": {"stage": "legs", "progress": 198 / 200}}
