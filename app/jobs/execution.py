@@ -26,7 +26,6 @@ from planner.cell.arms import Arm, ArmPlan, ArmRunner, plan_arm
 from planner.config import PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.collision import CollisionChecker
-from planner.geometry.dsv import NodeClearance
 from planner.geometry.scene import Scene
 from planner.paths.chunks import ChunkRunner
 from planner.paths.localpath import LocalPathSearch
@@ -111,14 +110,13 @@ def helper_arm(settings: Settings, context: dict[str, Any], arm: dict[str, Any],
     store = MeshStore(settings.data_dir)
     scene = load_scene(load_stored_body(inputs.body, store), inputs.scene, store)
     checker = _checker(settings, inputs, scene)
-    nodes = checker.dsv.nodes if isinstance(checker.dsv, NodeClearance) else None
     ids = set(arm["mp_ids"])
     mine = Arm(str(arm["name"]), PlanConfig.model_validate(arm["config"]),
                MPSet([m for m in MPSet(inputs.mps.points) if m.id in ids]))
     solver = inputs.solver
     options = PlanOptions(solver=solver.name, params=solver.params,
                           bound_seconds=solver.bound_seconds)
-    return plan_arm(mine, scene, nodes, MaxRuntime(solver.time_limit), solver.seed, options,
+    return plan_arm(mine, scene, checker, MaxRuntime(solver.time_limit), solver.seed, options,
                     report)
 
 

@@ -3,8 +3,8 @@ share of the cores, or one after the other when there is one core to share.
 
 The two programs of a cell are independent once the plane is placed (each machine has its
 own MPs, home and keep-out), so nothing one machine's plan finds changes the other's: the
-only thing they share is the prepared body (its nodes), which each side maps from one file
-(:func:`planner.parallel.run_side_by_side`). An :data:`ArmRunner` plans them elsewhere
+only thing they share is the prepared body (its nodes and their tree, which each side maps
+from one file: :func:`planner.parallel.run_side_by_side`). An :data:`ArmRunner` plans them elsewhere
 instead (the service's Celery workers: ``app.jobs.arms``).
 """
 
@@ -15,7 +15,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from typing import Any
 
-from planner.arrays import FloatArray
 from planner.geometry.collision import CollisionChecker
 from planner.geometry.scene import Scene
 from planner.parallel import Report, run_side_by_side, worker_count
@@ -28,7 +27,7 @@ from planner.sequencing import StoppingCriterion
 __all__ = ["Arm", "ArmPlan", "ArmRunner", "PlanHere", "plan_arm", "plan_arms"]
 
 
-def plan_arms(arms: Sequence[Arm], scene: Scene, nodes: FloatArray | None,
+def plan_arms(arms: Sequence[Arm], scene: Scene, checker: CollisionChecker,
               stop: StoppingCriterion, seed: int, options: PlanOptions) -> list[ArmPlan]:
     """Each arm's plan; side by side when there are two and at least two cores.
 
@@ -37,8 +36,9 @@ def plan_arms(arms: Sequence[Arm], scene: Scene, nodes: FloatArray | None,
     arms : sequence of Arm
         The machines with MPs.
     scene : Scene
-    nodes : (n, 3) float, optional
-        The body's nodes, prepared once for the cell (None without the node test).
+    checker : CollisionChecker
+        The body prepared once for the cell (each arm's keep-out is set on it:
+        :meth:`~planner.geometry.collision.CollisionChecker.for_machine`).
     stop, seed : as :func:`planner.pipeline.plan`, for each arm.
     options : PlanOptions
         The cell's: ``workers`` (all cores by default) are shared between the arms that
@@ -51,7 +51,7 @@ def plan_arms(arms: Sequence[Arm], scene: Scene, nodes: FloatArray | None,
         In the order of ``arms``.
     """
     workers = worker_count(options.workers)
-    state = {"scene": scene, "nodes": nodes, "stop": stop, "seed": seed,
+    state = {"scene": scene, "checker": checker, "stop": stop, "seed": seed,
              "options": replace(options, progress=None, checker=None, chunk_runner=None,
                                 compare_seconds=None, arm_runner=None)}
     if options.arm_runner is not None and len(arms) > 1:
@@ -65,16 +65,16 @@ def plan_arms(arms: Sequence[Arm], scene: Scene, nodes: FloatArray | None,
 
 
 def _plan_arm(state: Mapping[str, Any], arm: Arm, report: Report | Progress) -> ArmPlan:
-    return plan_arm(arm, state["scene"], state["nodes"], state["stop"], state["seed"],
+    return plan_arm(arm, state["scene"], state["checker"], state["stop"], state["seed"],
                     replace(state["options"], workers=state["workers"]), report)
 
 
-def plan_arm(arm: Arm, scene: Scene, nodes: FloatArray | None, stop: StoppingCriterion,
+def plan_arm(arm: Arm, scene: Scene, checker: CollisionChecker, stop: StoppingCriterion,
              seed: int, options: PlanOptions, report: Report | Progress) -> ArmPlan:
-    """One arm's plan, with its own checker (its keep-out) on the cell's nodes; its
-    stages reported to ``report`` as ``"<machine> <stage>"``."""
+    """One arm's plan on the cell's prepared body with the arm's keep-out; its stages
+    reported to ``report`` as ``"<machine> <stage>"``."""
     started = time.time()
-    checker = CollisionChecker(scene, arm.config, nodes=nodes)
+    checker = checker.for_machine(arm.config)
     options = replace(options, progress=_named(report, arm.name), checker=checker,
                       chunk_runner=None, compare_seconds=None, arm_runner=None)
     result = plan_machine(Problem(scene, arm.mps), arm.config, stop, seed, options)

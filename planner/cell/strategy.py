@@ -29,7 +29,6 @@ from planner.cell.result import CellResult, CellTrial, MachinePlan
 from planner.config import CellConfig, CellMachine, PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.collision import CollisionChecker
-from planner.geometry.dsv import NodeClearance
 from planner.paths.matrix import prepare
 from planner.pipeline.problem import PlanOptions, Problem
 from planner.points import MPSet
@@ -133,8 +132,6 @@ class _Splits:
         allow: :func:`planner.cell.arms.plan_arms`)."""
         mps = self.problem.mps
         first = sides(mps.positions, self.cell, 0.0) < offset
-        nodes = (self.checker.dsv.nodes if isinstance(self.checker.dsv, NodeClearance)
-                 else None)
         arms: list[Arm | None] = []
         for side, machine in enumerate(self.machines):
             mine = [m for m, here in zip(mps, first if side == 0 else ~first, strict=True)
@@ -142,7 +139,7 @@ class _Splits:
             cfg = machine_config(self.config, machine, keep_out(self.cell, side, offset))
             arms.append(Arm(machine.name, cfg, MPSet(mine)) if mine else None)
         planned = iter(plan_arms([a for a in arms if a is not None], self.problem.scene,
-                                 nodes, self.stop, self.seed, self.options))
+                                 self.checker, self.stop, self.seed, self.options))
         shares = []
         for side, (machine, arm) in enumerate(zip(self.machines, arms, strict=True)):
             if arm is None:

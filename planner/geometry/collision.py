@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
@@ -96,6 +97,23 @@ class CollisionChecker:
         self.bvh = BodyBVH(self.scene, config.clearance,
                            None if keep is None else (keep.unit, keep.offset))
         report(1.0)
+
+    def for_machine(self, config: PlanConfig) -> CollisionChecker:
+        """The same prepared body (its nodes, their tree and its BVH shared, not rebuilt)
+        with ``config``'s keep-out: a cell's machines differ only in that.
+
+        Raises
+        ------
+        ValueError
+            When ``config`` asks for another clearance or collision mode.
+        """
+        if config.clearance != self.clearance or config.collision_mode != self.mode:
+            raise ValueError("a machine's checker shares the cell's clearance and collision "
+                             "mode")
+        other = copy.copy(self)
+        keep = config.machine.keep_out
+        other.bvh = self.bvh.with_keep_out(None if keep is None else (keep.unit, keep.offset))
+        return other
 
     @property
     def node_count(self) -> int:

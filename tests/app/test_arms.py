@@ -22,6 +22,7 @@ from app.main import create_app
 from app.settings import Settings
 from planner.cell.arms import Arm, ArmPlan, plan_arm
 from planner.errors import PlanningError
+from planner.geometry.collision import CollisionChecker
 from planner.pipeline import PlanOptions
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime
@@ -45,7 +46,8 @@ def _arms() -> list[Arm]:
 
 
 def _plan_here(arm: Arm, report: Any) -> ArmPlan:
-    return plan_arm(arm, PLATE, None, MaxRuntime(0.3), 0, PlanOptions(workers=1), report)
+    return plan_arm(arm, PLATE, CollisionChecker(PLATE, arm.config), MaxRuntime(0.3), 0,
+                    PlanOptions(workers=1), report)
 
 
 def test_a_helper_plans_one_arm_while_the_coordinator_plans_the_other() -> None:

@@ -91,3 +91,17 @@ def test_each_mode_blocks_a_move_through_a_sheet(mode: str) -> None:
     assert not checker.segment_is_free(np.array([50.0, 0, 20]), np.array([50.0, 0, -20]))
     assert checker.segment_is_free(np.array([-10.0, 0, 20]), np.array([-10.0, 0, -20]))
     assert not checker.path_is_free(np.array([[-10.0, 0, 20], [50.0, 0, 20], [50.0, 0, -20]]))
+
+
+def test_a_machines_checker_shares_the_prepared_body_and_holds_only_its_keep_out() -> None:
+    config = PlanConfig(node_spacing=10.0)
+    cell = CollisionChecker(sheet(), config)
+    # a machine that may not go beyond x = 50 mm (a cell's plane)
+    mine = PlanConfig.from_dict({"node_spacing": 10.0, "machine": {
+        "keep_out": {"normal": [1, 0, 0], "offset": 50.0}}})
+    arm = cell.for_machine(mine)
+    assert arm.dsv is cell.dsv and arm.bvh.keep_out is not None and cell.bvh.keep_out is None
+    across = (np.array([40.0, 0.0, 20.0]), np.array([60.0, 0.0, 20.0]))
+    assert cell.segment_is_free(*across) and not arm.segment_is_free(*across)
+    with pytest.raises(ValueError, match="clearance"):
+        cell.for_machine(PlanConfig(node_spacing=10.0, clearance=8.0))
