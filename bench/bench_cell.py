@@ -99,7 +99,7 @@ def _report(result: Any, count: int, wall: float) -> None:
           f"({100 * measured / count:.1f}%); balanced makespan / plane split "
           f"{result.makespan / result.plane_split_makespan:.3f}x "
           f"({result.plane_split_makespan:.1f} s); {result.separation()}; wall {wall:.1f} s; "
-          f"stages {json.dumps({k: round(v, 1) for k, v in result.seconds.items()})}",
+          f"stages {json.dumps({k: round(v, 1) for k, v in result.stage_seconds.items()})}",
           flush=True)
 
 

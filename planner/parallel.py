@@ -195,9 +195,10 @@ SIDE_POLL = 1.0
 
 def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
                      items: Sequence[Item], state: Mapping[str, Any],
-                     progress: Report | None = None) -> list[Result]:
+                     progress: Report | None = None, here: bool = False) -> list[Result]:
     """``func(state, item, report)`` for every item at the same time, each in a process of
-    its own; their results in the order of ``items``.
+    its own (with ``here``, the first in this process); their results in the order of
+    ``items``.
 
     Unlike :func:`map_in_workers` (a pool dealing out many small items), each item here is
     a whole piece of work (a cell's arm) that runs its own pools and reports its progress:
@@ -205,6 +206,11 @@ def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
     raise to stop every side (a cancelled job). Processes are not daemons, so a side may
     start pools of its own; a side whose caller is gone ends itself
     (:func:`end_with_owner`), and on any error here every side is terminated.
+
+    With ``here`` the first item runs in this process on ``state`` as given (no pickling,
+    no process to start: it begins at once) while a thread relays the others' progress;
+    ``progress`` is then called from both threads, one call at a time, and an error of a
+    side stops the first item at its next report.
 
     Parameters
     ----------
@@ -216,6 +222,8 @@ def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
         What every side needs, pickled once (large arrays mapped, as for the pools).
     progress : callable, optional
         Gets every side's reports, in the order they arrive.
+    here : bool
+        Run the first item in this process.
 
     Returns
     -------
@@ -230,25 +238,62 @@ def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
     """
     if not items:
         return []
+    given = progress or (lambda stage, f: None)
+    report = given
+    if here:
+        lock = threading.Lock()
+
+        def serialised(stage: str, fraction: float) -> None:
+            with lock:
+                given(stage, fraction)
+
+        report = serialised
+    away = list(items[1:]) if here else list(items)
     folder = tempfile.mkdtemp(prefix="probepath-state-",
                               dir="/dev/shm" if os.path.isdir("/dev/shm") else None)
     name = os.path.join(folder, "state.pickle")
     ctx = forkserver_context()
     inbox = ctx.Queue()
     sides = [ctx.Process(target=_side, args=(name, os.getpid(), k, func, item, inbox),
-                         name=f"probepath-side-{k}") for k, item in enumerate(items)]
+                         name=f"probepath-side-{k}") for k, item in enumerate(away)]
+    relay: threading.Thread | None = None
     try:
         with open(name, "wb") as f:
             _StatePickler(f, folder).dump(dict(state))
         for side in sides:
             side.start()
-        return _collect(sides, inbox, progress or (lambda stage, f: None))
+        if not here:
+            return _collect(sides, inbox, report)
+        got: list[list[Any]] = []
+        failed: list[BaseException] = []
+
+        def collect() -> None:
+            try:
+                got.append(_collect(sides, inbox, report))
+            except BaseException as exc:  # handed to the caller's thread
+                failed.append(exc)
+
+        relay = threading.Thread(target=collect, name="probepath-side-relay", daemon=True)
+        relay.start()
+
+        def mine(stage: str, fraction: float) -> None:
+            if failed:
+                raise failed[0]
+            report(stage, fraction)
+
+        first = func(state, items[0], mine)
+        relay.join()
+        if failed:
+            raise failed[0]
+        return [first, *got[0]]
     finally:
         for side in sides:
             if side.is_alive():
                 side.terminate()
             if side.pid is not None:
                 side.join()
+        if relay is not None:
+            relay.join()  # it sees the sides gone within SIDE_POLL
         inbox.close()
         shutil.rmtree(folder, ignore_errors=True)
 

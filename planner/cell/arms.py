@@ -61,7 +61,12 @@ def plan_arms(arms: Sequence[Arm], scene: Scene, checker: CollisionChecker,
         report = options.progress or (lambda stage, f: None)
         return [_plan_arm({**state, "workers": workers}, arm, report) for arm in arms]
     share = {**state, "workers": max(1, workers // len(arms))}
-    return run_side_by_side(_plan_arm, list(arms), share, options.progress)
+    # the arm with the most MPs in this process: it starts at once, the other once its
+    # process has loaded the prepared body (about 3 s for a car body)
+    order = sorted(range(len(arms)), key=lambda k: -len(arms[k].mps))
+    plans = run_side_by_side(_plan_arm, [arms[k] for k in order], share, options.progress,
+                             here=True)
+    return [plans[order.index(k)] for k in range(len(arms))]
 
 
 def _plan_arm(state: Mapping[str, Any], arm: Arm, report: Report | Progress) -> ArmPlan:

@@ -235,3 +235,31 @@ def test_a_progress_callback_that_raises_ends_every_side(tmp_path) -> None:
                                              {"folder": str(tmp_path)}, cancel))
     sides = [int(p.stem) for p in tmp_path.glob("*.pid")]
     assert len(sides) == 2 and not any(_running(pid) for pid in sides)
+
+
+def test_the_first_item_can_run_here_beside_the_others(tmp_path) -> None:
+    seen: list[tuple[str, float]] = []
+    out = _within(60, lambda: run_side_by_side(_meet_the_other_side, [0, 1],
+                                               {"folder": str(tmp_path)},
+                                               lambda stage, f: seen.append((stage, f)),
+                                               here=True))
+    assert out == [(0, True), (1, True)]
+    assert sorted(seen) == [("side 0", 0.5), ("side 1", 0.5)]
+
+
+def _report_until_stopped(state: Mapping[str, Any], k: int,
+                          report: Callable[[str, float], None]) -> int:
+    if k == 1:
+        raise InputError("config.cell", "the other side's bad input")
+    end = time.monotonic() + 30
+    while time.monotonic() < end:  # the first, here: reports until the other's error stops it
+        report("here", 0.0)
+        time.sleep(0.05)
+    return k
+
+
+def test_a_sides_error_stops_the_item_run_here_at_its_next_report() -> None:
+    t = time.monotonic()
+    with pytest.raises(InputError, match="the other side's bad input"):
+        _within(60, lambda: run_side_by_side(_report_until_stopped, [0, 1], {}, here=True))
+    assert time.monotonic() - t < 20
