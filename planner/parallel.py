@@ -197,8 +197,7 @@ def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
                      items: Sequence[Item], state: Mapping[str, Any],
                      progress: Report | None = None, here: bool = False) -> list[Result]:
     """``func(state, item, report)`` for every item at the same time, each in a process of
-    its own (with ``here``, the first in this process); their results in the order of
-    ``items``.
+    its own (with ``here``, the first in this one); their results in the order of ``items``.
 
     Unlike :func:`map_in_workers` (a pool dealing out many small items), each item here is
     a whole piece of work (a cell's arm) that runs its own pools and reports its progress:
@@ -207,10 +206,9 @@ def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
     start pools of its own; a side whose caller is gone ends itself
     (:func:`end_with_owner`), and on any error here every side is terminated.
 
-    With ``here`` the first item runs in this process on ``state`` as given (no pickling,
-    no process to start: it begins at once) while a thread relays the others' progress;
-    ``progress`` is then called from both threads, one call at a time, and an error of a
-    side stops the first item at its next report.
+    With ``here`` the first item runs in this process on ``state`` as given (it begins at
+    once) while a thread relays the others' progress, one call at a time; a side's error
+    stops the first item at its next report.
 
     Parameters
     ----------
@@ -233,21 +231,19 @@ def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
     Raises
     ------
     Exception
-        The first side's exception that reaches this process (its own type when it
-        pickles), or :class:`RuntimeError` for a side that ended without a result.
+        The first side's exception to reach this process (its own type when it pickles),
+        or :class:`RuntimeError` for a side that ended without a result.
     """
     if not items:
         return []
-    given = progress or (lambda stage, f: None)
-    report = given
+    given = report = progress or (lambda stage, f: None)
     if here:
         lock = threading.Lock()
 
-        def serialised(stage: str, fraction: float) -> None:
+        def report(stage: str, fraction: float) -> None:
             with lock:
                 given(stage, fraction)
 
-        report = serialised
     away = list(items[1:]) if here else list(items)
     folder = tempfile.mkdtemp(prefix="probepath-state-",
                               dir="/dev/shm" if os.path.isdir("/dev/shm") else None)
@@ -256,7 +252,7 @@ def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
     inbox = ctx.Queue()
     sides = [ctx.Process(target=_side, args=(name, os.getpid(), k, func, item, inbox),
                          name=f"probepath-side-{k}") for k, item in enumerate(away)]
-    relay: threading.Thread | None = None
+    relay: _Relay | None = None
     try:
         with open(name, "wb") as f:
             _StatePickler(f, folder).dump(dict(state))
@@ -264,28 +260,9 @@ def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
             side.start()
         if not here:
             return _collect(sides, inbox, report)
-        got: list[list[Any]] = []
-        failed: list[BaseException] = []
-
-        def collect() -> None:
-            try:
-                got.append(_collect(sides, inbox, report))
-            except BaseException as exc:  # handed to the caller's thread
-                failed.append(exc)
-
-        relay = threading.Thread(target=collect, name="probepath-side-relay", daemon=True)
-        relay.start()
-
-        def mine(stage: str, fraction: float) -> None:
-            if failed:
-                raise failed[0]
-            report(stage, fraction)
-
-        first = func(state, items[0], mine)
-        relay.join()
-        if failed:
-            raise failed[0]
-        return [first, *got[0]]
+        relay = _Relay(sides, inbox, report)
+        first = func(state, items[0], relay.report)
+        return [first, *relay.results()]
     finally:
         for side in sides:
             if side.is_alive():
@@ -293,9 +270,41 @@ def run_side_by_side(func: Callable[[Mapping[str, Any], Item, Report], Result],
             if side.pid is not None:
                 side.join()
         if relay is not None:
-            relay.join()  # it sees the sides gone within SIDE_POLL
+            relay.thread.join()  # it sees the sides gone within SIDE_POLL
         inbox.close()
         shutil.rmtree(folder, ignore_errors=True)
+
+
+class _Relay:
+    """The sides' results collected in a thread, their progress relayed meanwhile, while
+    this process's thread runs an item of its own and reports through :meth:`report`."""
+
+    def __init__(self, sides: list[Any], inbox: Any, progress: Report) -> None:
+        self.progress = progress
+        self.got: list[list[Any]] = []
+        self.failed: list[BaseException] = []
+        self.thread = threading.Thread(target=self._collect, args=(sides, inbox),
+                                       name="probepath-side-relay", daemon=True)
+        self.thread.start()
+
+    def _collect(self, sides: list[Any], inbox: Any) -> None:
+        try:
+            self.got.append(_collect(sides, inbox, self.progress))
+        except BaseException as exc:  # handed to the caller's thread
+            self.failed.append(exc)
+
+    def report(self, stage: str, fraction: float) -> None:
+        """The item here reports: a side's error stops it."""
+        if self.failed:
+            raise self.failed[0]
+        self.progress(stage, fraction)
+
+    def results(self) -> list[Any]:
+        """The sides' results, once they have all come (or their first error)."""
+        self.thread.join()
+        if self.failed:
+            raise self.failed[0]
+        return self.got[0]
 
 
 def _collect(sides: list[Any], inbox: Any, progress: Report) -> list[Any]:
