@@ -16,7 +16,10 @@ share of MPs measured, and the balanced makespan against the plane split's. Run:
 default), and its larger arm (more MPs) alone, the body prepared anew each time; it prints
 the walls, makespans and MPs measured. ``--memory`` plans in a child process and prints the
 peak summed RSS of it and every process below it (sampled every 0.5 s, as
-``bench_scale.py`` does).
+``bench_scale.py`` does). ``--compare-reuse`` plans the balanced cell twice in one run: its
+later splits taking each machine's poses and legs from its earlier splits (the default), and
+computing every split anew; it prints the walls, each split's matrix time and pairs computed
+and reused, the makespans and MPs measured.
 """
 
 from __future__ import annotations
@@ -46,6 +49,8 @@ def main() -> None:
     ap.add_argument("--split", choices=["balanced", "plane"], default="balanced")
     ap.add_argument("--compare-arms", action="store_true",
                     help="the arms in turn, side by side, and the larger arm alone")
+    ap.add_argument("--compare-reuse", action="store_true",
+                    help="the balanced cell with later splits reusing earlier legs, and anew")
     ap.add_argument("--memory", action="store_true",
                     help="plan in a child process and print the peak summed RSS")
     ap.add_argument("--out", type=Path, help="also write plan.json and summary.txt here")
@@ -67,6 +72,9 @@ def main() -> None:
           f"machine", flush=True)
     if args.compare_arms:
         _compare_arms(car, mps, config, args.time_limit)
+        return
+    if args.compare_reuse:
+        _compare_reuse(car, mps, config, args.time_limit)
         return
     t = time.perf_counter()
     result = plan(Problem(car, mps), config, stop=MaxRuntime(args.time_limit))
@@ -129,6 +137,32 @@ def _compare_arms(car: Any, mps: Any, config: PlanConfig, time_limit: float) -> 
           f"{side / walls['alone']:.3f}x); "
           f"makespan {a.makespan:.1f} s and {b.makespan:.1f} s; measured "
           f"{sum(m.measured for m in a.machines)} and {sum(m.measured for m in b.machines)}",
+          flush=True)
+
+
+def _compare_reuse(car: Any, mps: Any, config: PlanConfig, time_limit: float) -> None:
+    """The cell with each machine's poses and legs kept from split to split, then anew."""
+    walls, results = {}, {}
+    for name, reuse in (("reusing", True), ("anew", False)):
+        t = time.perf_counter()
+        results[name] = plan(Problem(car, mps), config, stop=MaxRuntime(time_limit),
+                             options=PlanOptions(reuse_splits=reuse))
+        walls[name] = time.perf_counter() - t
+        print(f"-- splits {name}:")
+        _report(results[name], len(mps), walls[name])
+        for k, trial in enumerate(results[name].trials):
+            for m in trial.machines:
+                if m.result is None:
+                    continue
+                s, st = m.result.matrix_stats, m.result.stage_seconds
+                print(f"   split {k} {m.name}: matrix {st.get('matrix', 0):.1f} s, pairs "
+                      f"computed {s['pairs']}, reused {s.get('reused_pairs', 0)}, poses "
+                      f"reused {s.get('reused_poses', 0)} of {len(m.mp_ids)}")
+    a, b = results["reusing"], results["anew"]
+    print(f"wall: reusing {walls['reusing']:.1f} s, anew {walls['anew']:.1f} s "
+          f"({walls['reusing'] / walls['anew']:.3f}x); makespan {a.makespan:.1f} s and "
+          f"{b.makespan:.1f} s; measured {sum(m.measured for m in a.machines)} and "
+          f"{sum(m.measured for m in b.machines)}; splits {len(a.trials)} and {len(b.trials)}",
           flush=True)
 
 

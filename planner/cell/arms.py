@@ -53,7 +53,7 @@ def plan_arms(arms: Sequence[Arm], scene: Scene, checker: CollisionChecker,
     workers = worker_count(options.workers)
     state = {"scene": scene, "checker": checker, "stop": stop, "seed": seed,
              "options": replace(options, progress=None, checker=None, chunk_runner=None,
-                                compare_seconds=None, arm_runner=None)}
+                                compare_seconds=None, arm_runner=None, memo=None)}
     if options.arm_runner is not None and len(arms) > 1:
         here = {**state, "workers": workers}
         return options.arm_runner(arms, lambda arm, report: _plan_arm(here, arm, report))
@@ -76,14 +76,15 @@ def _plan_arm(state: Mapping[str, Any], arm: Arm, report: Report | Progress) -> 
 
 def plan_arm(arm: Arm, scene: Scene, checker: CollisionChecker, stop: StoppingCriterion,
              seed: int, options: PlanOptions, report: Report | Progress) -> ArmPlan:
-    """One arm's plan on the cell's prepared body with the arm's keep-out; its stages
-    reported to ``report`` as ``"<machine> <stage>"``."""
+    """One arm's plan on the cell's prepared body with the arm's keep-out, taking what it
+    can from the arm's memo and recording its own there; its stages reported to ``report``
+    as ``"<machine> <stage>"``."""
     started = time.time()
     checker = checker.for_machine(arm.config)
     options = replace(options, progress=_named(report, arm.name), checker=checker,
-                      chunk_runner=None, compare_seconds=None, arm_runner=None)
+                      chunk_runner=None, compare_seconds=None, arm_runner=None, memo=arm.memo)
     result = plan_machine(Problem(scene, arm.mps), arm.config, stop, seed, options)
-    return ArmPlan(result, started, time.time())
+    return ArmPlan(result, started, time.time(), arm.memo)
 
 
 def _named(report: Report | Progress, name: str) -> Progress:

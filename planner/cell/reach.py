@@ -37,23 +37,14 @@ from planner.config import CellConfig, CellMachine, PlanConfig
 from planner.geometry.bvh import BodyBVH
 from planner.machine import head_frame
 from planner.paths.matrix import approach_points
+from planner.paths.memo import part_reach
 from planner.points import MPSet
 from planner.probe.pose import choose_poses
 
 REACH = 500.0
 """mm: the farthest the range reaches either way."""
 
-def part_reach(config: PlanConfig) -> float:
-    """mm: the farthest any part can be from an MP it measures (the approach distance and
-    the touch depth, the pivot's distance from the tip, the widest of the head and the ram's
-    diagonal, the largest clearance): MPs farther from the plane than this are measured
-    alike wherever it is beyond them."""
-    probe, machine = config.probe, config.machine
-    widest = max(probe.head_diameter / 2, machine.ram_width / 2 * 2 ** .5,
-                 probe.body_diameter / 2)
-    clearance = float(max(vars(machine.clearances).values()))
-    return float(config.safety_distance + config.touch_depth + probe.stylus_length
-            + probe.body_length + widest + clearance)
+__all__ = ["REACH", "Thresholds", "movable_offsets", "part_reach"]
 
 
 def movable_offsets(bvh: BodyBVH, mps: MPSet, config: PlanConfig, cell: CellConfig,

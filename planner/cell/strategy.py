@@ -19,7 +19,7 @@ project's whole planner, which no packaged optimiser calls.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from planner.cell.arms import Arm, plan_arms
 from planner.cell.balance import next_offset
@@ -30,6 +30,7 @@ from planner.config import CellConfig, CellMachine, PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.collision import CollisionChecker
 from planner.paths.matrix import prepare
+from planner.paths.memo import MatrixMemo
 from planner.pipeline.problem import PlanOptions, Problem
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime, StoppingCriterion
@@ -116,7 +117,8 @@ def _placed(config: PlanConfig, cell: CellConfig, problem: Problem
 
 @dataclass(frozen=True)
 class _Splits:
-    """Plans a split of the MPs at a plane offset: each machine its side's MPs."""
+    """Plans a split of the MPs at a plane offset: each machine its side's MPs, with what
+    its earlier splits found (``memos``, by machine name: :mod:`planner.paths.memo`)."""
 
     problem: Problem
     config: PlanConfig
@@ -126,6 +128,7 @@ class _Splits:
     seed: int
     options: PlanOptions
     checker: CollisionChecker
+    memos: dict[str, MatrixMemo] = field(default_factory=dict)
 
     def at(self, offset: float) -> CellTrial:
         """Both machines' plans with the plane at ``offset`` (side by side where the cores
@@ -137,7 +140,9 @@ class _Splits:
             mine = [m for m, here in zip(mps, first if side == 0 else ~first, strict=True)
                     if here]
             cfg = machine_config(self.config, machine, keep_out(self.cell, side, offset))
-            arms.append(Arm(machine.name, cfg, MPSet(mine)) if mine else None)
+            memo = (self.memos.setdefault(machine.name, MatrixMemo())
+                    if self.options.reuse_splits else None)
+            arms.append(Arm(machine.name, cfg, MPSet(mine), memo) if mine else None)
         planned = iter(plan_arms([a for a in arms if a is not None], self.problem.scene,
                                  self.checker, self.stop, self.seed, self.options))
         shares = []
@@ -147,6 +152,8 @@ class _Splits:
                 shares.append(MachinePlan.of(machine.name, cfg, [], None))
                 continue
             done = next(planned)
+            if done.memo is not None:  # planned elsewhere without it: the old one stands
+                self.memos[machine.name] = done.memo
             shares.append(MachinePlan.of(machine.name, arm.config, [m.id for m in arm.mps],
                                          done.result, (done.started, done.finished)))
         return CellTrial(offset, (shares[0], shares[1]))

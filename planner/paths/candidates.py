@@ -46,6 +46,10 @@ from planner.paths.chunks import (
 )
 from planner.paths.localpath import LocalPath, LocalPathSearch
 
+Earlier = Callable[[list[tuple[int, int]]],
+                   tuple[list[tuple[int, int]], list[LocalPath | None], list[tuple[int, int]]]]
+"""Splits pairs into those an earlier matrix answers, their local paths, and the rest."""
+
 
 class _Matrix(Protocol):
     """What the book patches of a matrix it tracks (a :class:`~planner.paths.matrix.
@@ -125,12 +129,17 @@ class LegBook:
     chunk_runner : callable, optional
         Computes chunks of pairs elsewhere (see :func:`planner.paths.matrix.
         build_time_matrix`).
+    earlier : callable, optional
+        Splits pairs into those an earlier matrix answers, their paths, and the rest
+        (:meth:`planner.paths.memo.MatrixMemo.take` for this matrix's nodes): those are
+        taken, not computed.
     """
 
     def __init__(self, search: LocalPathSearch, points: FloatArray, normals: FloatArray,
                  usable: npt.NDArray[np.bool_], translation: FloatArray,
                  paths: dict[tuple[int, int], LocalPath], stats: MatrixStats, workers: int,
-                 chunk_runner: ChunkRunner | None = None) -> None:
+                 chunk_runner: ChunkRunner | None = None, earlier: Earlier | None = None
+                 ) -> None:
         self.search = search
         self.points, self.normals = points, normals
         self.usable = usable
@@ -139,6 +148,7 @@ class LegBook:
         self.stats = stats
         self.workers = workers
         self.chunk_runner = chunk_runner
+        self.earlier = earlier
         # a pair is known when computed, and when an end has no pose (A_inf for certain)
         self.known = ~(usable[:, None] & usable[None, :])
         np.fill_diagonal(self.known, True)
@@ -150,7 +160,7 @@ class LegBook:
         # for the worker processes (legs, verifier): no runner or tracked matrices to send,
         # and a worker asking for an unknown pair computes it itself
         state = dict(self.__dict__)
-        state.update(_tracked=[], chunk_runner=None, workers=1, _tree=None)
+        state.update(_tracked=[], chunk_runner=None, workers=1, _tree=None, earlier=None)
         return state
 
     def track(self, tm: _Matrix) -> None:
@@ -213,15 +223,23 @@ class LegBook:
 
     def compute(self, pairs: Iterable[tuple[int, int]],
                 progress: Callable[[float], None] | None = None) -> int:
-        """Compute the local paths of ``pairs`` not known yet; returns how many.
+        """Compute the local paths of ``pairs`` not known yet (or take them from an earlier
+        matrix); returns how many became known.
 
         Many go to the pool (or the chunk runner), a few are computed here. The
         translation, the paths, the statistics and every tracked matrix's times are
         patched in place.
         """
         todo = self.unknown(pairs)
+        taken = 0
+        if todo and self.earlier is not None:
+            kept, paths, todo = self.earlier(todo)
+            if kept:
+                self.record(ChunkResult(np.array(kept, dtype=np.int64), paths, 0, 0),
+                            reused=True)
+            taken = len(kept)
         if not todo:
-            return 0
+            return taken
         chunk = np.array(todo, dtype=np.int64)
         batches: Iterable[ChunkResult]
         if len(todo) < POOL_MIN_PAIRS or (self.workers <= 1 and self.chunk_runner is None):
@@ -234,10 +252,11 @@ class LegBook:
             self.record(batch)
         if progress is not None:
             progress(1.0)
-        return len(todo)
+        return taken + len(todo)
 
-    def record(self, batch: ChunkResult) -> None:
-        """Take in a computed :class:`~planner.paths.matrix.ChunkResult`."""
+    def record(self, batch: ChunkResult, reused: bool = False) -> None:
+        """Take in a computed :class:`~planner.paths.matrix.ChunkResult` (``reused``: taken
+        from an earlier matrix, counted as such)."""
         speed = self.search.config.speed
         rows, cols = batch.pairs[:, 0], batch.pairs[:, 1]
         values = np.full(len(rows), np.inf)
@@ -246,7 +265,10 @@ class LegBook:
         s.fcl_only_blocked += batch.fcl_only_blocked
         for k, ((i, j), path) in enumerate(zip(batch.pairs.tolist(), batch.paths,
                                                strict=True)):
-            s.pairs += 1
+            if reused:
+                s.reused_pairs += 1
+            else:
+                s.pairs += 1
             if path is None:
                 s.infeasible += 1
                 continue

@@ -53,6 +53,9 @@ class MatrixStats:
         Unordered pairs of accessible nodes (what a full matrix computes).
     lazy_rounds : int
         Solves the sequencing needed before its tour used computed legs only.
+    reused_pairs, reused_poses : int
+        Pairs and poses taken from an earlier matrix of the same machine (a cell's earlier
+        split: :mod:`planner.paths.memo`), not computed; ``pairs`` counts the computed ones.
     """
 
     pairs: int = 0
@@ -68,6 +71,8 @@ class MatrixStats:
     candidates: int = 0
     all_pairs: int = 0
     lazy_rounds: int = 0
+    reused_pairs: int = 0
+    reused_poses: int = 0
 
 
 @dataclass

@@ -8,6 +8,7 @@ end is inaccessible.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import time
 from collections.abc import Callable, Iterable, Mapping
@@ -25,9 +26,10 @@ from planner.geometry.collision import CollisionChecker
 from planner.geometry.scene import Scene
 from planner.machine import head_frame
 from planner.parallel import map_in_workers, worker_count
-from planner.paths.candidates import LegBook, candidate_pairs
+from planner.paths.candidates import Earlier, LegBook, candidate_pairs
 from planner.paths.chunks import ChunkRunner, MatrixStats, run_pairs
 from planner.paths.localpath import LocalPath, LocalPathSearch, PathRule
+from planner.paths.memo import HOME_ID, MatrixMemo
 from planner.points import MPSet
 from planner.probe.head import rotation_matrix
 from planner.probe.pose import Pose, choose_poses
@@ -181,7 +183,8 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
                       workers: int | None = None,
                       progress: Progress | None = None,
                       chunk_runner: ChunkRunner | None = None,
-                      lazy: bool | None = None) -> TimeMatrix:
+                      lazy: bool | None = None,
+                      memo: MatrixMemo | None = None) -> TimeMatrix:
     """Compute every local path and the inspection-time matrix (or, lazily, a candidate
     graph's: see :mod:`planner.paths.candidates`).
 
@@ -199,6 +202,12 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
         Computes the chunks of pairs elsewhere (e.g. on other machines): called with the
         chunks, the node points and the normals, it yields a :class:`ChunkResult` per
         chunk, in any order. Default: this machine's process pool.
+    lazy : bool, optional
+        Compute a candidate graph and the rest on demand (default: ``config.matrix``).
+    memo : MatrixMemo, optional
+        What earlier matrices of this machine found (a cell's earlier splits): the poses and
+        local paths the keep-out's move cannot have changed are taken from it, not computed
+        (counted in ``stats.reused_poses`` and ``stats.reused_pairs``). It is read only.
 
     Returns
     -------
@@ -217,9 +226,14 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
                                         f"of {_what_is_near(checker, home, config)}")
     t0 = time.perf_counter()
     q = approach_points(mps, config)
-    poses = _poses(checker, q, mps, config, workers)
+    earlier = memo if memo is not None and memo.serves(config) else None
+    poses = _poses(checker, q, mps, config, workers, earlier, stats)
     stats.pose_seconds = time.perf_counter() - t0
     points = np.vstack([home, q])
+    ids = [HOME_ID, *(mp.id for mp in mps)]
+    take = None if earlier is None else functools.partial(
+        earlier.take, ids=ids, points=points, same=earlier.same_points(ids, points),
+        config=config)
     home_n = np.asarray(config.home_normal, dtype=np.float64)
     normals = np.vstack([home_n / np.linalg.norm(home_n), mps.normals])
     angles = np.vstack([config.home_angles,
@@ -232,34 +246,57 @@ def build_time_matrix(checker: CollisionChecker, mps: MPSet, config: PlanConfig,
                                            and len(mps) > config.full_matrix_mps)
     if lazy:
         return _lazy_matrix(checker, config, points, normals, angles, poses, mask, stats,
-                            workers, progress, chunk_runner)
+                            workers, progress, chunk_runner, take)
     ii, jj = np.triu_indices(len(usable), k=1)
     pairs = np.stack([usable[ii], usable[jj]], axis=1)
-    stats.pairs = len(pairs)
-
     t1 = time.perf_counter()
+    paths = _full_paths(checker, config, points, normals, pairs, stats, workers, progress,
+                        chunk_runner, take)
+    stats.paths_seconds = time.perf_counter() - t1
+    return _assemble(points, normals, angles, poses, paths, config, stats)
+
+
+def _full_paths(checker: CollisionChecker, config: PlanConfig, points: FloatArray,
+                normals: FloatArray, pairs: IntArray, stats: MatrixStats, workers: int,
+                progress: Progress | None, chunk_runner: ChunkRunner | None,
+                earlier: Earlier | None) -> dict[tuple[int, int], LocalPath]:
+    """The local path of every pair (``(p, 2)`` node indices, ``i < j``): taken from an
+    earlier matrix where it can be, computed otherwise; counted in ``stats``."""
     paths: dict[tuple[int, int], LocalPath] = {}
+
+    def count(path: LocalPath | None) -> None:
+        if path is None:
+            stats.infeasible += 1
+        elif len(path.dummies):
+            stats.with_dummies += 1
+        else:
+            stats.direct += 1
+
+    if earlier is not None:
+        kept, found, rest = earlier(pairs.tolist())
+        for p, path in zip(kept, found, strict=True):
+            count(path)
+            if path is not None:
+                paths[p] = path
+        stats.reused_pairs = len(kept)
+        pairs = np.array(rest, dtype=np.int64).reshape(-1, 2)
+    stats.pairs = len(pairs)
     for batch in run_pairs(checker, config, points, normals, pairs, workers, progress,
                             chunk_runner):
         stats.dsv_only_blocked += batch.dsv_only_blocked
         stats.fcl_only_blocked += batch.fcl_only_blocked
         for (i, j), path in zip(batch.pairs.tolist(), batch.paths, strict=True):
-            if path is None:
-                stats.infeasible += 1
-                continue
-            paths[(i, j)] = path
-            if len(path.dummies):
-                stats.with_dummies += 1
-            else:
-                stats.direct += 1
-    stats.paths_seconds = time.perf_counter() - t1
-    return _assemble(points, normals, angles, poses, paths, config, stats)
+            count(path)
+            if path is not None:
+                paths[(i, j)] = path
+    return paths
 
 
 def _lazy_matrix(checker: CollisionChecker, config: PlanConfig, points: FloatArray,
                  normals: FloatArray, angles: FloatArray, poses: list[Pose],
                  usable: npt.NDArray[np.bool_], stats: MatrixStats, workers: int,
-                 progress: Progress | None, chunk_runner: ChunkRunner | None) -> TimeMatrix:
+                 progress: Progress | None, chunk_runner: ChunkRunner | None,
+                 earlier: Earlier | None = None) -> TimeMatrix:
     """The matrix with the candidate graph's local paths computed and a book for the rest
     (:mod:`planner.paths.candidates`)."""
     t1 = time.perf_counter()
@@ -269,7 +306,7 @@ def _lazy_matrix(checker: CollisionChecker, config: PlanConfig, points: FloatArr
     rot = rotation_matrix(angles, config)
     paths: dict[tuple[int, int], LocalPath] = {}
     book = LegBook(LocalPathSearch(checker, config), points, normals, usable, translation,
-                   paths, stats, workers, chunk_runner)
+                   paths, stats, workers, chunk_runner, earlier)
     pairs = candidate_pairs(points, rot, usable, config, config.candidate_neighbours)
     stats.candidates = len(pairs)
     book.compute(map(tuple, pairs.tolist()), progress)
@@ -358,16 +395,25 @@ def _what_is_near(checker: CollisionChecker, point: FloatArray, config: PlanConf
     return "the table" if near[0] == "table" else f"the fixture's {near[0]}"
 
 
-def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet,
-           config: PlanConfig, workers: int = 1) -> list[Pose]:
+def _poses(checker: CollisionChecker, q: FloatArray, mps: MPSet, config: PlanConfig,
+           workers: int = 1, memo: MatrixMemo | None = None,
+           stats: MatrixStats | None = None) -> list[Pose]:
     # one frame for all: a horizontal arm's default ram direction comes from every normal
-    state = {"bvh": checker.bvh, "q": q, "mps": mps, "config": config,
-             "frame": head_frame(config.machine, mps.normals)}
-    if len(mps) < POOL_MIN_POSES:
+    frame = head_frame(config.machine, mps.normals)
+    known: list[Pose | None] = [None] * len(mps)
+    if memo is not None and memo.serves(config, frame.ram):
+        known = [memo.pose(mp.id, q[i], mps.positions[i], config) for i, mp in enumerate(mps)]
+    todo = np.array([i for i, p in enumerate(known) if p is None], dtype=np.int64)
+    if stats is not None:
+        stats.reused_poses = len(mps) - len(todo)
+    state = {"bvh": checker.bvh, "q": q, "mps": mps, "config": config, "frame": frame}
+    if len(todo) < POOL_MIN_POSES:
         workers = 1
-    pieces = min(len(mps), 4 * workers) if workers > 1 else 1
-    chunks = [c for c in np.array_split(np.arange(len(mps)), pieces) if len(c)]
-    poses = [p for chunk in map_in_workers(_pose_chunk, chunks, state, workers) for p in chunk]
+    pieces = min(len(todo), 4 * workers) if workers > 1 else 1
+    chunks = [c for c in np.array_split(todo, max(pieces, 1)) if len(c)]
+    found = iter(p for chunk in map_in_workers(_pose_chunk, chunks, state, workers)
+                 for p in chunk)
+    poses = [p if p is not None else next(found) for p in known]
     out = []
     for i, pose in enumerate(poses):
         if pose.accessible and not checker.segment_is_free(q[i], q[i]):

@@ -8,6 +8,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from planner.config import PlanConfig
+from planner.paths.memo import MatrixMemo
 from planner.pipeline.clock import Progress
 from planner.pipeline.result import PlanResult
 from planner.points import MPSet
@@ -15,20 +16,24 @@ from planner.points import MPSet
 
 @dataclass(frozen=True)
 class Arm:
-    """One machine's share of a split, as its plan is asked for."""
+    """One machine's share of a split, as its plan is asked for, with what the machine's
+    earlier splits found (:mod:`planner.paths.memo`; None: nothing)."""
 
     name: str
     config: PlanConfig
     mps: MPSet
+    memo: MatrixMemo | None = None
 
 
 @dataclass(frozen=True)
 class ArmPlan:
-    """What planning an arm gave: its result and when it ran (Unix time, s)."""
+    """What planning an arm gave: its result, when it ran (Unix time, s), and the arm's memo
+    with this plan's poses and local paths recorded (None: planned without one)."""
 
     result: PlanResult
     started: float
     finished: float
+    memo: MatrixMemo | None = None
 
 
 PlanHere = Callable[[Arm, Progress], ArmPlan]

@@ -22,6 +22,7 @@ from planner.paths.assembly import Plan
 from planner.paths.baseline import baseline_plan
 from planner.paths.legs import LegPlanner
 from planner.paths.matrix import TimeMatrix, build_time_matrix, prepare
+from planner.paths.memo import HOME_ID, MatrixMemo
 from planner.pipeline.bounds import Bounds, joint_lower_bound
 from planner.pipeline.clock import StageClock, StageReport
 from planner.pipeline.compare import compare_solvers
@@ -64,7 +65,8 @@ def plan_machine(problem: Problem, config: PlanConfig | None = None,
         checker = options.checker or prepare(run.scene, run.config, report, run.workers)
     with clock.stage("matrix", announce=False) as report:
         tm = build_time_matrix(checker, run.mps, run.config, workers=run.workers,
-                               progress=report, chunk_runner=options.chunk_runner)
+                               progress=report, chunk_runner=options.chunk_runner,
+                               memo=options.memo)
     frame = head_frame(run.config.machine, run.mps.normals)
     with clock.stage("sequence") as report:
         tm, seq, run = first_tour(run, tm, report)
@@ -94,6 +96,8 @@ def plan_machine(problem: Problem, config: PlanConfig | None = None,
                                                      run.config, bound_seconds, report)
     with clock.stage("assemble", announce=False):
         base = baseline(run, legs.tm, checker, fixed_poses, seq)
+    if options.memo is not None:
+        remember(options.memo, run, legs.tm, fixed_poses, frame)
     clock.done()
     return result(run, legs.tm, seq, verified, base, bounds, clock, comparison, frame, extra)
 
@@ -133,6 +137,17 @@ def realise_legs(run: Run, tm: TimeMatrix, seq: Sequencing, checker: CollisionCh
                                         run.share(run.budget.polish_budget_share), run.budget)
         moved += polished
     return legs, seq, moved
+
+
+def remember(memo: MatrixMemo, run: Run, tm: TimeMatrix, poses: list[Pose],
+             frame: HeadFrame) -> None:
+    """Record the matrix's fixed-rule poses and every local path it computed (a lazy
+    matrix's book holds the latest) in ``memo``, for this machine's next plan."""
+    book = tm.book
+    paths = tm.paths if book is None else book.paths
+    known = (np.ones(tm.times.shape, dtype=bool) if book is None else book.known)
+    memo.record(run.config, frame.ram, [HOME_ID, *(mp.id for mp in run.mps)], tm.points,
+                poses, paths, known)
 
 
 def rebound(verified: Verified, bounds: Bounds, seconds: float | None,

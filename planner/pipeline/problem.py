@@ -13,6 +13,7 @@ from planner.geometry.body import Body
 from planner.geometry.collision import CollisionChecker
 from planner.geometry.scene import Scene, as_scene
 from planner.paths.chunks import ChunkRunner
+from planner.paths.memo import MatrixMemo
 from planner.pipeline.budget import DEFAULT_BUDGET, SearchBudget
 from planner.pipeline.clock import Progress
 from planner.points import MPSet
@@ -89,6 +90,14 @@ class PlanOptions:
     arm_runner : callable, optional
         Plans a cell's two machines elsewhere (:data:`planner.pipeline.arm.ArmRunner`: the
         service's Celery workers); overrides ``side_by_side``.
+    reuse_splits : bool
+        A cell's later splits take from each machine's earlier ones the poses and local
+        paths the plane's move cannot have changed (:mod:`planner.paths.memo`); False
+        computes every split's anew (kept to measure the difference).
+    memo : MatrixMemo, optional
+        What this machine's earlier plans in the same scene found (a cell's earlier
+        splits): the matrix takes the poses and local paths it can from it, and the plan
+        records its own in it (:mod:`planner.paths.memo`).
     """
 
     solver: str = "default"
@@ -103,6 +112,8 @@ class PlanOptions:
     budget: SearchBudget = DEFAULT_BUDGET
     side_by_side: bool = True
     arm_runner: ArmRunner | None = None
+    reuse_splits: bool = True
+    memo: MatrixMemo | None = None
 
 
 @dataclass(frozen=True)

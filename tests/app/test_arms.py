@@ -38,10 +38,12 @@ PLATE = plate_with_wall(30.0)
 
 
 def _arms() -> list[Arm]:
+    """Two arms of four MPs each: with home five nodes, so each plan's solver runs its 0.3 s
+    (three MPs are solved at once, and the two plans might not overlap)."""
     from planner.config import PlanConfig
     config = PlanConfig(home=(100.0, 0.0, 300.0))
     return [Arm(name, config, MPSet([mp(f"{name}{k}", (20.0 + 25 * k, y, 0.0), (0, 0, 1))
-                                     for k in range(3)]))
+                                     for k in range(4)]))
             for name, y in (("left", -20.0), ("right", 20.0))]
 
 
@@ -68,7 +70,7 @@ def test_a_helper_plans_one_arm_while_the_coordinator_plans_the_other() -> None:
     thread.join(30)
     assert helped == [1]
     assert [sorted(p.result.plan.sequence) for p in got] == [
-        ["left0", "left1", "left2"], ["right0", "right1", "right2"]]
+        ["left0", "left1", "left2", "left3"], ["right0", "right1", "right2", "right3"]]
     (a0, a1), (b0, b1) = ((p.started, p.finished) for p in got)
     assert max(a0, b0) < min(a1, b1), "the helper's arm did not run beside the coordinator's"
     assert not redis_lib.Redis.from_url(url).keys(f"{PREFIX}{tags[0]}:*")  # cleaned up
@@ -101,7 +103,7 @@ def test_an_arm_whose_helper_dies_is_planned_by_the_coordinator() -> None:
     thread.join(10)
     assert "right matrix" in heard  # the helper's progress reached the job meanwhile
     assert [sorted(p.result.plan.sequence) for p in got] == [
-        ["left0", "left1", "left2"], ["right0", "right1", "right2"]]
+        ["left0", "left1", "left2", "left3"], ["right0", "right1", "right2", "right3"]]
     assert time.monotonic() - t >= 4.0  # it waited for the helper while it beat, then a lease
 
 

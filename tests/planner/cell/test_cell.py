@@ -358,3 +358,28 @@ def test_next_offset_stays_between_the_splits_either_side_of_equal() -> None:
     # the only allowed place gives the first arm more MPs: not worth planning
     assert next_offset([first], coordinate, 5.0, [0.0, 30.0]) is None
     assert next_offset([first], coordinate, 5.0, [-30.0, 0.0, 30.0]) == -30.0
+
+
+def test_later_splits_reuse_the_earlier_ones_legs_and_plan_the_same() -> None:
+    """The balanced cell with each machine's poses and legs kept from split to split plans
+    the same splits, programs and makespans as computing every split anew, and its later
+    splits compute fewer legs than all their pairs."""
+    top = [mp(f"T{k}{j}", (x, y, 200), (0, 0, 1)) for k, x in enumerate((-100, 0, 100))
+           for j, y in enumerate((-20, -60, -100))]
+    mps = MPSet(_sides() + top)
+    reused = _plan(mps)
+    anew = plan(Problem(BOX, mps), _config(), stop=MaxRuntime(0.5), workers=1,
+                reuse_splits=False)
+    assert len(reused.trials) == len(anew.trials) > 1
+    for a, b in zip(reused.trials, anew.trials, strict=True):
+        assert a.offset == b.offset
+        for x, y in zip(a.machines, b.machines, strict=True):
+            assert (x.mp_ids, x.measured) == (y.mp_ids, y.measured)
+            assert x.total_time == pytest.approx(y.total_time, rel=1e-9)
+            assert x.result is not None and y.result is not None
+            assert x.result.plan.sequence == y.result.plan.sequence
+            assert y.result.matrix_stats["reused_pairs"] == 0
+    later = [m.result.matrix_stats for t in reused.trials[1:] for m in t.machines
+             if m.result is not None]
+    assert all(s["reused_pairs"] > 0 and s["pairs"] < s["all_pairs"] for s in later)
+    assert reused.makespan == pytest.approx(anew.makespan, rel=1e-9)
