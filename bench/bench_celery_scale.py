@@ -60,7 +60,8 @@ def run(workers: int, count: int, time_limit: float) -> dict[str, object]:
         made.raise_for_status()
         t = time.perf_counter()
         job = client.post("/api/v1/jobs", json={
-            "body_id": body, "mp_set_id": made.json()["id"], "config": {"home": list(HOME)},
+            "body_id": body, "mp_set_id": made.json()["id"],
+            "config": {"home": list(HOME), "machine": {"kind": "bridge"}},
             "solver": {"time_limit": time_limit}}).json()["id"]
         procs = [subprocess.Popen([sys.executable, "-m", "app.cli", "worker", "--pool=solo",
                                    f"--hostname=bench{k}@%h"], env=env,

@@ -97,7 +97,7 @@ def main() -> None:
     scenes = args.scenes.split(",")
     if "example" in scenes:
         body, mps = example()
-        run("example", body, mps, PlanConfig(), args.time_limit)
+        run("example", body, mps, PlanConfig(machine={"kind": "bridge"}), args.time_limit)
     if "drivaer" in scenes:
         if not DRIVAER.exists():
             print("drivaer: skipped, ../shared/data is not there")

@@ -109,7 +109,8 @@ def main() -> None:
     args = ap.parse_args()
     if not args.skip_example:
         body, mps = example()
-        _compare("example, bridge", body, mps, PlanConfig(), args.time_limit)
+        _compare("example, bridge", body, mps, PlanConfig(machine={"kind": "bridge"}),
+                 args.time_limit)
     if not args.skip_drivaer:
         if not DRIVAER.exists():
             raise SystemExit(f"{DRIVAER} is not here: the DrivAer run needs the shared data")

@@ -84,7 +84,8 @@ def main() -> None:
         body = httpx.get(f"{api}/bodies").json()["items"][0]["id"]
         mps = httpx.get(f"{api}/bodies/{body}/mp-sets").json()["items"][0]["id"]
         job = httpx.post(f"{api}/jobs", json={"body_id": body, "mp_set_id": mps,
-                                              "config": {"home": [2300, -2500, 1900]},
+                                              "config": {"home": [2300, -2500, 1900],
+                                                         "machine": {"kind": "bridge"}},
                                               "solver": {"time_limit": 30}}).json()["id"]
         httpx.post(f"{api}/jobs/{job}/cancel")
         paths = [f"/api/v1/jobs/{job}", "/api/v1/jobs?limit=20", "/api/v1/bodies",
@@ -92,7 +93,8 @@ def main() -> None:
         rps0, lat0 = _hammer(base, paths, args.clients, args.seconds)
         _report("idle workers", rps0, lat0)
         job = httpx.post(f"{api}/jobs", json={"body_id": body, "mp_set_id": mps,
-                                              "config": {"home": [2300, -2500, 1900]},
+                                              "config": {"home": [2300, -2500, 1900],
+                                                         "machine": {"kind": "bridge"}},
                                               "solver": {"time_limit": 30}}).json()["id"]
         while httpx.get(f"{api}/jobs/{job}").json()["status"] == "queued":
             time.sleep(0.2)

@@ -87,7 +87,7 @@ def main() -> None:
         from planner.points import MPSet
         mps = MPSet(list(mps)[: args.mps])
     print(f"example: {len(body.faces)} triangles, {len(mps)} MPs, generated in {t_gen:.1f} s")
-    base = PlanConfig(home=HOME)
+    base = PlanConfig(home=HOME, machine={"kind": "bridge"})
     nodes, t_nodes = timed(lambda: refine_nodes(body, base.node_spacing))
     print(f"mesh preparation: refine to l = {base.node_spacing} mm -> {len(nodes)} nodes "
           f"in {t_nodes:.1f} s")

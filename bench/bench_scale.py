@@ -105,7 +105,8 @@ def one(count: int, time_limit: float, matrix: str, orientations: str) -> dict[s
     t = time.perf_counter()
     car = load_body(DRIVAER, units="m")
     mps = whole_body_mps(car, count)
-    config = PlanConfig(home=HOME, matrix=matrix, orientations=orientations)
+    config = PlanConfig(home=HOME, matrix=matrix, orientations=orientations,
+                        machine={"kind": "bridge"})
     stages: list[str] = []
 
     def progress(stage: str, fraction: float) -> None:  # where the time goes, on stderr
@@ -136,7 +137,7 @@ def compare(count: int, time_limit: float) -> None:
 
     car = load_body(DRIVAER, units="m")
     mps = whole_body_mps(car, count)
-    config = PlanConfig(home=HOME)
+    config = PlanConfig(home=HOME, machine={"kind": "bridge"})
     checker = prepare(car, config)
     t = time.perf_counter()
     full = build_time_matrix(checker, mps, config, lazy=False)

@@ -37,7 +37,7 @@ def main() -> None:
     home = tuple(float(c) for c in args.home.split(","))
 
     body, mps = example()
-    cfg = PlanConfig(home=home)
+    cfg = PlanConfig(home=home, machine={"kind": "bridge"})
     print(f"example: {len(mps)} MPs, home ({args.home}), other settings PlanConfig's defaults")
     result = plan(Problem(body, mps), cfg, stop=MaxRuntime(args.budget),
                   compare_seconds=args.budget)

@@ -124,7 +124,8 @@ def _inputs(p: argparse.ArgumentParser) -> None:
     p.add_argument("--machine", choices=[k.value for k in MachineKind],
                    help="the machine that carries the head: a bridge (vertical ram from "
                    "above) or a horizontal arm (its ram from the side the MPs face most); "
-                   "overrides the config's machine.kind (default: the config's, bridge)")
+                   "overrides the config's machine.kind (default: the config's, a horizontal "
+                   "arm with its ram from the side the MPs face)")
     p.add_argument("--workers", type=int, help="processes for the matrix (default: all cores)")
 
 

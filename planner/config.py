@@ -165,7 +165,7 @@ class MachineConfig(_Model):
     ram; the ram, a square ``ram_width`` section, ``ram_length`` behind the housing.
     """
 
-    kind: MachineKind = MachineKind.BRIDGE
+    kind: MachineKind = MachineKind.HORIZONTAL_ARM
     ram_direction: tuple[float, float, float] | None = Field(
         None, description="unit vector from the head back along the ram; default +Z for a "
         "bridge, for a horizontal arm the horizontal axis the MPs face most")

@@ -6,8 +6,20 @@ import numpy as np
 import numpy.typing as npt
 
 from planner.arrays import FloatArray
+from planner.config import MachineConfig, PlanConfig
 from planner.geometry.body import Body, body_from_arrays
 from planner.points import MPSet
+
+
+def bridge_config(**settings: object) -> PlanConfig:
+    """A configuration for a bridge (a vertical ram from above), the machine the plate and
+    wall scenes face up to; the default machine is a horizontal arm. A ``machine`` given
+    keeps what it sets (its own kind included)."""
+    machine = settings.pop("machine", {})
+    if isinstance(machine, MachineConfig):
+        machine = machine.model_dump(exclude_unset=True)
+    assert isinstance(machine, dict)
+    return PlanConfig(machine={"kind": "bridge", **machine}, **settings)  # type: ignore[arg-type]
 
 
 def rectangle(corner: tuple[float, float, float], edge_u: tuple[float, float, float],

@@ -50,16 +50,16 @@ def test_bad_input_gives_exit_code_2_and_names_the_field(tmp_path, capsys) -> No
 
 
 def test_machine_option_plans_for_that_kind_and_names_it_in_the_outputs(tmp_path) -> None:
-    """`--machine horizontal_arm` plans for a horizontal arm without a config file's say: the
-    plan, the DMIS header and the report name it; the default is the config's, a bridge."""
+    """`--machine bridge` plans for a bridge without a config file's say: the plan, the DMIS
+    header and the report name it; the default is the config's, a horizontal arm."""
     mesh, csv, cfg = _files(tmp_path)
-    for kind in ("horizontal_arm", None):
+    for kind in ("bridge", None):
         out = tmp_path / f"out-{kind}"
         args = ["plan", str(mesh), str(csv), "--config", str(cfg), "--workers", "1",
                 "--time-limit", "0.5", "--bound-time", "0.5", "-o", str(out)]
         assert main(args + (["--machine", kind] if kind else [])) == 0
         data = json.loads((out / "plan.json").read_text())
-        expected = kind or "bridge"
+        expected = kind or "horizontal_arm"
         assert data["machine"]["kind"] == expected
         header = [line for line in (out / "program.dms").read_text().splitlines()
                   if line.startswith("$$ machine ")]

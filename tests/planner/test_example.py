@@ -63,10 +63,10 @@ def test_mps_lie_on_the_body_and_the_ram_decides_what_a_bridge_reaches(example_s
                              BodyBVH(body, cfg.clearance))
         return [i for i, pose in enumerate(poses) if not pose.accessible]
 
-    no_ram = blocked(PlanConfig(machine={"ram_length": 0}))
+    no_ram = blocked(PlanConfig(machine={"kind": "bridge", "ram_length": 0}))
     cavity = [i for i in no_ram if mps[i].type.value == "surface"]
     assert len(cavity) == CAVITY_MPS and len(no_ram) == CAVITY_MPS + 1
-    with_ram = blocked(PlanConfig())
+    with_ram = blocked(PlanConfig(machine={"kind": "bridge"}))
     assert set(no_ram) < set(with_ram)
     for i in set(with_ram) - set(no_ram):  # something of the body stands above the MP
         near = np.abs(body.vertices[:, :2] - mps.positions[i, :2]).max(axis=1) < 250

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from planner.config import MachineConfig, PlanConfig
+from planner.config import MachineConfig
 from planner.errors import InputError
 from planner.geometry.body import body_from_arrays, load_body
 from planner.geometry.bvh import BodyBVH
@@ -33,12 +33,12 @@ from planner.pipeline import Problem, plan
 from planner.points import MPSet
 from planner.sequencing import MaxIterations
 from planner.verify import verify_plan
-from tests.scenes import combine, mp, rectangle
+from tests.scenes import bridge_config, combine, mp, rectangle
 from tests.step_files import plate_with_hole_step
 
 PLATE = combine(rectangle((0, -50, 0), (200, 0, 0), (0, 100, 0)))  # z = 0, x 0..200, |y| <= 50
 TWO = MPSet([mp("A", (40, 0, 0), (0, 0, 1)), mp("B", (160, 0, 0), (0, 0, 1))])
-CFG = PlanConfig(home=(100.0, 0.0, 300.0))
+CFG = bridge_config(home=(100.0, 0.0, 300.0))
 
 
 def box(name: str, lo: tuple[float, float, float], hi: tuple[float, float, float]
@@ -86,7 +86,7 @@ def test_the_tip_on_a_touch_is_exempt_from_the_body_but_not_from_a_fixture_part(
     """A touch down onto the plate with a pin 1 mm beside the ball's path: the body alone
     forgives the tip (it meets the material by design); the pin does not."""
     pin = box("pin-1", (34.0, -3, 0), (37.0, 3, 8))  # the 4 mm ball's edge at x = 38
-    config = PlanConfig(home=(40.0, 0.0, 5.0), home_angles=(0.0, 0.0))
+    config = bridge_config(home=(40.0, 0.0, 5.0), home_angles=(0.0, 0.0))
     touch = _plan(Move("touch", (40.0, 0.0, 0.0), 5.0, 0.1, "A", (0.0, 0.0)))
     assert verify_plan(touch, TWO, PLATE, config).ok
     report = verify_plan(touch, TWO, Scene(PLATE, (pin,)), config)
@@ -112,7 +112,7 @@ def test_a_turn_that_would_sweep_the_probe_through_a_pillar_is_made_elsewhere() 
     body = combine(rectangle((0, -50, 0), (300, 0, 0), (0, 100, 0)),
                    rectangle((0, -50, 0), (0, 100, 0), (0, 0, 100)))
     mps = MPSet([mp("A", (150, 0, 0), (0, 0, 1)), mp("B", (0, 0, 50), (1, 0, 0))])
-    config = PlanConfig(home=(150.0, 0.0, 300.0), orientations="fixed")
+    config = bridge_config(home=(150.0, 0.0, 300.0), orientations="fixed")
     pillar = box("pillar-1", (90, -20, 0), (110, 20, 120))
     scene = Scene(body, (pillar,))
     qa = np.array([150.0, 0.0, 5.0])
@@ -139,7 +139,7 @@ def test_a_table_just_under_the_body_stops_the_ram_passing_under_it() -> None:
     nearer the table than its clearance."""
     body = combine(rectangle((0, -50, 200), (200, 0, 0), (0, 100, 0)))
     mps = MPSet([mp("U", (100, 0, 200), (0, 0, -1)), mp("T", (100, 20, 200), (0, 0, 1))])
-    config = PlanConfig(home=(100.0, -400.0, 300.0), machine=MachineConfig(
+    config = bridge_config(home=(100.0, -400.0, 300.0), machine=MachineConfig(
         kind="horizontal_arm", ram_direction=(0, 1, 0)))
     low = plan(Problem(Scene(body, (), Table(0.0)), mps), config, stop=MaxIterations(10),
                workers=1)
@@ -155,7 +155,7 @@ def test_a_table_just_under_the_body_stops_the_ram_passing_under_it() -> None:
 def test_the_node_test_alone_keeps_the_tip_above_the_table() -> None:
     """In DSV-only mode (no capsule test) a segment dipping within D0 of the table's top is
     blocked, one D0 above it is free."""
-    config = PlanConfig(collision_mode="dsv")
+    config = bridge_config(collision_mode="dsv")
     checker = CollisionChecker(Scene(PLATE, (), Table(-100.0)), config)
     along, up = np.array([20.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.5])
     a = np.array([-50.0, 0.0, -97.0])
@@ -290,7 +290,7 @@ def test_the_verifier_names_the_part_it_comes_near_among_several() -> None:
     part whose triangles come last."""
     first = box("pin-first", (34.0, -3, 0), (37.0, 3, 8))
     second = box("pin-second", (150.0, -3, 0), (153.0, 3, 8))
-    config = PlanConfig(home=(40.0, 0.0, 5.0), home_angles=(0.0, 0.0))
+    config = bridge_config(home=(40.0, 0.0, 5.0), home_angles=(0.0, 0.0))
     touch = _plan(Move("touch", (40.0, 0.0, 0.0), 5.0, 0.1, "A", (0.0, 0.0)))
     report = verify_plan(touch, TWO, Scene(PLATE, (first, second)), config)
     assert [c.obstacle for c in report.contacts] == ["pin-first"]
@@ -303,7 +303,7 @@ def test_in_dsv_only_mode_no_batch_or_dummy_route_dips_to_the_table() -> None:
     the assembly's sweep each keep the tip D0 above it themselves."""
     from planner.paths.localpath import LocalPathSearch
 
-    config = PlanConfig(collision_mode="dsv")
+    config = bridge_config(collision_mode="dsv")
     checker = CollisionChecker(Scene(PLATE, (), Table(-8.0)), config)
     a, b = np.array([[300.0, 0.0, -5.0]]), np.array([[340.0, 0.0, -5.0]])
     lift = np.array([0.0, 0.0, 10.0])

@@ -7,15 +7,14 @@ import itertools
 import numpy as np
 import pytest
 
-from planner.config import PlanConfig
 from planner.io.dmis import DmisOptions, labels_for, write_dmis
 from planner.pipeline import Problem, plan
 from planner.points import MPSet
 from planner.sequencing import MaxIterations
 from tests.dmis_reader import read
-from tests.scenes import mp, wall_and_pocket
+from tests.scenes import bridge_config, mp, wall_and_pocket
 
-CFG = PlanConfig(home=(100.0, 0.0, 300.0))
+CFG = bridge_config(home=(100.0, 0.0, 300.0))
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from planner.config import PlanConfig
 from planner.geometry.bvh import BodyBVH
 from planner.machine import head_frame
 from planner.machine.sweep import AssemblySweep
@@ -14,7 +13,7 @@ from planner.points import MPSet
 from planner.probe.head import rotation_time
 from planner.probe.pose import choose_poses
 from planner.verify import verify_plan
-from tests.scenes import combine, mp, rectangle, sheet
+from tests.scenes import bridge_config, combine, mp, rectangle, sheet
 
 # A wall y = -150 (x -200..200, z 0..200): at A90 the stylus (sin B, -cos B, 0) points to +Y
 # near B = +-180 and to -Y at B = 0. From B170 to B-170 the short way passes B180 (+Y, away
@@ -31,7 +30,7 @@ def test_a_b_turn_across_180_goes_the_allowed_way_and_is_checked_that_way(
     """Without wrapping B turns 340 deg through B0 (the tip swings to y = -179, through the
     wall): the sweep and the verifier both find it; with wrapping it turns 20 deg through
     B180 and is clear. The rotation's time follows the same way."""
-    config = PlanConfig(home=tuple(TIP), home_angles=tuple(START),
+    config = bridge_config(home=tuple(TIP), home_angles=tuple(START),
                         machine={"b_wraps": b_wraps})
     sweep = AssemblySweep(BodyBVH(WALL, config.clearance), config, head_frame(config.machine))
     ok, _ = sweep.rotation(TIP, START, END)
@@ -51,8 +50,8 @@ def test_an_mp_out_of_the_machines_travel_is_inaccessible_with_the_reason() -> N
     q = np.array([[50.0, 0.0, 5.0]])
     n = np.array([[0.0, 0.0, 1.0]])
     body = sheet()
-    low = PlanConfig(machine={"travel_z": {"min": -100, "max": 50}})
+    low = bridge_config(machine={"travel_z": {"min": -100, "max": 50}})
     pose = choose_poses(q, n, low, BodyBVH(body, 4.0))[0]
     assert not pose.accessible and "out of the machine's travel" in pose.reason
-    high = PlanConfig(machine={"travel_z": {"min": -100, "max": 200}})
+    high = bridge_config(machine={"travel_z": {"min": -100, "max": 200}})
     assert choose_poses(q, n, high, BodyBVH(body, 4.0))[0].accessible

@@ -6,11 +6,10 @@ import itertools
 
 import numpy as np
 
-from planner.config import PlanConfig
 from planner.pipeline import Problem, plan
 from planner.points import MPSet
 from planner.sequencing import MaxIterations
-from tests.scenes import mp, sheet
+from tests.scenes import bridge_config, mp, sheet
 
 S, C = np.sin(np.radians(30)), np.cos(np.radians(30))
 # given out of order: six MPs facing up and four leaning 30 deg towards -y
@@ -31,7 +30,7 @@ def test_the_hand_program_measures_one_tip_at_a_time_each_swept_nearest_first() 
     MPs first (no turn), nearest-neighbour from home (x = 10, 90, 170, ...), then turns
     once to the leaning MPs' tip and sweeps them back from the nearest (x = 350, 250, ...);
     the order the MPs were given in plays no part. One rotation out, one home."""
-    config = PlanConfig(home=(0.0, 0.0, 300.0), orientations="fixed")
+    config = bridge_config(home=(0.0, 0.0, 300.0), orientations="fixed")
     result = plan(Problem(sheet(400.0), MPS), config, stop=MaxIterations(20), workers=1)
     base = result.baseline
     assert base.sequence == ["U4", "U1", "U5", "U2", "U3", "U6", "L4", "L2", "L3", "L1"]
@@ -43,7 +42,7 @@ def test_the_hand_program_measures_exactly_the_plans_mps() -> None:
     """An MP the plan leaves out (here: one on the sheet's underside, which the head cannot
     point up at) is left out of the baseline too, with the same reason; the touch angles
     are reported for both."""
-    config = PlanConfig(home=(0.0, 0.0, 300.0), orientations="fixed")
+    config = bridge_config(home=(0.0, 0.0, 300.0), orientations="fixed")
     under = MPSet([*MPS, mp("D", (200.0, 40.0, 0.0), (0.0, 0.0, -1.0))])
     result = plan(Problem(sheet(400.0), under), config, stop=MaxIterations(20), workers=1)
     assert "D" in result.plan.summary.inaccessible
@@ -56,7 +55,7 @@ def test_the_hand_program_measures_exactly_the_plans_mps() -> None:
 
 def test_consecutive_hand_program_mps_change_tip_only_between_groups() -> None:
     """Along the baseline's moves each tip is taken up once (no tip comes back)."""
-    config = PlanConfig(home=(0.0, 0.0, 300.0), orientations="fixed")
+    config = bridge_config(home=(0.0, 0.0, 300.0), orientations="fixed")
     result = plan(Problem(sheet(400.0), MPS), config, stop=MaxIterations(20), workers=1)
     held = [m.angles for m in result.baseline.moves if m.kind == "touch"]
     runs = [k for k, _ in itertools.groupby(held)]

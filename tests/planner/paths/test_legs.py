@@ -14,14 +14,14 @@ from planner.paths.legs import LegPlanner
 from planner.paths.matrix import build_time_matrix
 from planner.points import MPSet
 from planner.verify import verify_plan
-from tests.scenes import mp, plate_with_wall
+from tests.scenes import bridge_config, mp, plate_with_wall
 
 LOW_WALL = plate_with_wall(120.0)  # plate z = 0, x 0..200, |y| <= 50; wall x = 100 to z = 120
 PLUS_X = np.array([1.0, 0.0, 0.0])
 
 
 def _sweep(body, config: PlanConfig | None = None) -> AssemblySweep:
-    config = config or PlanConfig()
+    config = config or bridge_config()
     return AssemblySweep(CollisionChecker(body, config).bvh, config, head_frame(config.machine))
 
 
@@ -53,7 +53,7 @@ def test_a_turn_next_to_a_wall_is_made_at_a_lifted_point_and_the_verifier_agrees
     planned leg replays without contact."""
     body = plate_with_wall(100.0)
     mps = MPSet([mp("P", (40, 0, 0), (0, 0, 1)), mp("W", (100, 0, 60), (-1, 0, 0))])
-    config = PlanConfig(home=(40.0, 0.0, 400.0))
+    config = bridge_config(home=(40.0, 0.0, 400.0))
     checker = CollisionChecker(body, config)
     tm = build_time_matrix(checker, mps, config, workers=1)
     assert tm.poses[0].angles == (0.0, 0.0) and tm.poses[1].angles == (90.0, 90.0)
@@ -83,7 +83,7 @@ def test_a_leg_the_tip_clears_under_a_bar_but_the_probe_would_cut_is_lifted_over
     body = combine(rectangle((0, -50, 0), (200, 0, 0), (0, 100, 0)),
                    rectangle((90, -50, 70), (20, 0, 0), (0, 100, 0)))
     mps = MPSet([mp("A", (40, 0, 0), (0, 0, 1)), mp("B", (160, 0, 0), (0, 0, 1))])
-    config = PlanConfig(home=(40.0, 0.0, 400.0))
+    config = bridge_config(home=(40.0, 0.0, 400.0))
     checker = CollisionChecker(body, config)
     tm = build_time_matrix(checker, mps, config, workers=1)
     assert tm.angles[1].tolist() == tm.angles[2].tolist() == [0.0, 0.0]
@@ -109,7 +109,7 @@ def test_a_leg_is_realised_for_the_poses_it_joins_and_kept_when_a_pose_comes_bac
 
     body = plate_with_wall(100.0)
     mps = MPSet([mp("P", (40, 0, 0), (0, 0, 1)), mp("W", (100, 0, 60), (-1, 0, 0))])
-    config = PlanConfig(home=(40.0, 0.0, 400.0))
+    config = bridge_config(home=(40.0, 0.0, 400.0))
     checker = CollisionChecker(body, config)
     tm = build_time_matrix(checker, mps, config, workers=1)
     legs = LegPlanner(tm, checker, config, head_frame(config.machine, mps.normals))
@@ -136,7 +136,7 @@ def test_a_turn_possible_nowhere_near_the_body_is_made_outside_its_envelope(
 
     body = plate_with_wall(200.0)
     mps = MPSet([mp("P", (20, 0, 0), (0, 0, 1)), mp("W", (100, 0, 60), (-1, 0, 0))])
-    config = PlanConfig(home=(20.0, 0.0, 600.0), max_steps=1)
+    config = bridge_config(home=(20.0, 0.0, 600.0), max_steps=1)
     checker = CollisionChecker(body, config)
     tm = build_time_matrix(checker, mps, config, workers=1)
     frame = head_frame(config.machine, mps.normals)
@@ -156,7 +156,7 @@ def test_a_turn_possible_nowhere_near_the_body_is_made_outside_its_envelope(
 def test_prefetch_reports_the_share_of_legs_realised() -> None:
     """The legs stage of a job moves while the tour's legs are realised."""
     body = plate_with_wall(30.0)
-    config = PlanConfig(home=(100.0, 0.0, 300.0))
+    config = bridge_config(home=(100.0, 0.0, 300.0))
     mps = MPSet([mp(f"P{k}", (20.0 + 15 * k, 0.0, 0.0), (0, 0, 1)) for k in range(5)])
     checker = CollisionChecker(body, config)
     tm = build_time_matrix(checker, mps, config, workers=1)
@@ -175,7 +175,7 @@ def test_a_placement_shifted_from_the_last_equals_one_made_anew() -> None:
     placing it anew puts it, and a new stylus is placed anew."""
     from planner.machine.model import place_parts
 
-    config = PlanConfig()
+    config = bridge_config()
     sweep = _sweep(LOW_WALL, config)
     down = np.array([0.0, 0.0, -1.0])
     tilted = np.array([0.6, 0.0, -0.8])

@@ -9,7 +9,6 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from planner import parallel
-from planner.config import PlanConfig
 from planner.errors import InputError
 from planner.geometry.body import body_from_arrays
 from planner.paths import chunks
@@ -17,9 +16,9 @@ from planner.paths import matrix as matrix_module
 from planner.paths.matrix import HOME, build_time_matrix, prepare
 from planner.points import MPSet
 from planner.probe.head import rotation_time
-from tests.scenes import mp, plate_with_wall, sheet, wall_and_pocket
+from tests.scenes import bridge_config, mp, plate_with_wall, sheet, wall_and_pocket
 
-CFG = PlanConfig(home=(100.0, 0.0, 300.0))
+CFG = bridge_config(home=(100.0, 0.0, 300.0))
 
 
 def _scene():
@@ -121,7 +120,7 @@ def test_progress_rises_to_one() -> None:
 def test_home_inside_the_clearance_is_refused() -> None:
     """A home position within D0 of the body is an error naming config.home."""
     body, mps = _scene()
-    cfg = PlanConfig(home=(50.0, 0.0, 2.0))
+    cfg = bridge_config(home=(50.0, 0.0, 2.0))
     with pytest.raises(InputError) as err:
         build_time_matrix(prepare(body, cfg), mps, cfg, workers=1)
     assert err.value.field == "config.home"
@@ -149,7 +148,7 @@ def test_matrix_is_unchanged_by_moving_body_mps_and_home_together(quarters, shif
         mp("W", (95, 0, 15), (-1, 0, 0)), mp("V", (105, 10, 15), (1, 0, 0))])
     ref = build_time_matrix(prepare(body, CFG), mps, CFG, workers=1)
     mbody, mmps, rot, t = _moved(body, mps, quarters, shift)
-    cfg = PlanConfig(home=tuple(rot @ np.array(CFG.home) + t))
+    cfg = bridge_config(home=tuple(rot @ np.array(CFG.home) + t))
     got = build_time_matrix(prepare(mbody, cfg), mmps, cfg, workers=1)
     assert_allclose(got.translation, ref.translation, rtol=1e-9, atol=1e-9)
     assert_allclose(got.times - got.rotation, ref.times - ref.rotation, rtol=1e-9, atol=1e-9)
@@ -186,7 +185,7 @@ def test_an_a_inf_pair_is_joined_through_another_approach_point() -> None:
 
     mps = MPSet([mp("A", (20, 0, 0), (0, 0, 1)), mp("B", (50, 30, 0), (0, 0, 1)),
                  mp("C", (80, 0, 0), (0, 0, 1))])
-    cfg = PlanConfig(home=(50.0, 0.0, 300.0))
+    cfg = bridge_config(home=(50.0, 0.0, 300.0))
     tm = build_time_matrix(prepare(sheet(), cfg), mps, cfg, workers=1)
     paths = {k: v for k, v in tm.paths.items() if k != (1, 3)}
     blocked = _assemble(tm.points, tm.normals, tm.angles, tm.poses, paths, cfg, tm.stats)

@@ -5,15 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from planner.config import PlanConfig
 from planner.paths.assembly import Plan
 from planner.pipeline import PlanResult, Problem, plan
 from planner.points import MPSet
 from planner.probe.touches import measuring_path
 from planner.sequencing import MaxIterations
-from tests.scenes import mp, wall_and_pocket
+from tests.scenes import bridge_config, mp, wall_and_pocket
 
-CFG = PlanConfig(home=(100.0, 0.0, 300.0))
+CFG = bridge_config(home=(100.0, 0.0, 300.0))
 
 
 def _scene():
@@ -133,7 +132,7 @@ def test_mps_joined_only_through_home_are_measured_by_a_leg_via_home() -> None:
     from tests.scenes import plate_with_wall
     body = plate_with_wall(150.0)
     mps = MPSet([mp("A", (50, 0, 0), (0, 0, 1)), mp("B", (150, 0, 0), (0, 0, 1))])
-    cfg = PlanConfig(home=(100.0, 0.0, 400.0))
+    cfg = bridge_config(home=(100.0, 0.0, 400.0))
     result = plan(Problem(body, mps), cfg, stop=MaxIterations(10), workers=1)
     assert result.plan.summary.measured == 2
     assert result.matrix_stats["via"] == 1
@@ -149,7 +148,7 @@ def test_mps_with_no_finite_tour_are_refused_naming_the_legs() -> None:
     from tests.scenes import plate_with_wall
     body = plate_with_wall(150.0)
     mps = MPSet([mp("A", (50, 0, 0), (0, 0, 1)), mp("B", (150, 0, 0), (0, 0, 1))])
-    cfg = PlanConfig(home=(100.0, 0.0, 400.0), max_local_time=6.0)
+    cfg = bridge_config(home=(100.0, 0.0, 400.0), max_local_time=6.0)
     with pytest.raises(InputError, match="A_inf.*(A -> B|B -> A)"):
         plan(Problem(body, mps), cfg, stop=MaxIterations(10), workers=1)
 

@@ -18,11 +18,11 @@ from planner.pipeline.repair import take_back_contacts
 from planner.points import MPSet
 from planner.sequencing import MaxIterations
 from planner.verify import Contact
-from tests.scenes import mp, plate_with_wall
+from tests.scenes import bridge_config, mp, plate_with_wall
 
 WALL = plate_with_wall(60.0)  # plate z = 0, x 0..200, |y| <= 50; wall x = 100 to z = 60
 MPS = MPSet([mp("A", (30, 0, 0), (0, 0, 1)), mp("B", (170, 0, 0), (0, 0, 1))])
-CONFIG = PlanConfig(home=(100.0, 0.0, 400.0))
+CONFIG = bridge_config(home=(100.0, 0.0, 400.0))
 _REAL_SEQUENCE = pipeline_sequence.sequence
 
 
@@ -125,7 +125,7 @@ def _polish_scene(unsafe_into_x: bool):
 
     x, y = Pose((7.5, 0.0), 7.5), Pose((7.5, 90.0), 7.5)
     mps = MPSet([mp(f"M{k}", (20.0 * k, 0.0, 0.0), (0, 0, 1)) for k in range(1, 5)])
-    config = PlanConfig(home=(50.0, 0.0, 300.0), home_angles=(7.5, 0.0))
+    config = bridge_config(home=(50.0, 0.0, 300.0), home_angles=(7.5, 0.0))
     tm = build_time_matrix(CollisionChecker(sheet(), config), mps, config, workers=1)
     given = with_poses(tm, [x, x, y, x], config)  # M3 in Y between MPs in X: two turns more
     unsafe = {(2, 3, (7.5, 0.0), (7.5, 0.0)), (3, 2, (7.5, 0.0), (7.5, 0.0)),

@@ -17,12 +17,12 @@ from planner.probe.pose import choose_poses
 from planner.probe.touches import measuring_path
 from planner.verify import verify_plan
 from planner.verify.openings import Sheet
-from tests.scenes import combine, rectangle
+from tests.scenes import bridge_config, combine, rectangle
 
 # the worked case: a 16 mm tap hole, its stylus 41 deg off the axis, touching 2 mm deep
 TAP_NORMAL = np.array([0.768, -0.074, 0.637]) / np.linalg.norm([0.768, -0.074, 0.637])
 TAP_STYLUS = np.array([-0.991, -0.131, 0.0]) / np.linalg.norm([-0.991, -0.131, 0.0])
-DEEP = PlanConfig(touch_depth=2.0, sheet_thickness=4.0)  # the tip centre 2 mm down
+DEEP = bridge_config(touch_depth=2.0, sheet_thickness=4.0)  # the tip centre 2 mm down
 STEM_RADIUS = 1.25
 
 
@@ -91,7 +91,7 @@ def test_a_stylus_tilted_across_a_slot_strikes_a_side_along_it_an_end() -> None:
     the rim on the side touch it leans towards; tilted along it, on the end touch it leans
     towards (the end's half circle meets it as the side's straight rim does: both need the
     stylus within about 20 deg); at 15 deg both clear."""
-    slot, config = _slot(), PlanConfig()
+    slot, config = _slot(), bridge_config()
     opening = Opening.of(slot, config.sheet_thickness)
     path = measuring_path(slot, config)
     for across, leaning in ((True, slice(0, 4)), (False, slice(4, 6))):
@@ -116,8 +116,8 @@ def _most_tilt(config: PlanConfig) -> float:
 def test_a_thicker_sheet_narrows_the_cone() -> None:
     """A 12 mm hole in a 1 mm sheet (touched 0.5 mm deep) takes a stylus leaning more than
     in a 4 mm sheet (2 mm deep): the deeper tip puts the stem lower past the rim."""
-    thin = _most_tilt(PlanConfig(sheet_thickness=1.0))
-    thick = _most_tilt(PlanConfig(sheet_thickness=4.0))
+    thin = _most_tilt(bridge_config(sheet_thickness=1.0))
+    thick = _most_tilt(bridge_config(sheet_thickness=4.0))
     assert thin > thick + 5
     assert 10.0 <= thin <= 25.0
 
@@ -148,7 +148,7 @@ def test_a_hole_no_indexed_orientation_enters_is_left_out_with_the_reason() -> N
     n = np.array([0.0, np.sin(t), np.cos(t)])
     mp = MeasuringPoint(id="H8", type="hole", x=0, y=0, z=0, i=n[0], j=n[1], k=n[2],
                         diameter=8.0)
-    config = PlanConfig(probe={"index_step": 60.0})
+    config = bridge_config(probe={"index_step": 60.0})
     q = mp.position + config.safety_distance * n
     (pose,) = choose_poses(q[None], n[None], config, _far_block(), mps=MPSet([mp]))
     assert not pose.accessible
@@ -228,7 +228,7 @@ def test_a_plan_reports_each_features_tilt_and_rim_distance_as_the_verifier_meas
                  {**record("C", (140, 30, 0), (0, 0, 1), "circular_slot"), "width": 8,
                   "length": 16, "ax": 0, "ay": 1, "az": 0},
                  record("A", (50, 0, 0), (0, 0, 1))])
-    config = PlanConfig(home=(100.0, 0.0, 300.0))
+    config = bridge_config(home=(100.0, 0.0, 300.0))
     result = plan(Problem(wall_and_pocket(), mps), config, stop=MaxIterations(20), workers=1)
     assert {f["mp"] for f in result.features} == {"H", "M", "C"}
     for f in result.features:
@@ -263,7 +263,7 @@ def test_what_the_pose_check_finds_clear_replays_clear_at_the_edge_of_the_cone()
     and at least one lean is accepted and one refused (the band is crossed)."""
     body = combine(rectangle((900, 900, -500), (50, 0, 0), (0, 50, 0)))
     hole = MeasuringPoint(id="H12", type="hole", x=0, y=0, z=0, i=0, j=0, k=1, diameter=12.0)
-    config = PlanConfig()
+    config = bridge_config()
     frame = head_frame(config.machine, hole.normal[None])
     verdicts = []
     for lean in np.arange(19.9, 20.5, 0.02):

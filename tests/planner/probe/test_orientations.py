@@ -7,12 +7,12 @@ import itertools
 import numpy as np
 import pytest
 
-from planner.config import PlanConfig
 from planner.probe.head import index_grid, rotation_time, stylus_direction
 from planner.probe.orientations import assign_orientations, cone_cover
 from planner.probe.pose import Pose
+from tests.scenes import bridge_config
 
-CFG = PlanConfig()
+CFG = bridge_config()
 
 
 def _total(tour_angles: list[tuple[float, float]], home: tuple[float, float]) -> float:
@@ -79,7 +79,7 @@ def test_joint_orientations_share_one_direction_where_the_fixed_rule_alternates(
                     (0.0, s if k % 2 else -s, c)) for k in range(8)])
     got = {}
     for mode in ("fixed", "joint"):
-        config = PlanConfig(home=(200.0, 100.0, 400.0), orientations=mode)
+        config = bridge_config(home=(200.0, 100.0, 400.0), orientations=mode)
         got[mode] = plan(Problem(sheet(400.0), mps), config, stop=MaxIterations(20), workers=1)
     fixed, joint = got["fixed"].plan.summary, got["joint"].plan.summary
     assert sorted(got["joint"].plan.sequence) == sorted(got["fixed"].plan.sequence)
@@ -125,7 +125,7 @@ def test_the_touch_weight_trades_a_leaning_touch_against_rotation() -> None:
     choices = [[Pose((37.5, 0.0), 0.0), Pose((30.0, 0.0), 40.0)]]
 
     def pick(**kw: float) -> int:
-        return assign_orientations([0, 1], choices, (30.0, 0.0), PlanConfig(**kw))[0]
+        return assign_orientations([0, 1], choices, (30.0, 0.0), bridge_config(**kw))[0]
 
     assert pick() == 1
     assert pick(touch_angle_weight=1.0) == 0
@@ -137,7 +137,7 @@ def test_a_preferred_touch_angle_beyond_the_touch_limit_is_refused() -> None:
     import pytest
 
     with pytest.raises(pydantic.ValidationError, match="preferred_touch_angle"):
-        PlanConfig(preferred_touch_angle=50.0)
+        bridge_config(preferred_touch_angle=50.0)
 
 
 def _turns(tour: list[int], poses: list, home: tuple[float, float]) -> int:
@@ -344,7 +344,7 @@ def test_the_palette_takes_the_covers_then_the_orientations_the_fixed_rule_gives
     popular, lonely = (52.5, 90.0), (52.5, -90.0)
     assert popular not in covers and lonely not in covers
     fixed = [Pose(popular, 0.0)] * 3 + [Pose(lonely, 0.0)]
-    capped = PlanConfig(orientation_palette_size=len(covers) + 1)
+    capped = bridge_config(orientation_palette_size=len(covers) + 1)
     got = {tuple(a) for a in orientation_palette(mps, fixed, capped, frame).tolist()}
     assert got == covers | {popular}
     whole = {tuple(a) for a in orientation_palette(mps, fixed, CFG, frame).tolist()}
@@ -363,7 +363,7 @@ def test_a_spent_joint_budget_keeps_the_fixed_rules_tour(monkeypatch) -> None:
     s, c = np.sin(np.radians(25)), np.cos(np.radians(25))
     mps = MPSet([mp(f"M{k}", (40.0 + 40 * k, 40.0 + 30 * (k % 2), 0.0),
                     (0.0, s if k % 2 else -s, c)) for k in range(8)])
-    config = PlanConfig(home=(200.0, 100.0, 400.0))
+    config = bridge_config(home=(200.0, 100.0, 400.0))
 
     def planned(budget: SearchBudget) -> dict:
         return plan(Problem(sheet(400.0), mps), config, stop=MaxRuntime(0.5), workers=1,

@@ -5,16 +5,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from planner.config import PlanConfig
 from planner.geometry.bvh import BodyBVH
 from planner.probe.head import stylus_direction
 from planner.probe.pose import choose_poses
-from tests.scenes import combine, rectangle, sheet
+from tests.scenes import bridge_config, combine, rectangle, sheet
 
 
 def _poses(body, q, n, **config):
     return choose_poses(np.array(q, dtype=float), np.array(n, dtype=float),
-                        PlanConfig(**config), BodyBVH(body, 4.0))
+                        bridge_config(**config), BodyBVH(body, 4.0))
 
 
 def test_stylus_points_against_the_normal_when_free() -> None:

@@ -11,7 +11,7 @@ from planner.geometry.collision import CollisionChecker
 from planner.paths.assembly import Move, Plan, Summary
 from planner.points import MPSet
 from planner.verify import replay, verify_plan
-from tests.scenes import combine, mp, plate_with_wall, rectangle
+from tests.scenes import bridge_config, combine, mp, plate_with_wall, rectangle
 
 LOW_WALL = plate_with_wall(120.0)  # plate z = 0, x 0..200, |y| <= 50; wall x = 100 to z = 120
 WALL = plate_with_wall(150.0)
@@ -25,7 +25,7 @@ def _plan(*moves: Move) -> Plan:
 
 
 def _config(home: tuple[float, float, float], angles: tuple[float, float]) -> PlanConfig:
-    return PlanConfig(home=home, home_angles=angles)
+    return bridge_config(home=home, home_angles=angles)
 
 
 def test_a_leg_the_tip_clears_but_the_trailing_probe_body_cuts_the_wall_is_a_contact() -> None:
