@@ -108,7 +108,7 @@ def head_frame(machine: MachineConfig, normals: FloatArray | None = None) -> Hea
     Examples
     --------
     >>> from planner.config import MachineConfig
-    >>> head_frame(MachineConfig()).axes.tolist()
+    >>> head_frame(MachineConfig(kind="bridge")).axes.tolist()
     [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
     """
     e3 = ram_direction(machine, normals)
