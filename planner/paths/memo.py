@@ -79,12 +79,16 @@ class MatrixMemo:
         MP id to (approach point, keep-out offset, pose).
     legs : dict
         (id, id) to (keep-out offset, local path from the first to the second or None).
+    tour : list of str
+        The MP ids in the order of the machine's last plan (its joint search's warm start
+        in the next: :func:`planner.pipeline.joint.warm_tour`).
     """
 
     config: PlanConfig | None = None
     ram: FloatArray | None = None
     poses: dict[str, tuple[FloatArray, float, Pose]] = field(default_factory=dict)
     legs: dict[tuple[str, str], tuple[float, LocalPath | None]] = field(default_factory=dict)
+    tour: list[str] = field(default_factory=list)
 
     def serves(self, config: PlanConfig, ram: FloatArray | None = None) -> bool:
         """True when the entries were found with ``config``'s settings (the keep-out's normal
@@ -184,7 +188,7 @@ class MatrixMemo:
 
     def record(self, config: PlanConfig, ram: FloatArray, ids: list[str], points: FloatArray,
                poses: list[Pose], paths: dict[tuple[int, int], LocalPath],
-               known: np.ndarray) -> None:
+               known: np.ndarray, tour: list[str] | None = None) -> None:
         """Keep a matrix's poses and local paths (its via chains aside: they are not found
         by the search), replacing what this memo held for the same MPs and pairs; a memo
         for other settings is emptied first.
@@ -203,10 +207,13 @@ class MatrixMemo:
             ``(i, j)``, ``i < j``, to the local path from node i to node j.
         known : (N, N) bool
             The pairs computed (the others were not: a lazy matrix's).
+        tour : list of str, optional
+            The plan's order of MP ids.
         """
         if not self.serves(config, ram):
             self.poses, self.legs = {}, {}
         self.config, self.ram = config, np.asarray(ram, dtype=np.float64).copy()
+        self.tour = list(tour or [])
         _, now = _plane(config.machine.keep_out)
         for k, pose in enumerate(poses):
             self.poses[ids[k + 1]] = (points[k + 1].copy(), now, pose)

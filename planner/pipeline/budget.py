@@ -40,6 +40,10 @@ class SearchBudget(BaseModel):
         "Tours on the optimistic matrix the joint search starts from (the solver's runs "
         "differ, and which local optimum a start ends in varies more than the tour of one "
         "solve)."))
+    warm_start: bool = Field(True, description=(
+        "A cell's later split starts its joint search's first start from the machine's "
+        "tour in its previous split (the MPs that left taken out, those that came put in "
+        "where they cost least) instead of a solve on the optimistic matrix."))
     joint_budget_share: float = Field(2.0, ge=0, description=(
         "The joint search's whole budget, as a share of the sequencing budget. The "
         "example's 4 starts take about 1.1 times a 10 s budget, so the limit binds only at "

@@ -130,7 +130,8 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
                    config: PlanConfig, solver: str, seconds: float | StoppingCriterion,
                    seed: int, params: SolverParams | Mapping[str, object] | None,
                    report: Callable[[float], None] | None = None,
-                   budget: float | None = None, search: SearchBudget = DEFAULT_BUDGET
+                   budget: float | None = None, search: SearchBudget = DEFAULT_BUDGET,
+                   warm: list[str] | None = None
                    ) -> tuple[TimeMatrix, Sequencing, list[float]]:
     """Orientations chosen with the order.
 
@@ -155,6 +156,10 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         own): no round starts after it, and a local search running then stops where it is.
         None: no limit.
     search : SearchBudget
+    warm : list of str, optional
+        MP ids in an earlier plan's order (a cell's previous split): with
+        ``search.warm_start`` the first start is that order (:func:`warm_tour`) instead of
+        a solve.
 
     Returns
     -------
@@ -173,7 +178,11 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     for start in range(starts):
         if passed(deadline):
             break
-        tour = state.first(least, seed + start)
+        if start == 0 and warm and search.warm_start:
+            costs = tm.optimistic(np.asarray(seq.tour), tm.translation + least)
+            tour: Sequencing | None = replace(seq, tour=warm_tour(warm, mps, seq.tour, costs))
+        else:
+            tour = state.first(least, seed + start)
         if tour is None:  # this start found no tour of computed legs: the next
             continue
 
@@ -184,6 +193,59 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         state.rounds(tour, seed + start, progress)
     best = tm if state.best_poses is None else with_poses(tm, state.best_poses, config)
     return best, state.best, state.history
+
+
+def warm_tour(order: list[str], mps: MPSet, nodes: list[int], costs: FloatArray) -> list[int]:
+    """A tour of ``nodes`` (home, 0, first) in an earlier plan's ``order`` of MP ids: the
+    nodes it names in that order, then each other one put in where it costs least
+    (cheapest insertion, in the order of ``nodes``).
+
+    Parameters
+    ----------
+    order : list of str
+    mps : MPSet
+        Node v >= 1 is MP v - 1.
+    nodes : list of int
+        The tour's nodes, home first.
+    costs : (len(nodes), len(nodes)) float
+        Between ``nodes``, in their order.
+
+    Returns
+    -------
+    list of int
+        Starting at home.
+
+    Examples
+    --------
+    >>> from planner.points import MPSet
+    >>> mps = MPSet([{"id": i, "type": "surface", "x": 0, "y": 0, "z": 0, "i": 0, "j": 0,
+    ...               "k": 1} for i in "abc"])
+    >>> line = np.abs(np.subtract.outer([0, 1, 2, 3], [0, 1, 2, 3])).astype(float)
+    >>> warm_tour(["a", "c"], mps, [0, 1, 2, 3], line)  # b (node 2) goes between a and c
+    [0, 1, 2, 3]
+    """
+    at = {v: k for k, v in enumerate(nodes)}
+    index = {mp.id: k + 1 for k, mp in enumerate(mps)}
+    tour = [0] + [index[i] for i in order if index.get(i, -1) in at and index[i] != 0]
+    placed = set(tour)
+    for v in nodes:
+        if v in placed:
+            continue
+        here = np.array([at[u] for u in tour])
+        after = np.roll(here, -1)
+        added = costs[here, at[v]] + costs[at[v], after] - costs[here, after]
+        added[~np.isfinite(added)] = np.inf
+        p = int(np.argmin(added)) if np.isfinite(added).any() else len(tour) - 1
+        tour.insert(p + 1, v)
+        placed.add(v)
+    return tour
+
+
+def _earlier_tour(run: Run) -> list[str] | None:
+    """The machine's order in its previous plan (a cell's earlier split), when its memo
+    serves this plan's settings."""
+    memo = run.options.memo
+    return memo.tour if memo is not None and memo.serves(run.config) else None
 
 
 @dataclass(frozen=True)
@@ -228,7 +290,7 @@ def choose_orientations(run: Run, tm: TimeMatrix, seq: Sequencing, checker: Coll
     tm, seq, history = joint_sequence(
         tm, run.mps, seq, candidates, run.config, run.options.solver, seconds, run.seed,
         run.options.params, lambda f: report(share + (1 - share) * f),
-        run.share(budget.joint_budget_share), budget)
+        run.share(budget.joint_budget_share), budget, _earlier_tour(run))
     stats = {"orientation_palette": len(candidates.palette),
              "orientation_candidates": int(sum(candidates.counts)),
              "orientation_rounds_kept": len(history) - 1,

@@ -97,7 +97,7 @@ def plan_machine(problem: Problem, config: PlanConfig | None = None,
     with clock.stage("assemble", announce=False):
         base = baseline(run, legs.tm, checker, fixed_poses, seq)
     if options.memo is not None:
-        remember(options.memo, run, legs.tm, fixed_poses, frame)
+        remember(options.memo, run, legs.tm, fixed_poses, frame, seq.tour)
     clock.done()
     return result(run, legs.tm, seq, verified, base, bounds, clock, comparison, frame, extra)
 
@@ -140,14 +140,15 @@ def realise_legs(run: Run, tm: TimeMatrix, seq: Sequencing, checker: CollisionCh
 
 
 def remember(memo: MatrixMemo, run: Run, tm: TimeMatrix, poses: list[Pose],
-             frame: HeadFrame) -> None:
-    """Record the matrix's fixed-rule poses and every local path it computed (a lazy
-    matrix's book holds the latest) in ``memo``, for this machine's next plan."""
+             frame: HeadFrame, tour: list[int]) -> None:
+    """Record the matrix's fixed-rule poses, every local path it computed (a lazy matrix's
+    book holds the latest) and the plan's ``tour`` (nodes) in ``memo``, for this machine's
+    next plan."""
     book = tm.book
     paths = tm.paths if book is None else book.paths
     known = (np.ones(tm.times.shape, dtype=bool) if book is None else book.known)
     memo.record(run.config, frame.ram, [HOME_ID, *(mp.id for mp in run.mps)], tm.points,
-                poses, paths, known)
+                poses, paths, known, [run.mps[v - 1].id for v in tour if v])
 
 
 def rebound(verified: Verified, bounds: Bounds, seconds: float | None,

@@ -16,6 +16,7 @@ from planner.geometry.body import Body, body_from_arrays
 from planner.geometry.bvh import BodyBVH
 from planner.machine import head_frame, place_parts
 from planner.pipeline import Problem, plan
+from planner.pipeline.budget import SearchBudget
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime
 from planner.verify import verify_plan
@@ -367,9 +368,10 @@ def test_later_splits_reuse_the_earlier_ones_legs_and_plan_the_same() -> None:
     top = [mp(f"T{k}{j}", (x, y, 200), (0, 0, 1)) for k, x in enumerate((-100, 0, 100))
            for j, y in enumerate((-20, -60, -100))]
     mps = MPSet(_sides() + top)
-    reused = _plan(mps)
+    cold = SearchBudget(warm_start=False)  # the joint search's starts as without a memo
+    reused = plan(Problem(BOX, mps), _config(), stop=MaxRuntime(0.5), workers=1, budget=cold)
     anew = plan(Problem(BOX, mps), _config(), stop=MaxRuntime(0.5), workers=1,
-                reuse_splits=False)
+                reuse_splits=False, budget=cold)
     assert len(reused.trials) == len(anew.trials) > 1
     for a, b in zip(reused.trials, anew.trials, strict=True):
         assert a.offset == b.offset
@@ -383,3 +385,30 @@ def test_later_splits_reuse_the_earlier_ones_legs_and_plan_the_same() -> None:
              if m.result is not None]
     assert all(s["reused_pairs"] > 0 and s["pairs"] < s["all_pairs"] for s in later)
     assert reused.makespan == pytest.approx(anew.makespan, rel=1e-9)
+
+
+def test_a_later_splits_joint_search_starts_from_the_machines_previous_tour(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """Each later split's first start is the same machine's order in the split before (its
+    MPs that left taken out, the new ones put in): a tour of exactly this split's MPs that
+    keeps the earlier order."""
+    import planner.pipeline.joint as joint
+    real = joint.warm_tour
+    starts: list[tuple[list[str], list[str]]] = []
+
+    def recording(order, mps, nodes, costs):  # type: ignore[no-untyped-def]
+        tour = real(order, mps, nodes, costs)
+        starts.append((list(order), [mps[v - 1].id for v in tour if v]))
+        assert sorted(tour) == sorted(nodes) and tour[0] == 0
+        return tour
+
+    monkeypatch.setattr(joint, "warm_tour", recording)
+    top = [mp(f"T{k}{j}", (x, y, 200), (0, 0, 1)) for k, x in enumerate((-100, 0, 100))
+           for j, y in enumerate((-20, -60, -100))]
+    result = _plan(MPSet(_sides() + top))
+    assert len(result.trials) > 1
+    later = sum(1 for t in result.trials[1:] for m in t.machines if m.measured)
+    assert len(starts) == later  # one warm start per machine of each later split
+    for order, tour in starts:
+        kept = [i for i in tour if i in order]
+        assert kept == [i for i in order if i in tour]  # the earlier order, kept
