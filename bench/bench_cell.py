@@ -17,9 +17,10 @@ default), and its larger arm (more MPs) alone, the body prepared anew each time;
 the walls, makespans and MPs measured. ``--memory`` plans in a child process and prints the
 peak summed RSS of it and every process below it (sampled every 0.5 s, as
 ``bench_scale.py`` does). ``--compare-reuse`` plans the balanced cell twice in one run: its
-later splits taking each machine's poses and legs from its earlier splits (the default), and
-computing every split anew; it prints the walls, each split's matrix time and pairs computed
-and reused, the makespans and MPs measured.
+later splits taking each machine's poses and legs from its earlier splits and starting its
+joint search from the machine's previous tour (the default), and computing every split anew
+from cold starts; it prints the walls, each split's matrix time and pairs computed and
+reused, the makespans and MPs measured.
 """
 
 from __future__ import annotations
