@@ -79,7 +79,7 @@ def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | No
     trials = [splits.at(cell.plane_offset)]
     seconds["split 0"] = time.perf_counter() - t
     movable = None
-    if cell.split == "balanced" and cell.balance_rounds:
+    if cell.split == "balanced" and cell.balance_rounds and not _balanced(trials[0], cell):
         t = time.perf_counter()
         report("reach", 0.0)
         movable = movable_offsets(checker.bvh, problem.mps, config, cell, machines,
@@ -159,6 +159,12 @@ class _Splits:
         return CellTrial(offset, (shares[0], shares[1]))
 
 
+def _balanced(trial: CellTrial, cell: CellConfig) -> bool:
+    """True when the split's programs differ by at most ``balance_tolerance`` of its
+    makespan (the balancing has nothing to do, nor the plane's reach to be found)."""
+    return abs(trial.difference) <= cell.balance_tolerance * trial.makespan
+
+
 def _balance(splits: _Splits, trials: list[CellTrial], movable: list[float] | None,
              seconds: dict[str, float], notes: list[str]) -> None:
     """Move the plane towards equal programs, appending each split planned to ``trials``,
@@ -166,8 +172,7 @@ def _balance(splits: _Splits, trials: list[CellTrial], movable: list[float] | No
     cell = splits.cell
     coordinate = sides(splits.problem.mps.positions, cell, 0.0)
     for k in range(1, cell.balance_rounds + 1):
-        last = trials[-1]
-        if abs(last.difference) <= cell.balance_tolerance * last.makespan:
+        if _balanced(trials[-1], cell):
             return
         offset = next_offset(trials, coordinate, cell.plane_gap, movable)
         if offset is None:

@@ -412,3 +412,13 @@ def test_a_later_splits_joint_search_starts_from_the_machines_previous_tour(
     for order, tour in starts:
         kept = [i for i in tour if i in order]
         assert kept == [i for i in order if i in tour]  # the earlier order, kept
+
+
+def test_a_first_split_already_balanced_looks_for_no_other_place_for_the_plane() -> None:
+    """Mirror-image sides give equal programs at the paper's split: the balancing has nothing
+    to do, so neither the plane's reach nor another split is computed."""
+    top = [mp(f"T{s}{k}", (x, sign * 60, 200), (0, 0, 1))
+           for s, sign in (("L", -1), ("R", 1)) for k, x in enumerate((-100, 0, 100))]
+    result = _plan(MPSet(_sides() + top))
+    assert len(result.trials) == 1 and result.movable is None
+    assert "reach" not in result.stage_seconds
