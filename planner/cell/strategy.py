@@ -29,6 +29,7 @@ from planner.cell.result import CellResult, CellTrial, MachinePlan
 from planner.config import CellConfig, CellMachine, PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.collision import CollisionChecker
+from planner.parallel import worker_count
 from planner.paths.matrix import prepare
 from planner.paths.memo import MatrixMemo
 from planner.pipeline.problem import PlanOptions, Problem
@@ -70,7 +71,10 @@ def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | No
     report = options.progress or (lambda stage, f: None)
     cell, machines = _placed(config, config.cell, problem)
     report("prepare", 0.0)
-    checker = options.checker or prepare(problem.scene, config)
+    # the body prepared once, with every core (as one machine's plan prepares it)
+    checker = options.checker or prepare(problem.scene, config,
+                                         lambda f: report("prepare", f),
+                                         worker_count(options.workers))
     splits = _Splits(problem, config, cell, machines, stop or MaxRuntime(10.0), seed,
                      options, checker)
     seconds: dict[str, float] = {}
