@@ -4,36 +4,46 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import replace
+from typing import Any
 
 import numpy as np
 
 from planner.config import PlanConfig
 from planner.paths.matrix import TimeMatrix
 from planner.pipeline.tours import Sequencing
-from planner.probe.orientations import Candidates, rotation_bound
+from planner.probe.orientations import Candidates, least_rotation, rotation_bound
 from planner.sequencing import Bound, TourProblem, tour_bound
+from planner.sequencing.blend import blended_bound
 
 
 def joint_lower_bound(tm: TimeMatrix, tour: Sequence[int], candidates: Candidates,
                       config: PlanConfig, seconds: float | None,
-                      progress: Callable[[float], None] | None = None) -> dict[str, float]:
+                      progress: Callable[[float], None] | None = None) -> dict[str, Any]:
     """A lower bound on the tour cost over the MPs of ``tour`` in any of their candidate
-    orientations: the Held-Karp bound of the tip-only translation (which no orientation
-    changes) plus :func:`planner.probe.orientations.rotation_bound`.
+    orientations: :func:`planner.sequencing.blend.blended_bound` of the tip-only translation
+    (which no orientation changes), each pair's least rotation over the two MPs' candidates
+    (:func:`least_rotation`) and the head's unavoidable travel
+    (:func:`planner.probe.orientations.rotation_bound`).
 
     Returns
     -------
     dict
-        ``joint_lower_bound`` and its parts ``joint_bound_translation`` and
-        ``joint_bound_rotation``, s.
+        ``joint_lower_bound`` (s), its parts ``joint_bound_translation`` (the translation's
+        bound alone) and ``joint_bound_rotation`` (the rest), the travel's floor
+        ``joint_bound_rotation_floor``, the blend's weight ``joint_bound_theta``, whether
+        every Held-Karp bound converged (``joint_bound_complete``) and the seconds it took
+        (``joint_bound_seconds``).
     """
     nodes = np.array(sorted(set(tour)))
-    translation = tour_bound(TourProblem(tm.optimistic_translation(nodes)),
-                             seconds=seconds, progress=progress).value
-    rotation = rotation_bound([candidates.poses[v - 1] for v in nodes if v],
-                              config.home_angles, config)
-    return {"joint_lower_bound": translation + rotation,
-            "joint_bound_translation": translation, "joint_bound_rotation": rotation}
+    least = least_rotation(candidates.poses, config.home_angles, config)[np.ix_(nodes, nodes)]
+    floor = rotation_bound([candidates.poses[v - 1] for v in nodes if v],
+                           config.home_angles, config)
+    found = blended_bound(tm.optimistic_translation(nodes), least, floor, seconds, progress)
+    return {"joint_lower_bound": found.value,
+            "joint_bound_translation": found.translation_bound,
+            "joint_bound_rotation": found.value - found.translation_bound,
+            "joint_bound_rotation_floor": floor, "joint_bound_theta": found.theta,
+            "joint_bound_complete": found.complete, "joint_bound_seconds": found.seconds}
 
 
 class Bounds:

@@ -44,6 +44,13 @@ class SearchBudget(BaseModel):
         "A cell's later split starts its joint search's first start from the machine's "
         "tour in its previous split (the MPs that left taken out, those that came put in "
         "where they cost least) instead of a solve on the optimistic matrix."))
+    ruin_recreate: bool = Field(True, description=(
+        "After the joint search's starts, ruin and recreate from the best tour until the "
+        "search's budget ends (planner.sequencing.ruin)."))
+    ruin_temperature: float = Field(0.3, ge=0, description=(
+        "Ruin and recreate's starting temperature, as a multiple of the median worsening "
+        "step (0: only cheaper tours are kept). On 300 DrivAer side MPs, 10 s from the "
+        "joint search's tour: 0.3 and 1.0 both gave 1,715-1,750 s from 1,884 s."))
     joint_budget_share: float = Field(2.0, ge=0, description=(
         "The joint search's whole budget, as a share of the sequencing budget. The "
         "example's 4 starts take about 1.1 times a 10 s budget, so the limit binds only at "

@@ -35,6 +35,7 @@ from planner.sequencing import (
     tour_cost,
 )
 from planner.sequencing.joint_moves import improve
+from planner.sequencing.ruin import ruin_and_recreate
 from planner.tolerances import tol
 
 if TYPE_CHECKING:
@@ -126,6 +127,16 @@ class _Search:
             current, tour = value, replace(again, tour=order)
 
 
+    def ruin(self, seed: int, temperature: float) -> None:
+        """:func:`planner.sequencing.ruin.ruin_and_recreate` from the best tour until the
+        deadline (its steps without one), kept when it beats the best."""
+        poses = self.best_poses if self.best_poses is not None else list(self.tm.poses)
+        order, chosen = ruin_and_recreate(self.best.tour, poses, self.candidates.poses,
+                                          self.tm.translation, self.config.home_angles,
+                                          self.config, self.deadline, seed, temperature)
+        self.keep(with_poses(self.tm, chosen, self.config), self.best, order)
+
+
 def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Candidates,
                    config: PlanConfig, solver: str, seconds: float | StoppingCriterion,
                    seed: int, params: SolverParams | Mapping[str, object] | None,
@@ -142,7 +153,10 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     orientation exactly for the current tour (:func:`assign_orientations`), a new tour on
     the matrix those give, and runs then single MPs moved to better places and orientations
     (:func:`planner.sequencing.joint_moves.improve`: moves the alternation cannot make),
-    whose tour starts the next round. The objective is the tour's time plus its poses'
+    whose tour starts the next round. With ``search.ruin_recreate`` the best tour of all
+    starts is then searched by ruin and recreate until the budget ends
+    (:func:`planner.sequencing.ruin.ruin_and_recreate`: many MPs out and back at once,
+    which the one-at-a-time moves cannot do). The objective is the tour's time plus its poses'
     :func:`pose_cost`; when nothing beats the fixed rule's tour ``seq``, that tour is kept.
 
     Parameters
@@ -191,6 +205,8 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
                 report((k * rounds + r) / (starts * rounds))
 
         state.rounds(tour, seed + start, progress)
+    if search.ruin_recreate and not passed(deadline):
+        state.ruin(seed, search.ruin_temperature)
     best = tm if state.best_poses is None else with_poses(tm, state.best_poses, config)
     return best, state.best, state.history
 
@@ -286,14 +302,18 @@ def choose_orientations(run: Run, tm: TimeMatrix, seq: Sequencing, checker: Coll
                                         lambda f: report(share * f))
     each = run.share(budget.joint_solve_share)
     seconds: float | StoppingCriterion = each if each is not None else run.pristine_stop()
-    fixed_cost = seq.result.cost
+    fixed_cost, allowed = seq.result.cost, run.share(budget.joint_budget_share)
+    started = time.monotonic()
     tm, seq, history = joint_sequence(
         tm, run.mps, seq, candidates, run.config, run.options.solver, seconds, run.seed,
-        run.options.params, lambda f: report(share + (1 - share) * f),
-        run.share(budget.joint_budget_share), budget, _earlier_tour(run))
+        run.options.params, lambda f: report(share + (1 - share) * f), allowed, budget,
+        _earlier_tour(run))
     stats = {"orientation_palette": len(candidates.palette),
              "orientation_candidates": int(sum(candidates.counts)),
              "orientation_rounds_kept": len(history) - 1,
              "tour_cost_fixed_orientations": fixed_cost,
-             "tour_cost_joint_orientations": seq.result.cost}
+             "tour_cost_joint_orientations": seq.result.cost,
+             "joint_search_seconds": time.monotonic() - started}
+    if allowed is not None:  # the search's share of the plan's time limit
+        stats["joint_search_budget"] = allowed
     return JointOrientations(tm, seq, candidates, stats)
