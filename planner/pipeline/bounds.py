@@ -31,7 +31,7 @@ def joint_lower_bound(tm: TimeMatrix, tour: Sequence[int], candidates: Candidate
         ``joint_lower_bound`` (s), its parts ``joint_bound_translation`` (the translation's
         bound alone) and ``joint_bound_rotation`` (the rest), the travel's floor
         ``joint_bound_rotation_floor``, the blend's weight ``joint_bound_theta``, whether
-        every Held-Karp bound converged (``joint_bound_complete``) and the seconds it took
+        that weight's Held-Karp bound converged (``joint_bound_complete``) and the seconds it took
         (``joint_bound_seconds``).
     """
     nodes = np.array(sorted(set(tour)))

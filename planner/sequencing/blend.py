@@ -50,7 +50,8 @@ class BlendedBound:
     floor : float
         The global rotation floor.
     complete : bool
-        Every Held-Karp bound of the search converged within its time.
+        The Held-Karp bound of the kept weight converged within its time (one that did not
+        is still a bound, a looser one).
     seconds : float
     """
 
@@ -77,8 +78,8 @@ def blended_bound(translation: FloatArray, least: FloatArray, floor: float,
     floor : float
         A lower bound on the rotation time of the whole tour.
     seconds : float, optional
-        The whole search's time, shared evenly among the weights (None: each until it
-        converges).
+        The whole search's time: half for theta 0, the rest shared among the others (None:
+        each until it converges).
     progress : callable, optional
         Called with the share of the weights done.
 
@@ -99,15 +100,14 @@ def blended_bound(translation: FloatArray, least: FloatArray, floor: float,
     (6.0, 9.0)
     """
     t0 = time.perf_counter()
-    each = None if seconds is None else seconds / WEIGHTS_TRIED
     done: dict[float, float] = {}
-    complete = True
+    converged: dict[float, bool] = {}
 
     def value(theta: float) -> float:
-        nonlocal complete
         if theta not in done:
-            found = tour_bound(TourProblem(translation + theta * least), seconds=each)
-            complete = complete and found.complete
+            found = tour_bound(TourProblem(translation + theta * least),
+                               seconds=_share(seconds, t0, len(done)))
+            converged[theta] = found.complete
             done[theta] = found.value + (1.0 - theta) * floor
             if progress is not None:
                 progress(min(1.0, len(done) / WEIGHTS_TRIED))
@@ -125,5 +125,17 @@ def blended_bound(translation: FloatArray, least: FloatArray, floor: float,
             lo, x1 = x1, x2
             x2 = lo + _GOLDEN * (hi - lo)
     theta = max(done, key=lambda k: done[k])
-    return BlendedBound(done[theta], theta, done[0.0] - floor, floor, complete,
+    return BlendedBound(done[theta], theta, done[0.0] - floor, floor, converged[theta],
                         time.perf_counter() - t0)
+
+
+def _share(seconds: float | None, t0: float, tried: int) -> float | None:
+    """The time of the next weight's bound: half the budget for theta 0 (the translation
+    alone converges slowest: about 5,000 steps on the example against about 1,800 with the
+    pairs' rotation added), then what is left shared evenly among the weights to come."""
+    if seconds is None:
+        return None
+    if tried == 0:
+        return seconds / 2
+    left = seconds - (time.perf_counter() - t0)
+    return max(0.0, left / (WEIGHTS_TRIED - tried))
