@@ -48,9 +48,20 @@ class SearchBudget(BaseModel):
         "After the joint search's starts, ruin and recreate from the best tour until the "
         "search's budget ends (planner.sequencing.ruin)."))
     ruin_temperature: float = Field(0.3, ge=0, description=(
-        "Ruin and recreate's starting temperature, as a multiple of the median worsening "
-        "step (0: only cheaper tours are kept). On 300 DrivAer side MPs, 10 s from the "
-        "joint search's tour: 0.3 and 1.0 both gave 1,715-1,750 s from 1,884 s."))
+        "Ruin and recreate's starting temperature after its hot phase, as a multiple of "
+        "the median worsening step (0: only cheaper tours are kept). On the example (CLI "
+        "defaults), 7 s from the joint search's tour of 1,767 s: 0.3 gave 1,745-1,750 s, "
+        "3.0 nothing better than the start."))
+    ruin_hot_share: float = Field(0.5, ge=0, le=1, description=(
+        "The share of ruin and recreate's time it first anneals at ruin_hot_temperature, "
+        "then the rest at ruin_temperature from the best tour of that phase. On 300 DrivAer "
+        "side MPs, 7 s from the joint search's tour of 1,727 s: 0.3 alone gave 1,694-1,714 s "
+        "on three seeds of four (1,476 s on the fourth, a tour sweeping B once), a hot half "
+        "at 3.0 then 0.3 1,471-1,708 s (two of four sweeping), at 13 s 1,455-1,716 s (three "
+        "of four); on the example the hot half costs nothing (1,747-1,754 s)."))
+    ruin_hot_temperature: float = Field(3.0, ge=0, description=(
+        "Ruin and recreate's hot phase's starting temperature, as a multiple of the median "
+        "worsening step (see ruin_hot_share)."))
     joint_budget_share: float = Field(2.0, ge=0, description=(
         "The joint search's whole budget, as a share of the sequencing budget. The "
         "example's 4 starts take about 1.1 times a 10 s budget, so the limit binds only at "

@@ -127,13 +127,16 @@ class _Search:
             current, tour = value, replace(again, tour=order)
 
 
-    def ruin(self, seed: int, temperature: float) -> None:
+    def ruin(self, seed: int, search: SearchBudget) -> None:
         """:func:`planner.sequencing.ruin.ruin_and_recreate` from the best tour until the
         deadline (its steps without one), kept when it beats the best."""
         poses = self.best_poses if self.best_poses is not None else list(self.tm.poses)
         order, chosen = ruin_and_recreate(self.best.tour, poses, self.candidates.poses,
                                           self.tm.translation, self.config.home_angles,
-                                          self.config, self.deadline, seed, temperature)
+                                          self.config, self.deadline, seed,
+                                          search.ruin_temperature,
+                                          hot=(search.ruin_hot_share,
+                                               search.ruin_hot_temperature))
         self.keep(with_poses(self.tm, chosen, self.config), self.best, order)
 
 
@@ -206,7 +209,7 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
 
         state.rounds(tour, seed + start, progress)
     if search.ruin_recreate and not passed(deadline):
-        state.ruin(seed, search.ruin_temperature)
+        state.ruin(seed, search)
     best = tm if state.best_poses is None else with_poses(tm, state.best_poses, config)
     return best, state.best, state.history
 

@@ -22,7 +22,6 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
@@ -30,62 +29,24 @@ from planner.arrays import FloatArray, IntArray
 from planner.config import PlanConfig
 from planner.probe.orientations import Turns, touch_cost
 from planner.probe.pose import Pose
+from planner.sequencing import ruin_steps
 from planner.sequencing.joint_moves import nearest_on_tour
 from planner.sequencing.stop import passed
-
-WAYS = 3
-"""The ways a step chooses its MPs: a region, a stretch, a run."""
 
 REMOVED = (3, 40)
 """Fewest and most MPs one step takes out (a region's nearest at most :data:`REMOVED`\\ [1])."""
 
-BROKEN = 1e9
-"""What a leg without a local path counts as when a step fills it (s): any finite place
-beats it."""
-
 STEPS_WITHOUT_DEADLINE = 2000
 """Steps of a search given no deadline (a plan stopped by iterations: repeatable)."""
 
-
-@numba.njit(cache=True)
-def _assign(order: IntArray, cand: IntArray, lean: FloatArray, count: IntArray,
-            turn: FloatArray, home: int, pick: IntArray) -> float:  # pragma: no cover
-    """The exact orientations of ``order`` (home first): each MP's candidate in ``pick``
-    (indexed by node), and the rotation plus touch cost they give (inf: none finite)."""
-    n, width = len(order), cand.shape[1]
-    cost = np.full(width, np.inf)
-    back = np.zeros((n, width), dtype=np.int64)
-    v = order[1]
-    for c in range(count[v]):
-        cost[c] = turn[home, cand[v, c]] + lean[v, c]
-    for i in range(2, n):
-        u, v = order[i - 1], order[i]
-        new = np.full(width, np.inf)
-        for c in range(count[v]):
-            best, at = np.inf, 0
-            for a in range(count[u]):
-                x = cost[a] + turn[cand[u, a], cand[v, c]]
-                if x < best:
-                    best, at = x, a
-            new[c] = best + lean[v, c]
-            back[i, c] = at
-        cost = new
-    v = order[n - 1]
-    best, at = np.inf, 0
-    for c in range(count[v]):
-        x = cost[c] + turn[cand[v, c], home]
-        if x < best:
-            best, at = x, c
-    pick[v] = at
-    for i in range(n - 1, 1, -1):
-        at = back[i, at]
-        pick[order[i - 1]] = at
-    return best
+CHUNK_SECONDS = 0.05
+"""About how long the compiled steps run between two looks at the clock (s)."""
 
 
 class _Tables:
     """Per node its candidates' indices in the rotation table and their touch costs, as
-    (N, widest) arrays for the kernel, and each MP's nearest on the tour."""
+    (N, widest) arrays for the compiled steps, and each MP's nearest on the tour, nearest
+    first."""
 
     def __init__(self, tour: list[int], choices: Sequence[Sequence[Pose]],
                  translation: FloatArray, home_angles: tuple[float, float],
@@ -105,68 +66,40 @@ class _Tables:
                 self.lean[v, :len(c)] = [touch_cost(p, config) for p in c]
                 self.count[v] = len(c)
         mps = np.array([v for v in tour if v], dtype=np.int64)
-        self.near = dict(zip(mps.tolist(), nearest_on_tour(translation, mps, REMOVED[1]),
-                             strict=True))
-        self.translation = translation
+        self.near = np.full((size, min(REMOVED[1], len(mps))), -1, dtype=np.int64)
+        rows = nearest_on_tour(translation, mps, REMOVED[1])
+        both = translation[mps[:, None], rows] + translation[rows, mps[:, None]]
+        self.near[mps] = np.take_along_axis(rows, np.argsort(both, axis=1), axis=1)
+        self.translation = np.ascontiguousarray(translation, dtype=np.float64)
 
     def price(self, order: IntArray, pick: IntArray) -> float:
         """``order``'s translation plus its exact rotation and touch costs (``pick`` set)."""
-        t = self.translation[order, np.roll(order, -1)].sum()
-        return float(t) + _assign(order, self.cand, self.lean, self.count,
-                                  self.turns.time, self.home, pick)
+        return float(ruin_steps.price(order, pick, self.cand, self.lean, self.count,
+                                      self.turns.time, self.home, self.translation))
 
-    def insert(self, line: list[int], at: list[int], v: int, pick: IntArray) -> bool:
-        """Put ``v`` into ``line`` (table indices ``at``) where, in whichever candidate,
-        it adds least; False when no place is finite."""
-        nodes, here = np.array(line), np.array(at)
-        after, there = np.roll(nodes, -1), np.roll(here, -1)
-        t, turn = self.translation, self.turns.time
-        c = self.cand[v, :self.count[v]]
-        # a gap the ruin left without a local path is worth filling first
-        now = np.where(np.isfinite(t[nodes, after]), t[nodes, after], BROKEN)
-        gap = t[nodes, v] + t[v, after] - now - turn[here, there]
-        cost = (gap[:, None] + turn[here][:, c] + turn[c][:, there].T
-                + self.lean[v, :len(c)][None])
-        best = int(np.argmin(cost))
-        if not np.isfinite(cost.flat[best]):
-            return False
-        g, k = divmod(best, len(c))
-        line.insert(g + 1, v)
-        at.insert(g + 1, int(c[k]))
-        pick[v] = k
-        return True
-
-
-def _ruin(order: IntArray, pick: IntArray, tables: _Tables,
-          rng: np.random.Generator) -> set[int]:
-    """The MPs one step takes out: a region's nearest, a stretch of the tour, or the run
-    (one orientation) that holds a random place."""
-    size = int(rng.integers(REMOVED[0], REMOVED[1] + 1))
-    way = rng.integers(WAYS)
-    if way == 0:
-        seed = int(order[rng.integers(1, len(order))])
-        return set(tables.near[seed][:size].tolist()) | {seed}
-    if way == 1:
-        start = int(rng.integers(1, max(2, len(order) - size)))
-        return set(order[start:start + size].tolist())
-    angle = tables.cand[order, pick[order]]
-    place = int(rng.integers(1, len(order)))
-    lo = hi = place
-    while lo > 1 and angle[lo - 1] == angle[place]:
-        lo -= 1
-    while hi + 1 < len(order) and angle[hi + 1] == angle[place]:
-        hi += 1
-    return set(order[lo:hi + 1].tolist())
+    def run(self, order: IntArray, pick: IntArray, best: tuple[IntArray, IntArray],
+            state: FloatArray, worse: FloatArray, steps: int, left: FloatArray,
+            temperature: float) -> None:
+        """:func:`planner.sequencing.ruin_steps.run_steps` on these tables."""
+        ruin_steps.run_steps(order, pick, best[0], best[1], state, worse, steps, left,
+                             temperature, self.cand, self.lean, self.count,
+                             self.turns.time, self.home, self.translation, self.near,
+                             REMOVED[0], REMOVED[1])
 
 
 def ruin_and_recreate(tour: Sequence[int], chosen: Sequence[Pose],
                       choices: Sequence[Sequence[Pose]], translation: FloatArray,
                       home_angles: tuple[float, float], config: PlanConfig,
                       deadline: float | None = None, seed: int = 0,
-                      temperature: float = 0.3, steps: int | None = None
+                      temperature: float = 0.3, steps: int | None = None,
+                      hot: tuple[float, float] = (0.0, 0.0)
                       ) -> tuple[list[int], list[Pose]]:
     """The cheapest tour and orientations the search finds from ``tour`` (never dearer:
     its own exact orientations are the first kept).
+
+    With ``hot`` = (share, temperature) the search first anneals that share of its time
+    (or steps) at that temperature, then the rest at ``temperature`` from the best tour the
+    hot phase found: a hot phase leaves a basin a cool one stays in.
 
     Parameters
     ----------
@@ -188,6 +121,8 @@ def ruin_and_recreate(tour: Sequence[int], chosen: Sequence[Pose],
     steps : int, optional
         Most steps (default :data:`STEPS_WITHOUT_DEADLINE` without a deadline, else
         unlimited).
+    hot : (float, float)
+        The hot phase's share of the search and its starting temperature (share 0: none).
 
     Returns
     -------
@@ -199,48 +134,48 @@ def ruin_and_recreate(tour: Sequence[int], chosen: Sequence[Pose],
     if len(start) < 3:
         return start, list(chosen)
     tables = _Tables(start, choices, translation, home_angles, config)
-    rng = np.random.default_rng(seed)
     limit = steps if steps is not None else (STEPS_WITHOUT_DEADLINE if deadline is None
                                              else np.iinfo(np.int64).max)
     order = np.array(start, dtype=np.int64)
     pick = np.zeros(len(translation), dtype=np.int64)
-    cost = tables.price(order, pick)
-    best, best_order, best_pick = cost, order.copy(), pick.copy()
-    worse: list[float] = []
-    began = time.monotonic()
-    step = 0
-    while step < limit and not passed(deadline) and np.isfinite(cost):
-        step += 1
-        trial, trial_pick = _recreate(order, pick, tables, rng)
-        if trial is None:
-            continue
-        value = tables.price(trial, trial_pick)
-        if value > cost:
-            worse.append(value - cost)
-        heat = temperature * float(np.median(worse[-200:])) if worse else 0.0
-        heat *= _left(step, limit, began, deadline)
-        if value < cost or (heat > 0 and rng.random() < np.exp(-(value - cost) / heat)):
-            order, pick, cost = trial, trial_pick, value
-            if cost < best:
-                best, best_order, best_pick = cost, order.copy(), pick.copy()
+    tables.price(order, pick)
+    ruin_steps.seed_steps(seed)
+    share, heat = hot
+    if share > 0:
+        began = time.monotonic()
+        hot_deadline = None if deadline is None else began + share * (deadline - began)
+        hot_limit = limit if deadline is not None else int(share * limit)
+        order, pick = _anneal(tables, order, pick, hot_deadline, hot_limit, heat)
+        limit = limit if deadline is not None else limit - hot_limit
+    order, pick = _anneal(tables, order, pick, deadline, limit, temperature)
     poses = list(chosen)
-    for v in best_order[1:]:
-        poses[v - 1] = choices[v - 1][int(best_pick[v])]
-    return best_order.tolist(), poses
+    for v in order[1:]:
+        poses[v - 1] = choices[v - 1][int(pick[v])]
+    return order.tolist(), poses
 
 
-def _recreate(order: IntArray, pick: IntArray, tables: _Tables, rng: np.random.Generator
-              ) -> tuple[IntArray | None, IntArray]:
-    """One step's tour: :func:`_ruin`'s MPs out, each put back in a random order where it
-    adds least (None when one has no finite place)."""
-    out = _ruin(order, pick, tables, rng)
-    line = [int(v) for v in order if int(v) not in out]
-    at = [tables.home if v == 0 else int(tables.cand[v, pick[v]]) for v in line]
-    trial_pick = pick.copy()
-    for v in rng.permutation(sorted(out)):
-        if not tables.insert(line, at, int(v), trial_pick):
-            return None, trial_pick
-    return np.array(line, dtype=np.int64), trial_pick
+def _anneal(tables: _Tables, order: IntArray, pick: IntArray, deadline: float | None,
+            limit: int, temperature: float) -> tuple[IntArray, IntArray]:
+    """The best tour and orientations of one annealing from ``order`` (``pick`` its exact
+    orientations), ``limit`` steps or until ``deadline``."""
+    cost = tables.price(order, pick)
+    best = (order.copy(), pick.copy())
+    state = np.array([cost, cost, 0.0])  # the current cost, the best, worsening steps seen
+    worse = np.zeros(ruin_steps.MEDIAN_OF)
+    began, step, chunk = time.monotonic(), 0, 1
+    while step < limit and not passed(deadline) and np.isfinite(state[0]):
+        now = min(chunk, limit - step)
+        t = time.monotonic()
+        share = _left(step, limit, began, deadline)
+        after = share if deadline is not None else _left(step + now, limit, began, None)
+        tables.run(order, pick, best, state, worse, int(now), np.array([share, after]),
+                   temperature)
+        step += now
+        spent = time.monotonic() - t
+        # as many steps as fill the chunk's time, at most twice the last chunk's (steps
+        # alone, without a deadline, give the same search whatever the chunks)
+        chunk = max(1, min(2 * now, int(now * CHUNK_SECONDS / spent) if spent > 0 else 2 * now))
+    return best
 
 
 def _left(step: int, limit: int, began: float, deadline: float | None) -> float:

@@ -4,6 +4,7 @@ dearer tour, and tours the one-at-a-time moves cannot reach."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from planner.sequencing.joint_moves import improve
 from planner.sequencing.ruin import assigned_cost, ruin_and_recreate
@@ -31,21 +32,24 @@ def test_ruin_and_recreate_reaches_the_brute_force_optimum_on_small_instances() 
     assert hits >= 11
 
 
-def test_ruin_and_recreate_keeps_every_mp_in_one_of_its_candidates_and_is_never_dearer() -> None:
-    """From a random tour of 12 MPs: the same MPs, each pose one of the MP's candidates, the
-    exact cost at most the start's; with no steps the start comes back with its exact
-    orientations."""
+@pytest.mark.parametrize("hot", [(0.0, 0.0), (0.5, 3.0), (1.0, 50.0)])
+def test_ruin_and_recreate_keeps_every_mp_in_one_of_its_candidates_and_is_never_dearer(
+        hot: tuple[float, float]) -> None:
+    """From a random tour of 12 MPs, with and without a hot phase (the last all hot): the
+    same MPs, each pose one of the MP's candidates, the exact cost at most the start's;
+    with no steps the start comes back with its exact orientations."""
     rng = np.random.default_rng(4)
     translation, choices = instance(rng, 12)
     chosen = [c[-1] for c in choices]
     start = _start(rng, 12)
     order, poses = ruin_and_recreate(start, chosen, choices, translation, HOME, CFG,
-                                     seed=1, steps=200)
+                                     seed=1, steps=200, hot=hot)
     assert order[0] == 0 and sorted(order) == list(range(13))
     assert all(poses[v - 1] in choices[v - 1] for v in order[1:])
     assert (assigned_cost(order, choices, translation, HOME, CFG)
             <= assigned_cost(start, choices, translation, HOME, CFG) + 1e-9)
-    same, _ = ruin_and_recreate(start, chosen, choices, translation, HOME, CFG, steps=0)
+    same, _ = ruin_and_recreate(start, chosen, choices, translation, HOME, CFG, steps=0,
+                                hot=hot)
     assert same == start
 
 
@@ -66,3 +70,28 @@ def test_ruin_and_recreate_beats_the_one_at_a_time_moves_where_they_are_stuck() 
         assert got <= stuck + 1e-9
         cheaper += got < stuck - 1e-3
     assert cheaper >= 3
+
+
+def test_a_hot_phase_leaves_local_optima_the_cool_search_ends_in() -> None:
+    """12 random instances of 60 MPs: from where ruin and recreate keeping only cheaper
+    tours ends (temperature 0, 300 steps), 300 steps more with a hot phase first (half of
+    them at 3 times the median worsening step) gain more in all than 300 cool steps, and
+    are never dearer than where they start."""
+    rng = np.random.default_rng(8)
+    cool = hot = 0.0
+    for k in range(12):
+        translation, choices = instance(rng, 60)
+        chosen = [c[0] for c in choices]
+        stuck, poses = ruin_and_recreate(_start(rng, 60), chosen, choices, translation, HOME,
+                                         CFG, seed=k, steps=300, temperature=0.0)
+        base = assigned_cost(stuck, choices, translation, HOME, CFG)
+        again, _ = ruin_and_recreate(stuck, poses, choices, translation, HOME, CFG,
+                                     seed=k + 50, steps=300, temperature=0.0)
+        cool += base - assigned_cost(again, choices, translation, HOME, CFG)
+        heated, _ = ruin_and_recreate(stuck, poses, choices, translation, HOME, CFG,
+                                      seed=k + 50, steps=300, temperature=0.0,
+                                      hot=(0.5, 3.0))
+        gain = base - assigned_cost(heated, choices, translation, HOME, CFG)
+        assert gain >= -1e-9
+        hot += gain
+    assert hot > 1.5 * cool > 0

@@ -1,0 +1,217 @@
+"""The compiled steps of ruin and recreate (:mod:`planner.sequencing.ruin`).
+
+One step takes MPs out of the tour, puts each back where, in whichever of its candidates,
+it adds least, prices the new tour with its exact orientations and keeps it or not as
+simulated annealing does. Compiled as a whole (numba) because a step's insertions are many
+small scans: in numpy, one step of 300 DrivAer MPs with up to 111 candidates each took about
+7 ms, most of it in the per-MP insertions' array set-up.
+
+The arrays, for ``N`` matrix nodes, ``W`` the most candidates of one MP and ``P`` the
+distinct head angles: ``cand`` (N, W) each node's candidates as rows of ``turn`` (P, P), the
+rotation times; ``lean`` (N, W) their touch costs; ``count`` (N,) how many each has;
+``translation`` (N, N); ``near`` (N, K) each node's nearest on the tour, nearest first;
+``home`` the row of home's angles.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from planner.arrays import FloatArray, IntArray
+
+BROKEN = 1e9
+"""What a leg without a local path counts as when a step fills it (s): any finite place
+beats it."""
+
+MEDIAN_OF = 200
+"""The annealing temperature follows the median of this many of the latest worsening steps."""
+
+
+@numba.njit(cache=True)
+def assign(order: IntArray, cand: IntArray, lean: FloatArray, count: IntArray,
+           turn: FloatArray, home: int, pick: IntArray) -> float:  # pragma: no cover
+    """The exact orientations of ``order`` (home first): each MP's candidate in ``pick``
+    (indexed by node), and the rotation plus touch cost they give (inf: none finite)."""
+    n, width = len(order), cand.shape[1]
+    cost = np.full(width, np.inf)
+    back = np.zeros((n, width), dtype=np.int64)
+    v = order[1]
+    for c in range(count[v]):
+        cost[c] = turn[home, cand[v, c]] + lean[v, c]
+    into = turn.T.copy()  # into[to, from]: the inner loop reads one row (a column: 3x slower)
+    for i in range(2, n):
+        u, v = order[i - 1], order[i]
+        new = np.full(width, np.inf)
+        froms = cand[u, :count[u]]
+        for c in range(count[v]):
+            best, at = np.inf, 0
+            row = into[cand[v, c]]
+            for a in range(count[u]):
+                x = cost[a] + row[froms[a]]
+                if x < best:
+                    best, at = x, a
+            new[c] = best + lean[v, c]
+            back[i, c] = at
+        cost = new
+    v = order[n - 1]
+    best, at = np.inf, 0
+    for c in range(count[v]):
+        x = cost[c] + turn[cand[v, c], home]
+        if x < best:
+            best, at = x, c
+    pick[v] = at
+    for i in range(n - 1, 1, -1):
+        at = back[i, at]
+        pick[order[i - 1]] = at
+    return best
+
+
+@numba.njit(cache=True)
+def price(order: IntArray, pick: IntArray, cand: IntArray, lean: FloatArray,
+          count: IntArray, turn: FloatArray, home: int,
+          translation: FloatArray) -> float:  # pragma: no cover
+    """``order``'s translation round the tour plus its exact rotation and touch costs
+    (``pick`` set to them)."""
+    n = len(order)
+    t = 0.0
+    for i in range(n):
+        t += translation[order[i], order[(i + 1) % n]]
+    return t + assign(order, cand, lean, count, turn, home, pick)
+
+
+@numba.njit(cache=True)
+def seed_steps(seed: int) -> None:  # pragma: no cover
+    """Seed the compiled steps' random numbers (numba keeps its own generator)."""
+    np.random.seed(seed)
+
+
+@numba.njit(cache=True)
+def _ruined(order: IntArray, pick: IntArray, cand: IntArray, near: IntArray,
+            low: int, high: int) -> IntArray:  # pragma: no cover
+    """The nodes one step takes out: a region's nearest, a stretch of the tour, or the run
+    (one orientation) that holds a random place."""
+    n = len(order)
+    size = np.random.randint(low, high + 1)
+    way = np.random.randint(3)
+    if way == 0:
+        seed = order[np.random.randint(1, n)]
+        out = [seed]
+        for k in range(min(size, near.shape[1])):
+            if near[seed, k] >= 0 and near[seed, k] != seed:
+                out.append(near[seed, k])
+        return np.array(out)
+    if way == 1:
+        start = np.random.randint(1, max(2, n - size))
+        return order[start:min(n, start + size)].copy()
+    place = np.random.randint(1, n)
+    angle = cand[order[place], pick[order[place]]]
+    lo = hi = place
+    while lo > 1 and cand[order[lo - 1], pick[order[lo - 1]]] == angle:
+        lo -= 1
+    while hi + 1 < n and cand[order[hi + 1], pick[order[hi + 1]]] == angle:
+        hi += 1
+    return order[lo:hi + 1].copy()
+
+
+@numba.njit(cache=True)
+def _insert(line: IntArray, at: IntArray, size: int, v: int, pick: IntArray, cand: IntArray,
+            lean: FloatArray, count: IntArray, turn: FloatArray,
+            translation: FloatArray) -> bool:  # pragma: no cover
+    """Put ``v`` into the first ``size`` places of ``line`` (their angles' rows ``at``)
+    where, in whichever candidate, it adds least; False when no place is finite."""
+    best, where, which = np.inf, -1, -1
+    for g in range(size):
+        u, w = line[g], line[(g + 1) % size]
+        here, there = at[g], at[(g + 1) % size]
+        now = translation[u, w]
+        if not np.isfinite(now):
+            now = BROKEN  # a gap the ruin left without a local path is worth filling first
+        gap = translation[u, v] + translation[v, w] - now - turn[here, there]
+        if not gap < best:
+            continue
+        for k in range(count[v]):
+            c = cand[v, k]
+            x = gap + turn[here, c] + turn[c, there] + lean[v, k]
+            if x < best:
+                best, where, which = x, g, k
+    if where < 0:
+        return False
+    line[where + 2:size + 1] = line[where + 1:size].copy()
+    at[where + 2:size + 1] = at[where + 1:size].copy()
+    line[where + 1] = v
+    at[where + 1] = cand[v, which]
+    pick[v] = which
+    return True
+
+
+@numba.njit(cache=True)
+def _recreated(order: IntArray, pick: IntArray, trial_pick: IntArray, cand: IntArray,
+               lean: FloatArray, count: IntArray, turn: FloatArray, home: int,
+               translation: FloatArray, near: IntArray, low: int,
+               high: int) -> IntArray:  # pragma: no cover
+    """One step's tour (empty when an MP taken out has no finite place); ``trial_pick``
+    gets the inserted MPs' candidates."""
+    n = len(order)
+    out = _ruined(order, pick, cand, near, low, high)
+    gone = np.zeros(translation.shape[0], dtype=np.bool_)
+    for v in out:
+        gone[v] = True
+    line = np.empty(n, dtype=np.int64)
+    at = np.empty(n, dtype=np.int64)
+    size = 0
+    for v in order:
+        if not gone[v]:
+            line[size] = v
+            at[size] = home if v == 0 else cand[v, pick[v]]
+            size += 1
+    back = np.unique(out)
+    np.random.shuffle(back)
+    for v in back:
+        if not _insert(line, at, size, v, trial_pick, cand, lean, count, turn, translation):
+            return np.empty(0, dtype=np.int64)
+        size += 1
+    return line
+
+
+@numba.njit(cache=True)
+def run_steps(order: IntArray, pick: IntArray, best_order: IntArray, best_pick: IntArray,
+              state: FloatArray, worse: FloatArray, steps: int, left: FloatArray,
+              temperature: float, cand: IntArray, lean: FloatArray, count: IntArray,
+              turn: FloatArray, home: int, translation: FloatArray, near: IntArray,
+              low: int, high: int) -> None:  # pragma: no cover
+    """``steps`` steps from ``order`` (its orientations ``pick``, in place), the best tour
+    seen kept in ``best_order`` and ``best_pick``.
+
+    ``state`` holds the current cost, the best, and how many worsening steps ``worse`` (a
+    ring of :data:`MEDIAN_OF`) has seen; the temperature is ``temperature`` times their
+    median times the share of the search still to come, from ``left[0]`` at the first step
+    to ``left[1]`` after the last.
+    """
+    for k in range(steps):
+        if not np.isfinite(state[0]):
+            return
+        trial_pick = pick.copy()
+        trial = _recreated(order, pick, trial_pick, cand, lean, count, turn, home,
+                           translation, near, low, high)
+        if len(trial) == 0:
+            continue
+        value = price(trial, trial_pick, cand, lean, count, turn, home, translation)
+        seen = int(state[2])
+        if value > state[0]:
+            worse[seen % MEDIAN_OF] = value - state[0]
+            seen += 1
+            state[2] = seen
+        heat = 0.0
+        if seen:
+            share = left[0] + (left[1] - left[0]) * k / steps
+            heat = temperature * np.median(worse[:min(seen, MEDIAN_OF)]) * share
+        if value < state[0] or (heat > 0 and
+                                np.random.random() < np.exp(-(value - state[0]) / heat)):
+            order[:] = trial
+            pick[:] = trial_pick
+            state[0] = value
+            if value < state[1]:
+                state[1] = value
+                best_order[:] = trial
+                best_pick[:] = trial_pick
