@@ -55,10 +55,18 @@ class SearchBudget(BaseModel):
     ruin_hot_share: float = Field(0.5, ge=0, le=1, description=(
         "The share of ruin and recreate's time it first anneals at ruin_hot_temperature, "
         "then the rest at ruin_temperature from the best tour of that phase. On 300 DrivAer "
-        "side MPs, 7 s from the joint search's tour of 1,727 s: 0.3 alone gave 1,694-1,714 s "
-        "on three seeds of four (1,476 s on the fourth, a tour sweeping B once), a hot half "
-        "at 3.0 then 0.3 1,471-1,708 s (two of four sweeping), at 13 s 1,455-1,716 s (three "
-        "of four); on the example the hot half costs nothing (1,747-1,754 s)."))
+        "side MPs, 7 s from the joint search's tour of 1,727 s, before the stretch moves: "
+        "0.3 alone gave 1,694-1,714 s on three seeds of four (1,476 s on the fourth, a "
+        "tour sweeping B once), a hot half at 3.0 then 0.3 1,471-1,708 s (two of four "
+        "sweeping). With the stretch moves, six seeds: 1,472-1,727 s with the hot half, "
+        "1,482-1,714 s without (the same within the seeds' spread); on the example the hot "
+        "half costs nothing (1,747-1,754 s)."))
+    ruin_seeds: int = Field(2, ge=1, le=64, description=(
+        "Ruin and recreate searches run at once from the same tour, each with a seed of its "
+        "own, at most one per worker; the cheapest tour is kept (with a time budget only). "
+        "One search ends in a tour sweeping B once on most seeds, not all: 300 DrivAer side "
+        "MPs planned with seeds 0, 1 and 2 gave programs of 1,537.6, 1,546.1 and 1,550.2 s "
+        "with two, against 1,517.1, 1,761.6 and 1,918.2 s with one."))
     ruin_hot_temperature: float = Field(3.0, ge=0, description=(
         "Ruin and recreate's hot phase's starting temperature, as a multiple of the median "
         "worsening step (see ruin_hot_share)."))

@@ -35,11 +35,17 @@ from planner.sequencing import (
     tour_cost,
 )
 from planner.sequencing.joint_moves import improve
-from planner.sequencing.ruin import ruin_and_recreate
+from planner.sequencing.ruin import ruin_and_recreate, ruin_side_by_side
 from planner.tolerances import tol
 
 if TYPE_CHECKING:
     from planner.pipeline.problem import Run
+
+
+SIDE_BY_SIDE_MAX = 2000
+"""Most nodes of a tour whose ruin and recreate runs once per worker: each process holds the
+translation and the candidates (at 5,000 MPs 200 MB and more each), and a plan that large
+spends its search's budget in its starts."""
 
 
 @dataclass
@@ -59,6 +65,7 @@ class _Search:
     best: Sequencing
     history: list[float]
     best_poses: list[Pose] | None = None
+    workers: int = 1
 
     def objective(self, m: TimeMatrix, tour: list[int]) -> float:
         """The tour's time on ``m`` plus its poses' :func:`pose_cost`."""
@@ -129,14 +136,22 @@ class _Search:
 
     def ruin(self, seed: int, search: SearchBudget) -> None:
         """:func:`planner.sequencing.ruin.ruin_and_recreate` from the best tour until the
-        deadline (its steps without one), kept when it beats the best."""
+        deadline (its steps without one), kept when it beats the best; with a deadline and
+        more than one worker, once per worker from the same tour with seeds of its own
+        (:func:`planner.sequencing.ruin.ruin_side_by_side`), up to ``search.ruin_seeds``,
+        for tours of at most :data:`SIDE_BY_SIDE_MAX` nodes."""
         poses = self.best_poses if self.best_poses is not None else list(self.tm.poses)
-        order, chosen = ruin_and_recreate(self.best.tour, poses, self.candidates.poses,
-                                          self.tm.translation, self.config.home_angles,
-                                          self.config, self.deadline, seed,
-                                          search.ruin_temperature,
-                                          hot=(search.ruin_hot_share,
-                                               search.ruin_hot_temperature))
+        hot = (search.ruin_hot_share, search.ruin_hot_temperature)
+        args = (self.best.tour, poses, self.candidates.poses, self.tm.translation,
+                self.config.home_angles, self.config)
+        side = min(self.workers, search.ruin_seeds)
+        if self.deadline is not None and side > 1 and len(self.best.tour) <= SIDE_BY_SIDE_MAX:
+            order, chosen = ruin_side_by_side(*args, self.deadline,
+                                              [seed + k for k in range(side)], side,
+                                              search.ruin_temperature, hot)
+        else:
+            order, chosen = ruin_and_recreate(*args, self.deadline, seed,
+                                              search.ruin_temperature, hot=hot)
         self.keep(with_poses(self.tm, chosen, self.config), self.best, order)
 
 
@@ -145,7 +160,7 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
                    seed: int, params: SolverParams | Mapping[str, object] | None,
                    report: Callable[[float], None] | None = None,
                    budget: float | None = None, search: SearchBudget = DEFAULT_BUDGET,
-                   warm: list[str] | None = None
+                   warm: list[str] | None = None, workers: int = 1
                    ) -> tuple[TimeMatrix, Sequencing, list[float]]:
     """Orientations chosen with the order.
 
@@ -177,6 +192,8 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         MP ids in an earlier plan's order (a cell's previous split): with
         ``search.warm_start`` the first start is that order (:func:`warm_tour`) instead of
         a solve.
+    workers : int
+        Processes ruin and recreate may use at once.
 
     Returns
     -------
@@ -188,7 +205,8 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
         The objective of the fixed tour and of each kept improvement, s.
     """
     deadline = None if budget is None else time.monotonic() + budget
-    state = _Search(tm, mps, candidates, config, solver, seconds, params, deadline, seq, [])
+    state = _Search(tm, mps, candidates, config, solver, seconds, params, deadline, seq, [],
+                    workers=workers)
     state.history.append(state.objective(tm, seq.tour))
     least = least_rotation(candidates.poses, config.home_angles, config)
     starts, rounds = search.joint_starts, config.orientation_rounds
@@ -310,7 +328,7 @@ def choose_orientations(run: Run, tm: TimeMatrix, seq: Sequencing, checker: Coll
     tm, seq, history = joint_sequence(
         tm, run.mps, seq, candidates, run.config, run.options.solver, seconds, run.seed,
         run.options.params, lambda f: report(share + (1 - share) * f), allowed, budget,
-        _earlier_tour(run))
+        _earlier_tour(run), run.workers)
     stats = {"orientation_palette": len(candidates.palette),
              "orientation_candidates": int(sum(candidates.counts)),
              "orientation_rounds_kept": len(history) - 1,

@@ -9,7 +9,13 @@ then gives every MP its exact orientation for the new order (the dynamic program
 :func:`planner.probe.orientations.assign_orientations`, here over the rotation table). A new
 tour is kept when it is cheaper, or, as in simulated annealing, when it is dearer by little
 while the temperature lasts: the temperature is ``temperature`` times the median of the
-worsening steps seen so far, falling linearly to zero over the search.
+worsening steps seen so far, falling linearly to zero over the search (after an optional
+hotter phase). A share of the steps instead moves a whole stretch of the tour elsewhere,
+reversed or not: where the head sweeps B the wrong way round the tour, one such move
+changes the sweep, and taking MPs out a few dozen at a time seldom does (300 DrivAer side
+MPs, six seeds of 7 s from a tour of 1,727 s: 1,482-1,714 s with them and no hot phase,
+1,536-1,716 s with a hot phase and none of them). The steps run compiled
+(:mod:`planner.sequencing.ruin_steps`); :func:`ruin_side_by_side` runs a search per worker.
 
 Written here, not taken from a library: a packaged TSP or GTSP solver (OR-Tools, PyVRP)
 prices a leg by one matrix, while a move here changes the orientations of the MPs beside
@@ -20,13 +26,15 @@ node sets tens of times larger than the tour.
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
 from planner.arrays import FloatArray, IntArray
 from planner.config import PlanConfig
+from planner.parallel import map_in_workers
 from planner.probe.orientations import Turns, touch_cost
 from planner.probe.pose import Pose
 from planner.sequencing import ruin_steps
@@ -38,6 +46,11 @@ REMOVED = (3, 40)
 
 STEPS_WITHOUT_DEADLINE = 2000
 """Steps of a search given no deadline (a plan stopped by iterations: repeatable)."""
+
+RESHAPE = 0.25
+"""The share of steps that move a whole stretch of the tour elsewhere (reversed or not)
+instead of ruining it (with a hot phase, the module's note's instance and seeds: 0.5 gave
+1,677-1,727 s, 0.25 1,472-1,727 s)."""
 
 CHUNK_SECONDS = 0.05
 """About how long the compiled steps run between two looks at the clock (s)."""
@@ -71,20 +84,22 @@ class _Tables:
         both = translation[mps[:, None], rows] + translation[rows, mps[:, None]]
         self.near[mps] = np.take_along_axis(rows, np.argsort(both, axis=1), axis=1)
         self.translation = np.ascontiguousarray(translation, dtype=np.float64)
+        self.into = np.ascontiguousarray(self.turns.time.T)
 
     def price(self, order: IntArray, pick: IntArray) -> float:
         """``order``'s translation plus its exact rotation and touch costs (``pick`` set)."""
         return float(ruin_steps.price(order, pick, self.cand, self.lean, self.count,
-                                      self.turns.time, self.home, self.translation))
+                                      self.turns.time, self.into, self.home,
+                                      self.translation))
 
     def run(self, order: IntArray, pick: IntArray, best: tuple[IntArray, IntArray],
             state: FloatArray, worse: FloatArray, steps: int, left: FloatArray,
-            temperature: float) -> None:
+            temperature: float, reshape: float) -> None:
         """:func:`planner.sequencing.ruin_steps.run_steps` on these tables."""
         ruin_steps.run_steps(order, pick, best[0], best[1], state, worse, steps, left,
                              temperature, self.cand, self.lean, self.count,
-                             self.turns.time, self.home, self.translation, self.near,
-                             REMOVED[0], REMOVED[1])
+                             self.turns.time, self.into, self.home, self.translation,
+                             self.near, REMOVED[0], REMOVED[1], reshape)
 
 
 def ruin_and_recreate(tour: Sequence[int], chosen: Sequence[Pose],
@@ -92,7 +107,7 @@ def ruin_and_recreate(tour: Sequence[int], chosen: Sequence[Pose],
                       home_angles: tuple[float, float], config: PlanConfig,
                       deadline: float | None = None, seed: int = 0,
                       temperature: float = 0.3, steps: int | None = None,
-                      hot: tuple[float, float] = (0.0, 0.0)
+                      hot: tuple[float, float] = (0.0, 0.0), reshape: float = RESHAPE
                       ) -> tuple[list[int], list[Pose]]:
     """The cheapest tour and orientations the search finds from ``tour`` (never dearer:
     its own exact orientations are the first kept).
@@ -123,6 +138,8 @@ def ruin_and_recreate(tour: Sequence[int], chosen: Sequence[Pose],
         unlimited).
     hot : (float, float)
         The hot phase's share of the search and its starting temperature (share 0: none).
+    reshape : float
+        The share of steps that move a stretch of the tour (:data:`RESHAPE`).
 
     Returns
     -------
@@ -145,17 +162,49 @@ def ruin_and_recreate(tour: Sequence[int], chosen: Sequence[Pose],
         began = time.monotonic()
         hot_deadline = None if deadline is None else began + share * (deadline - began)
         hot_limit = limit if deadline is not None else int(share * limit)
-        order, pick = _anneal(tables, order, pick, hot_deadline, hot_limit, heat)
+        order, pick = _anneal(tables, order, pick, hot_deadline, hot_limit, heat, reshape)
         limit = limit if deadline is not None else limit - hot_limit
-    order, pick = _anneal(tables, order, pick, deadline, limit, temperature)
+    order, pick = _anneal(tables, order, pick, deadline, limit, temperature, reshape)
     poses = list(chosen)
     for v in order[1:]:
         poses[v - 1] = choices[v - 1][int(pick[v])]
     return order.tolist(), poses
 
 
+def ruin_side_by_side(tour: Sequence[int], chosen: Sequence[Pose],
+                      choices: Sequence[Sequence[Pose]], translation: FloatArray,
+                      home_angles: tuple[float, float], config: PlanConfig,
+                      deadline: float, seeds: Sequence[int], workers: int,
+                      temperature: float = 0.3, hot: tuple[float, float] = (0.0, 0.0)
+                      ) -> tuple[list[int], list[Pose]]:
+    """:func:`ruin_and_recreate` from the same tour once per seed, in up to ``workers``
+    processes at once until ``deadline`` (``time.monotonic()``, the same clock in every
+    process), and the cheapest of their tours.
+
+    Which local optimum one search ends in varies from seed to seed (on 300 DrivAer side
+    MPs, 7 s each, from 1,472 to 1,727 s), and the joint search leaves the other cores idle.
+    """
+    state = {"tour": [int(v) for v in tour], "chosen": list(chosen), "choices": choices,
+             "translation": translation, "home": home_angles, "config": config,
+             "deadline": deadline, "temperature": temperature, "hot": hot}
+    found = list(map_in_workers(_ruin_one, list(seeds), state, workers))
+    best = min(found, key=lambda f: f[0])
+    return best[1], best[2]
+
+
+def _ruin_one(state: Mapping[str, Any], seed: int) -> tuple[float, list[int], list[Pose]]:
+    """One seed's :func:`ruin_and_recreate` for :func:`ruin_side_by_side`, with its cost."""
+    order, poses = ruin_and_recreate(state["tour"], state["chosen"], state["choices"],
+                                     state["translation"], state["home"], state["config"],
+                                     state["deadline"], seed, state["temperature"],
+                                     hot=state["hot"])
+    cost = assigned_cost(order, state["choices"], state["translation"], state["home"],
+                         state["config"])
+    return cost, order, poses
+
+
 def _anneal(tables: _Tables, order: IntArray, pick: IntArray, deadline: float | None,
-            limit: int, temperature: float) -> tuple[IntArray, IntArray]:
+            limit: int, temperature: float, reshape: float) -> tuple[IntArray, IntArray]:
     """The best tour and orientations of one annealing from ``order`` (``pick`` its exact
     orientations), ``limit`` steps or until ``deadline``."""
     cost = tables.price(order, pick)
@@ -169,7 +218,7 @@ def _anneal(tables: _Tables, order: IntArray, pick: IntArray, deadline: float | 
         share = _left(step, limit, began, deadline)
         after = share if deadline is not None else _left(step + now, limit, began, None)
         tables.run(order, pick, best, state, worse, int(now), np.array([share, after]),
-                   temperature)
+                   temperature, reshape)
         step += now
         spent = time.monotonic() - t
         # as many steps as fill the chunk's time, at most twice the last chunk's (steps

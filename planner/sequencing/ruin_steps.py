@@ -8,7 +8,8 @@ small scans: in numpy, one step of 300 DrivAer MPs with up to 111 candidates eac
 
 The arrays, for ``N`` matrix nodes, ``W`` the most candidates of one MP and ``P`` the
 distinct head angles: ``cand`` (N, W) each node's candidates as rows of ``turn`` (P, P), the
-rotation times; ``lean`` (N, W) their touch costs; ``count`` (N,) how many each has;
+rotation times (``into`` its transpose, C-ordered: the exact assignment's inner loop then
+reads one row, not a column); ``lean`` (N, W) their touch costs; ``count`` (N,) how many each has;
 ``translation`` (N, N); ``near`` (N, K) each node's nearest on the tour, nearest first;
 ``home`` the row of home's angles.
 """
@@ -30,7 +31,8 @@ MEDIAN_OF = 200
 
 @numba.njit(cache=True)
 def assign(order: IntArray, cand: IntArray, lean: FloatArray, count: IntArray,
-           turn: FloatArray, home: int, pick: IntArray) -> float:  # pragma: no cover
+           turn: FloatArray, into: FloatArray, home: int,
+           pick: IntArray) -> float:  # pragma: no cover
     """The exact orientations of ``order`` (home first): each MP's candidate in ``pick``
     (indexed by node), and the rotation plus touch cost they give (inf: none finite)."""
     n, width = len(order), cand.shape[1]
@@ -39,7 +41,6 @@ def assign(order: IntArray, cand: IntArray, lean: FloatArray, count: IntArray,
     v = order[1]
     for c in range(count[v]):
         cost[c] = turn[home, cand[v, c]] + lean[v, c]
-    into = turn.T.copy()  # into[to, from]: the inner loop reads one row (a column: 3x slower)
     for i in range(2, n):
         u, v = order[i - 1], order[i]
         new = np.full(width, np.inf)
@@ -69,7 +70,7 @@ def assign(order: IntArray, cand: IntArray, lean: FloatArray, count: IntArray,
 
 @numba.njit(cache=True)
 def price(order: IntArray, pick: IntArray, cand: IntArray, lean: FloatArray,
-          count: IntArray, turn: FloatArray, home: int,
+          count: IntArray, turn: FloatArray, into: FloatArray, home: int,
           translation: FloatArray) -> float:  # pragma: no cover
     """``order``'s translation round the tour plus its exact rotation and touch costs
     (``pick`` set to them)."""
@@ -77,7 +78,7 @@ def price(order: IntArray, pick: IntArray, cand: IntArray, lean: FloatArray,
     t = 0.0
     for i in range(n):
         t += translation[order[i], order[(i + 1) % n]]
-    return t + assign(order, cand, lean, count, turn, home, pick)
+    return t + assign(order, cand, lean, count, turn, into, home, pick)
 
 
 @numba.njit(cache=True)
@@ -146,6 +147,22 @@ def _insert(line: IntArray, at: IntArray, size: int, v: int, pick: IntArray, can
 
 
 @numba.njit(cache=True)
+def _reshaped(order: IntArray) -> IntArray:  # pragma: no cover
+    """``order`` with a random stretch moved to a random place, reversed or not (as a
+    whole: the tour's large-scale shape, such as which way round the head sweeps B, changes
+    in one step, where taking MPs out and back one at a time would not change it)."""
+    n = len(order)
+    i = np.random.randint(1, n)
+    j = np.random.randint(i, n)
+    stretch = order[i:j + 1].copy()
+    if np.random.random() < 0.5:
+        stretch = stretch[::-1].copy()
+    rest = np.concatenate((order[:i], order[j + 1:]))
+    at = np.random.randint(0, len(rest))  # the stretch goes after rest[at]
+    return np.concatenate((rest[:at + 1], stretch, rest[at + 1:]))
+
+
+@numba.njit(cache=True)
 def _recreated(order: IntArray, pick: IntArray, trial_pick: IntArray, cand: IntArray,
                lean: FloatArray, count: IntArray, turn: FloatArray, home: int,
                translation: FloatArray, near: IntArray, low: int,
@@ -178,10 +195,12 @@ def _recreated(order: IntArray, pick: IntArray, trial_pick: IntArray, cand: IntA
 def run_steps(order: IntArray, pick: IntArray, best_order: IntArray, best_pick: IntArray,
               state: FloatArray, worse: FloatArray, steps: int, left: FloatArray,
               temperature: float, cand: IntArray, lean: FloatArray, count: IntArray,
-              turn: FloatArray, home: int, translation: FloatArray, near: IntArray,
-              low: int, high: int) -> None:  # pragma: no cover
+              turn: FloatArray, into: FloatArray, home: int, translation: FloatArray,
+              near: IntArray, low: int, high: int,
+              reshape: float) -> None:  # pragma: no cover
     """``steps`` steps from ``order`` (its orientations ``pick``, in place), the best tour
-    seen kept in ``best_order`` and ``best_pick``.
+    seen kept in ``best_order`` and ``best_pick``; a share ``reshape`` of them moves a
+    stretch (:func:`_reshaped`), the rest ruin and recreate.
 
     ``state`` holds the current cost, the best, and how many worsening steps ``worse`` (a
     ring of :data:`MEDIAN_OF`) has seen; the temperature is ``temperature`` times their
@@ -192,11 +211,15 @@ def run_steps(order: IntArray, pick: IntArray, best_order: IntArray, best_pick: 
         if not np.isfinite(state[0]):
             return
         trial_pick = pick.copy()
-        trial = _recreated(order, pick, trial_pick, cand, lean, count, turn, home,
-                           translation, near, low, high)
+        if np.random.random() < reshape:
+            trial = _reshaped(order)
+        else:
+            trial = _recreated(order, pick, trial_pick, cand, lean, count, turn, home,
+                               translation, near, low, high)
         if len(trial) == 0:
             continue
-        value = price(trial, trial_pick, cand, lean, count, turn, home, translation)
+        value = price(trial, trial_pick, cand, lean, count, turn, into, home,
+                      translation)
         seen = int(state[2])
         if value > state[0]:
             worse[seen % MEDIAN_OF] = value - state[0]

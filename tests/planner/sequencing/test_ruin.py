@@ -3,11 +3,14 @@ dearer tour, and tours the one-at-a-time moves cannot reach."""
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pytest
 
+from planner.sequencing import ruin_steps
 from planner.sequencing.joint_moves import improve
-from planner.sequencing.ruin import assigned_cost, ruin_and_recreate
+from planner.sequencing.ruin import assigned_cost, ruin_and_recreate, ruin_side_by_side
 from tests.planner.sequencing.brute import CFG, HOME, best_tour, instance
 
 
@@ -72,26 +75,52 @@ def test_ruin_and_recreate_beats_the_one_at_a_time_moves_where_they_are_stuck() 
     assert cheaper >= 3
 
 
-def test_a_hot_phase_leaves_local_optima_the_cool_search_ends_in() -> None:
-    """12 random instances of 60 MPs: from where ruin and recreate keeping only cheaper
-    tours ends (temperature 0, 300 steps), 300 steps more with a hot phase first (half of
-    them at 3 times the median worsening step) gain more in all than 300 cool steps, and
-    are never dearer than where they start."""
-    rng = np.random.default_rng(8)
-    cool = hot = 0.0
-    for k in range(12):
-        translation, choices = instance(rng, 60)
-        chosen = [c[0] for c in choices]
-        stuck, poses = ruin_and_recreate(_start(rng, 60), chosen, choices, translation, HOME,
-                                         CFG, seed=k, steps=300, temperature=0.0)
-        base = assigned_cost(stuck, choices, translation, HOME, CFG)
-        again, _ = ruin_and_recreate(stuck, poses, choices, translation, HOME, CFG,
-                                     seed=k + 50, steps=300, temperature=0.0)
-        cool += base - assigned_cost(again, choices, translation, HOME, CFG)
-        heated, _ = ruin_and_recreate(stuck, poses, choices, translation, HOME, CFG,
-                                      seed=k + 50, steps=300, temperature=0.0,
-                                      hot=(0.5, 3.0))
-        gain = base - assigned_cost(heated, choices, translation, HOME, CFG)
-        assert gain >= -1e-9
-        hot += gain
-    assert hot > 1.5 * cool > 0
+def test_a_reshaping_step_moves_one_stretch_and_keeps_home_first() -> None:
+    """500 of :func:`ruin_steps._reshaped`'s steps on a tour of 40: each a permutation with
+    home first that is the tour with one stretch cut out and put back elsewhere, forwards
+    or reversed (so that the rest keeps its order), and both directions occur."""
+    ruin_steps.seed_steps(3)
+    order = np.arange(41)
+    reversed_seen = forwards_seen = 0
+    for _ in range(500):
+        got = ruin_steps._reshaped(order)
+        assert got[0] == 0 and sorted(got.tolist()) == list(range(41))
+        moved = [k for k in range(1, 41) if got[k] != k]
+        if not moved:
+            continue
+        lo, hi = min(moved), max(moved)
+        window = got[lo:hi + 1].tolist()
+        # the window holds a run of consecutive numbers (the stretch) and the rest in order
+        found = False
+        for cut in range(len(window) + 1):
+            for end in range(cut + 1, len(window) + 1):
+                stretch, rest = window[cut:end], window[:cut] + window[end:]
+                step = np.diff(stretch)
+                if rest == sorted(rest) and (len(stretch) == 1 or abs(step).max() == 1) and (
+                        (step == 1).all() or (step == -1).all()):
+                    found = True
+                    reversed_seen += len(stretch) > 1 and step[0] == -1
+                    forwards_seen += len(stretch) > 1 and step[0] == 1
+                    break
+            if found:
+                break
+        assert found, got
+    assert reversed_seen and forwards_seen
+
+
+def test_ruin_side_by_side_keeps_the_cheapest_of_its_processes_searches() -> None:
+    """Two seeds in two worker processes until a deadline 1.5 s away, from a random tour of
+    30 MPs: back within seconds, the same MPs, each pose one of its candidates, and never
+    dearer than the start."""
+    rng = np.random.default_rng(6)
+    translation, choices = instance(rng, 30)
+    chosen = [c[0] for c in choices]
+    start = _start(rng, 30)
+    began = time.monotonic()
+    order, poses = ruin_side_by_side(start, chosen, choices, translation, HOME, CFG,
+                                     began + 1.5, [3, 4], workers=2)
+    assert time.monotonic() - began < 10
+    assert order[0] == 0 and sorted(order) == list(range(31))
+    assert all(poses[v - 1] in choices[v - 1] for v in order[1:])
+    got = assigned_cost(order, choices, translation, HOME, CFG)
+    assert got <= assigned_cost(start, choices, translation, HOME, CFG) + 1e-9
