@@ -30,6 +30,7 @@ import json
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -112,17 +113,31 @@ def _report(result: Any, count: int, wall: float) -> None:
           flush=True)
 
 
-def _compare_arms(car: Any, mps: Any, config: PlanConfig, time_limit: float) -> None:
-    """The cell with its arms in turn and side by side, then its larger arm alone."""
-    walls = {}
+def _plan_each(car: Any, mps: Any, config: PlanConfig, time_limit: float, what: str,
+               variants: dict[str, PlanOptions],
+               then: Callable[[Any], None] | None = None
+               ) -> tuple[dict[str, Any], dict[str, float]]:
+    """The cell planned once per variant's options, each reported as it ends (and given to
+    ``then``); the results and walls by name."""
     results: dict[str, Any] = {}
-    for name, together in (("in turn", False), ("side by side", True)):
+    walls: dict[str, float] = {}
+    for name, options in variants.items():
         t = time.perf_counter()
         results[name] = plan(Problem(car, mps), config, stop=MaxRuntime(time_limit),
-                             options=PlanOptions(side_by_side=together))
+                             options=options)
         walls[name] = time.perf_counter() - t
-        print(f"-- arms {name}:")
+        print(f"-- {what} {name}:")
         _report(results[name], len(mps), walls[name])
+        if then is not None:
+            then(results[name])
+    return results, walls
+
+
+def _compare_arms(car: Any, mps: Any, config: PlanConfig, time_limit: float) -> None:
+    """The cell with its arms in turn and side by side, then its larger arm alone."""
+    results, walls = _plan_each(car, mps, config, time_limit, "arms", {
+        "in turn": PlanOptions(side_by_side=False),
+        "side by side": PlanOptions(side_by_side=True)})
     larger = max(results["side by side"].machines, key=lambda m: len(m.mp_ids))
     own = larger.mps(mps)
     t = time.perf_counter()
@@ -143,28 +158,27 @@ def _compare_arms(car: Any, mps: Any, config: PlanConfig, time_limit: float) -> 
 
 def _compare_reuse(car: Any, mps: Any, config: PlanConfig, time_limit: float) -> None:
     """The cell with each machine's poses and legs kept from split to split, then anew."""
-    walls, results = {}, {}
-    for name, reuse in (("reusing", True), ("anew", False)):
-        t = time.perf_counter()
-        results[name] = plan(Problem(car, mps), config, stop=MaxRuntime(time_limit),
-                             options=PlanOptions(reuse_splits=reuse))
-        walls[name] = time.perf_counter() - t
-        print(f"-- splits {name}:")
-        _report(results[name], len(mps), walls[name])
-        for k, trial in enumerate(results[name].trials):
-            for m in trial.machines:
-                if m.result is None:
-                    continue
-                s, st = m.result.matrix_stats, m.result.stage_seconds
-                print(f"   split {k} {m.name}: matrix {st.get('matrix', 0):.1f} s, pairs "
-                      f"computed {s['pairs']}, reused {s.get('reused_pairs', 0)}, poses "
-                      f"reused {s.get('reused_poses', 0)} of {len(m.mp_ids)}")
+    results, walls = _plan_each(car, mps, config, time_limit, "splits", {
+        "reusing": PlanOptions(reuse_splits=True), "anew": PlanOptions(reuse_splits=False)},
+        _splits_reused)
     a, b = results["reusing"], results["anew"]
     print(f"wall: reusing {walls['reusing']:.1f} s, anew {walls['anew']:.1f} s "
           f"({walls['reusing'] / walls['anew']:.3f}x); makespan {a.makespan:.1f} s and "
           f"{b.makespan:.1f} s; measured {sum(m.measured for m in a.machines)} and "
           f"{sum(m.measured for m in b.machines)}; splits {len(a.trials)} and {len(b.trials)}",
           flush=True)
+
+
+def _splits_reused(result: Any) -> None:
+    """Per split and machine: the matrix's time, the pairs computed and those reused."""
+    for k, trial in enumerate(result.trials):
+        for m in trial.machines:
+            if m.result is None:
+                continue
+            s, st = m.result.matrix_stats, m.result.stage_seconds
+            print(f"   split {k} {m.name}: matrix {st.get('matrix', 0):.1f} s, pairs "
+                  f"computed {s['pairs']}, reused {s.get('reused_pairs', 0)}, poses "
+                  f"reused {s.get('reused_poses', 0)} of {len(m.mp_ids)}")
 
 
 def _in_a_child() -> None:
