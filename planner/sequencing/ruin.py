@@ -183,6 +183,24 @@ def ruin_side_by_side(tour: Sequence[int], chosen: Sequence[Pose],
 
     Which local optimum one search ends in varies from seed to seed (on 300 DrivAer side
     MPs, 7 s each, from 1,472 to 1,727 s), and the joint search leaves the other cores idle.
+
+    Parameters
+    ----------
+    tour, chosen, choices, translation, home_angles, config
+        As for :func:`ruin_and_recreate`.
+    deadline : float
+        Every search's end: give as many ``seeds`` as ``workers`` (a seed without a process
+        of its own would start after another has used the time).
+    seeds : sequence of int
+    workers : int
+    temperature : float
+    hot : (float, float)
+
+    Returns
+    -------
+    tour : list of int
+        The cheapest search's, from home.
+    chosen : list of Pose
     """
     state = {"tour": [int(v) for v in tour], "chosen": list(chosen), "choices": choices,
              "translation": translation, "home": home_angles, "config": config,
