@@ -58,9 +58,10 @@ class SearchBudget(BaseModel):
         "side MPs, 7 s from the joint search's tour of 1,727 s, before the stretch moves: "
         "0.3 alone gave 1,694-1,714 s on three seeds of four (1,476 s on the fourth, a "
         "tour sweeping B once), a hot half at 3.0 then 0.3 1,471-1,708 s (two of four "
-        "sweeping). With the stretch moves, six seeds: 1,472-1,727 s with the hot half, "
-        "1,482-1,714 s without (the same within the seeds' spread); on the example the hot "
-        "half costs nothing (1,747-1,754 s)."))
+        "sweeping). With the stretch moves (kept out of the temperature), six seeds: "
+        "1,468-1,715 s with the hot half (five under 1,522 s), 1,465-1,721 s without (one "
+        "under 1,579 s); the example, three seeds from 1,767 s: 1,742-1,757 s with it, "
+        "1,738-1,766 s without."))
     ruin_seeds: int = Field(2, ge=1, le=64, description=(
         "Ruin and recreate searches run at once from the same tour, each with a seed of its "
         "own, at most one per worker; the cheapest tour is kept (with a time budget only). "

@@ -13,8 +13,8 @@ worsening steps seen so far, falling linearly to zero over the search (after an 
 hotter phase). A share of the steps instead moves a whole stretch of the tour elsewhere,
 reversed or not: where the head sweeps B the wrong way round the tour, one such move
 changes the sweep, and taking MPs out a few dozen at a time seldom does (300 DrivAer side
-MPs, six seeds of 7 s from a tour of 1,727 s: 1,482-1,714 s with them and no hot phase,
-1,536-1,716 s with a hot phase and none of them). The steps run compiled
+MPs, six seeds of 7 s from a tour of 1,727 s, with a hot phase: 1,468-1,715 s with them,
+five of six under 1,522 s; 1,536-1,716 s without them). The steps run compiled
 (:mod:`planner.sequencing.ruin_steps`); :func:`ruin_side_by_side` runs a search per worker.
 
 Written here, not taken from a library: a packaged TSP or GTSP solver (OR-Tools, PyVRP)
@@ -49,8 +49,8 @@ STEPS_WITHOUT_DEADLINE = 2000
 
 RESHAPE = 0.25
 """The share of steps that move a whole stretch of the tour elsewhere (reversed or not)
-instead of ruining it (with a hot phase, the module's note's instance and seeds: 0.5 gave
-1,677-1,727 s, 0.25 1,472-1,727 s)."""
+instead of ruining it (with a hot phase, the module's note's instance and seeds, while those
+steps still set the temperature: 0.5 gave 1,677-1,727 s, 0.25 1,472-1,727 s)."""
 
 CHUNK_SECONDS = 0.05
 """About how long the compiled steps run between two looks at the clock (s)."""

@@ -200,7 +200,9 @@ def run_steps(order: IntArray, pick: IntArray, best_order: IntArray, best_pick: 
               reshape: float) -> None:  # pragma: no cover
     """``steps`` steps from ``order`` (its orientations ``pick``, in place), the best tour
     seen kept in ``best_order`` and ``best_pick``; a share ``reshape`` of them moves a
-    stretch (:func:`_reshaped`), the rest ruin and recreate.
+    stretch (:func:`_reshaped`), kept only when cheaper and left out of the temperature's
+    median (most such moves cost far more than a ruin's: counted, they made the search
+    wander), the rest ruin and recreate.
 
     ``state`` holds the current cost, the best, and how many worsening steps ``worse`` (a
     ring of :data:`MEDIAN_OF`) has seen; the temperature is ``temperature`` times their
@@ -211,7 +213,8 @@ def run_steps(order: IntArray, pick: IntArray, best_order: IntArray, best_pick: 
         if not np.isfinite(state[0]):
             return
         trial_pick = pick.copy()
-        if np.random.random() < reshape:
+        reshaping = np.random.random() < reshape
+        if reshaping:
             trial = _reshaped(order)
         else:
             trial = _recreated(order, pick, trial_pick, cand, lean, count, turn, home,
@@ -221,12 +224,12 @@ def run_steps(order: IntArray, pick: IntArray, best_order: IntArray, best_pick: 
         value = price(trial, trial_pick, cand, lean, count, turn, into, home,
                       translation)
         seen = int(state[2])
-        if value > state[0]:
+        if value > state[0] and not reshaping:
             worse[seen % MEDIAN_OF] = value - state[0]
             seen += 1
             state[2] = seen
         heat = 0.0
-        if seen:
+        if seen and not reshaping:
             share = left[0] + (left[1] - left[0]) * k / steps
             heat = temperature * np.median(worse[:min(seen, MEDIAN_OF)]) * share
         if value < state[0] or (heat > 0 and
