@@ -20,6 +20,7 @@ import numba
 import numpy as np
 
 from planner.arrays import FloatArray, IntArray
+from planner.sequencing.assign_tables import adopt, extend, price_window, window
 
 BROKEN = 1e9
 """What a leg without a local path counts as when a step fills it (s): any finite place
@@ -207,8 +208,14 @@ def run_steps(order: IntArray, pick: IntArray, best_order: IntArray, best_pick: 
     ``state`` holds the current cost, the best, and how many worsening steps ``worse`` (a
     ring of :data:`MEDIAN_OF`) has seen; the temperature is ``temperature`` times their
     median times the share of the search still to come, from ``left[0]`` at the first step
-    to ``left[1]`` after the last.
+    to ``left[1]`` after the last. A trial is priced over the places it changed only
+    (:mod:`planner.sequencing.assign_tables`, whose tables of ``order`` live for the call).
     """
+    n, width = len(order), cand.shape[1]
+    fore, rest = np.empty((n, width)), np.empty((n, width))
+    back = np.zeros((n, width), dtype=np.int64)
+    trial_fore, trial_back = np.empty((n, width)), np.zeros((n, width), dtype=np.int64)
+    valid = np.array([1, n])  # the tables hold no place of ``order`` yet
     for k in range(steps):
         if not np.isfinite(state[0]):
             return
@@ -221,8 +228,15 @@ def run_steps(order: IntArray, pick: IntArray, best_order: IntArray, best_pick: 
                                translation, near, low, high)
         if len(trial) == 0:
             continue
-        value = price(trial, trial_pick, cand, lean, count, turn, into, home,
-                      translation)
+        p, q = window(order, trial)
+        if p > q:
+            continue
+        extend(order, p, q, fore, back, rest, valid, cand, lean, count, turn, into, home)
+        turning, at, after = price_window(trial, p, q, fore, rest, trial_fore, trial_back,
+                                          cand, lean, count, turn, into, home)
+        value = turning
+        for i in range(n):
+            value += translation[trial[i], trial[(i + 1) % n]]
         seen = int(state[2])
         if value > state[0] and not reshaping:
             worse[seen % MEDIAN_OF] = value - state[0]
@@ -234,10 +248,10 @@ def run_steps(order: IntArray, pick: IntArray, best_order: IntArray, best_pick: 
             heat = temperature * np.median(worse[:min(seen, MEDIAN_OF)]) * share
         if value < state[0] or (heat > 0 and
                                 np.random.random() < np.exp(-(value - state[0]) / heat)):
-            order[:] = trial
-            pick[:] = trial_pick
+            adopt(order, trial, p, q, at, after, fore, back, rest, trial_fore, trial_back,
+                  valid, pick, cand, count, turn)
             state[0] = value
             if value < state[1]:
                 state[1] = value
-                best_order[:] = trial
-                best_pick[:] = trial_pick
+                best_order[:] = order
+                best_pick[:] = pick
