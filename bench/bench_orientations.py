@@ -12,9 +12,9 @@ whether it converged), and the seconds the joint search used of its budget. ``--
 plans the example with the CLI's defaults only (``PlanConfig()``: a horizontal arm, home
 (0, 0, 2000)) in place of ``--kinds``. ``--without-ruin`` also plans each joint case with
 ``SearchBudget(ruin_recreate=False)`` (the joint search before ruin and recreate), in the
-same run. Run:
+same run. ``--skip-example`` plans the DrivAer side alone. Run:
 ``.venv/bin/python bench/bench_orientations.py [--kinds bridge,horizontal_arm] [--drivaer]
-[--repeat 3] [--defaults] [--without-ruin]``.
+[--repeat 3] [--defaults] [--without-ruin] [--skip-example]``.
 """
 
 from __future__ import annotations
@@ -96,12 +96,15 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--defaults", action="store_true")
     ap.add_argument("--without-ruin", action="store_true")
+    ap.add_argument("--skip-example", action="store_true")
     args = ap.parse_args()
     body, mps = example()
-    if args.defaults:
+    if args.skip_example:
+        pass
+    elif args.defaults:
         _compare(f"example, {len(mps)} MPs, the CLI's defaults", body, mps, PlanConfig(),
                  args.time_limit, args.repeat, args.without_ruin)
-    for kind in [] if args.defaults else args.kinds.split(","):
+    for kind in [] if args.defaults or args.skip_example else args.kinds.split(","):
         config = PlanConfig(machine={"kind": kind}, home=(2300.0, -2500.0, 1900.0))
         _compare(f"example, {len(mps)} MPs, {kind}", body, mps, config, args.time_limit,
                  args.repeat, args.without_ruin)
