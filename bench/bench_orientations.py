@@ -21,17 +21,15 @@ from __future__ import annotations
 
 import argparse
 import time
-from pathlib import Path
 
-from planner.body_mps import side_mps
+from scenes import drivaer_side
+
 from planner.config import PlanConfig
 from planner.example import example
-from planner.geometry.body import Body, load_body
+from planner.geometry.body import Body
 from planner.pipeline import PlanResult, Problem, SearchBudget, plan
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime
-
-DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
 
 
 def _line(mode: str, r: PlanResult, wall: float) -> str:
@@ -109,11 +107,7 @@ def main() -> None:
         _compare(f"example, {len(mps)} MPs, {kind}", body, mps, config, args.time_limit,
                  args.repeat, args.without_ruin)
     if args.drivaer:
-        car = load_body(DRIVAER, units="m")
-        side = side_mps(car, args.mps)
-        lo, hi = car.bounds
-        home = (float((lo[0] + hi[0]) / 2), float(lo[1] - 800), float(hi[2] + 300))
-        config = PlanConfig(machine={"kind": "horizontal_arm"}, home=home)
+        car, side, config = drivaer_side(args.mps)
         _compare(f"DrivAer -Y side, {len(side)} MPs, horizontal_arm", car, side, config,
                  args.time_limit, args.repeat, args.without_ruin)
 

@@ -20,14 +20,13 @@ from __future__ import annotations
 
 import argparse
 import time
-from pathlib import Path
 
 import numpy as np
+from scenes import drivaer_side
 
-from planner.body_mps import side_mps
 from planner.config import PlanConfig
 from planner.example import example
-from planner.geometry.body import Body, load_body
+from planner.geometry.body import Body
 from planner.machine import head_frame
 from planner.paths.matrix import build_time_matrix, prepare
 from planner.pipeline import SearchBudget
@@ -36,8 +35,6 @@ from planner.probe.orientations import least_rotation, orientation_candidates
 from planner.sequencing import MaxRuntime, TourProblem, ruin_steps, solve
 from planner.sequencing.assign_tables import adopt, extend, price_window, window
 from planner.sequencing.ruin import REMOVED, RESHAPE, _Tables, ruin_and_recreate
-
-DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
 
 
 def _instance(body: Body, mps: MPSet, config: PlanConfig, seconds: float
@@ -126,11 +123,7 @@ def main() -> None:
     _compare(f"example, {len(mps)} MPs, the CLI's defaults",
              *_instance(body, mps, config, args.solve), config, args.trials)
     if args.drivaer:
-        car = load_body(DRIVAER, units="m")
-        side = side_mps(car, args.mps)
-        lo, hi = car.bounds
-        home = (float((lo[0] + hi[0]) / 2), float(lo[1] - 800), float(hi[2] + 300))
-        config = PlanConfig(machine={"kind": "horizontal_arm"}, home=home)
+        car, side, config = drivaer_side(args.mps)
         _compare(f"DrivAer -Y side, {len(side)} MPs, horizontal_arm",
                  *_instance(car, side, config, args.solve), config, args.trials)
 
