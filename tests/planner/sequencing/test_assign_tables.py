@@ -112,3 +112,67 @@ def test_the_search_state_is_the_exact_price_of_its_tours() -> None:
     np.testing.assert_allclose(state[1], t.price(best[0].copy(), pick.copy()), atol=1e-9)
     np.testing.assert_allclose(state[1], moves + _picked_cost(best[0], best[1], t), atol=1e-9)
     np.testing.assert_allclose(state[0], t.price(order.copy(), pick.copy()), atol=1e-9)
+
+
+def _synthetic(rng: np.random.Generator, mps: int, angles: int, width: int
+               ) -> tuple[np.ndarray, ...]:
+    """Tables without geometry: turns and touch costs of a few whole seconds (many exact
+    ties), up to ``width`` candidates per MP; home is row 0."""
+    turn = rng.integers(0, 4, size=(angles, angles)).astype(float)
+    np.fill_diagonal(turn, 0.0)
+    lean = rng.integers(0, 3, size=(mps + 1, width)).astype(float)
+    count = rng.integers(1, width + 1, size=mps + 1)
+    count[0] = 0
+    cand = np.zeros((mps + 1, width), dtype=np.int64)
+    for v in range(1, mps + 1):
+        cand[v, :count[v]] = rng.choice(np.arange(1, angles), count[v], replace=False)
+    return cand, lean, count, turn, np.ascontiguousarray(turn.T)
+
+
+def _edge_trial(rng: np.random.Generator, order: np.ndarray) -> np.ndarray:
+    """A trial at the tour's edges: the first two places swapped, the last two, the first
+    with the last, the whole tour reversed, or no change at all."""
+    trial = order.copy()
+    kind = int(rng.integers(5))
+    if kind == 0:
+        trial[1], trial[2] = trial[2], trial[1]
+    elif kind == 1:
+        trial[-1], trial[-2] = trial[-2], trial[-1]
+    elif kind == 2:
+        trial[1], trial[-1] = trial[-1], trial[1]
+    elif kind == 3:
+        trial[1:] = trial[1:][::-1]
+    return trial
+
+
+def test_windows_at_the_tours_ends_and_tied_costs_price_as_the_whole_programme() -> None:
+    """600 trials on 15 MPs whose turns tie often, half of them at the tour's ends or no
+    change at all: every price equals the compiled whole programme's
+    (:func:`planner.sequencing.ruin_steps.assign`), an unchanged trial costs what the tour
+    costs, and every kept trial's orientations achieve its price."""
+    rng = np.random.default_rng(5)
+    cand, lean, count, turn, into = _synthetic(rng, 15, 9, 5)
+    order = np.array([0, *rng.permutation(np.arange(1, 16))], dtype=np.int64)
+    n, width = len(order), cand.shape[1]
+    fore, rest, trial_fore = np.empty((n, width)), np.empty((n, width)), np.empty((n, width))
+    back, trial_back = np.zeros((n, width), np.int64), np.zeros((n, width), np.int64)
+    valid, pick, scratch = np.array([1, n]), np.zeros(n, np.int64), np.zeros(n, np.int64)
+    seen = {"first": 0, "last": 0, "same": 0}
+    for _ in range(600):
+        trial = _edge_trial(rng, order) if rng.random() < 0.5 else _trial(rng, order)
+        p, q = window(order, trial)
+        seen["first"] += p == 1
+        seen["last"] += p <= q == n - 1
+        seen["same"] += p > q
+        extend(order, p, q, fore, back, rest, valid, cand, lean, count, turn, into, 0)
+        value, at, after = price_window(trial, p, q, fore, rest, trial_fore, trial_back,
+                                        cand, lean, count, turn, into, 0)
+        want = ruin_steps.assign(trial, cand, lean, count, turn, into, 0, scratch)
+        np.testing.assert_allclose(value, want, atol=1e-9)
+        if rng.random() < 0.5:
+            adopt(order, trial, p, q, at, after, fore, back, rest, trial_fore, trial_back,
+                  valid, pick, cand, count, turn)
+            rows = [0, *(cand[v, pick[v]] for v in order[1:]), 0]
+            got = sum(turn[a, b] for a, b in itertools.pairwise(rows))
+            np.testing.assert_allclose(got + sum(lean[v, pick[v]] for v in order[1:]), value)
+    assert min(seen.values()) >= 20
