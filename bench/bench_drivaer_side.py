@@ -16,17 +16,15 @@ from __future__ import annotations
 
 import argparse
 import time
-from pathlib import Path
 
 from plan_report import print_result
+from scenes import drivaer_side
 
-from planner.body_mps import side_mps
 from planner.config import PlanConfig
-from planner.geometry.body import load_body
 from planner.pipeline import Problem, plan
 from planner.sequencing import MaxRuntime
 
-DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--mps", type=int, default=300)
@@ -34,14 +32,11 @@ def main() -> None:
     ap.add_argument("--time-limit", type=float, default=10.0)
     args = ap.parse_args()
     t = time.perf_counter()
-    body = load_body(DRIVAER, units="m")
-    mps = side_mps(body, args.mps)
-    lo, hi = body.bounds
+    body, mps, arm = drivaer_side(args.mps)
     print(f"DrivAer body: {len(body.faces)} triangles, {len(mps)} MPs on its -Y side "
           f"({time.perf_counter() - t:.1f} s to load and sample)")
-    home = (float((lo[0] + hi[0]) / 2), float(lo[1] - 800), float(hi[2] + 300))
     for kind in args.kinds.split(","):
-        config = PlanConfig(machine={"kind": kind}, home=home)
+        config = PlanConfig(machine={"kind": kind}, home=arm.home)
         t = time.perf_counter()
         result = plan(Problem(body, mps), config, stop=MaxRuntime(args.time_limit))
         wall = time.perf_counter() - t

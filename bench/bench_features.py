@@ -20,14 +20,13 @@ from __future__ import annotations
 import argparse
 import collections
 import time
-from pathlib import Path
 
 import numpy as np
+from scenes import DRIVAER, drivaer_side
 
-from planner.body_mps import side_mps
 from planner.config import PlanConfig
 from planner.example import example
-from planner.geometry.body import Body, load_body
+from planner.geometry.body import Body
 from planner.machine import head_frame
 from planner.pipeline import PlanResult, Problem, plan
 from planner.points import MPSet
@@ -35,7 +34,6 @@ from planner.probe.feature_clearance import feature_report
 from planner.sequencing import MaxRuntime
 from planner.verify import verify_plan
 
-DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
 BEFORE = {"openings": "ignored", "sheet_thickness": 4.0}
 BUILDS = ["before", "after"]
 
@@ -102,12 +100,8 @@ def main() -> None:
         if not DRIVAER.exists():
             print("drivaer: skipped, ../shared/data is not there")
             return
-        body = load_body(DRIVAER, units="m")
-        mps = side_mps(body, 300)
-        lo, hi = body.bounds
-        home = (float((lo[0] + hi[0]) / 2), float(lo[1] - 800), float(hi[2] + 300))
-        run("drivaer side", body, mps, PlanConfig(machine={"kind": "horizontal_arm"},
-                                                  home=home), args.time_limit)
+        body, mps, config = drivaer_side(300)
+        run("drivaer side", body, mps, config, args.time_limit)
 
 
 if __name__ == "__main__":

@@ -12,11 +12,11 @@ from planner.points import MPSet
 DRIVAER = Path(__file__).resolve().parents[2] / "shared/data/drivaer_fastback_openfoam9/body.obj.gz"
 
 
-def drivaer_side(mps: int) -> tuple[Body, MPSet, PlanConfig]:
-    """The DrivAer body (../shared/data), ``mps`` MPs on its -Y side, and a horizontal arm
-    whose home is 800 mm off that side and 300 mm above the roof, mid-length."""
+def drivaer_side(mps: int, kind: str = "horizontal_arm") -> tuple[Body, MPSet, PlanConfig]:
+    """The DrivAer body (../shared/data), ``mps`` MPs on its -Y side, and a machine of
+    ``kind`` whose home is 800 mm off that side and 300 mm above the roof, mid-length."""
     car = load_body(DRIVAER, units="m")
     side = side_mps(car, mps)
     lo, hi = car.bounds
     home = (float((lo[0] + hi[0]) / 2), float(lo[1] - 800), float(hi[2] + 300))
-    return car, side, PlanConfig(machine={"kind": "horizontal_arm"}, home=home)
+    return car, side, PlanConfig(machine={"kind": kind}, home=home)
