@@ -147,16 +147,12 @@ def _big_stl(triangles: int = 250_000) -> bytes:
     return buf.getvalue()
 
 
-def test_healthz_answers_within_half_a_second_while_a_big_body_is_parsed(served) -> None:
-    """Parsing a 250k-triangle upload runs off the event loop: /healthz keeps answering."""
-    api, db_url = served
-    if not db_url.startswith("sqlite"):
-        pytest.skip("one database is enough: the event loop is the same")
-    data = _big_stl()
+def _slowest_healthz_during_upload(api: str, data: bytes, name: str) -> tuple[float, int]:
+    """(slowest /healthz answer in seconds, polls) while ``data`` is uploaded as a body."""
     done: list[httpx.Response] = []
     upload = threading.Thread(target=lambda: done.append(httpx.post(
-        f"{api}/bodies", files={"file": ("big.stl", data)}, data={"units": "mm"},
-        timeout=300)))
+        f"{api}/bodies", files={"file": (f"{name}.stl", data)},
+        data={"units": "mm", "name": name}, timeout=300)))
     health = api.removesuffix("/api/v1") + "/healthz"
     slowest, polls = 0.0, 0
     upload.start()
@@ -170,8 +166,28 @@ def test_healthz_answers_within_half_a_second_while_a_big_body_is_parsed(served)
     assert done[0].status_code == 201, done[0].text
     assert done[0].json()["triangles"] >= 250_000
     assert polls >= 10, "the upload ended before /healthz was asked often enough"
-    print(f"slowest /healthz {slowest:.3f} s over {polls} polls")
-    assert slowest < 0.5, f"/healthz took {slowest:.2f} s during the upload"
+    return slowest, polls
+
+
+def test_healthz_answers_within_a_quarter_second_while_a_big_body_is_parsed(served) -> None:
+    """Parsing a 250k-triangle upload runs out of the service's interpreter: /healthz keeps
+    answering. Parsed in a thread of the service instead, one GIL-holding stretch of the
+    parse stalls /healthz for 0.45-0.85 s on this machine (measured by swapping the parser
+    for ``load_body``), so the bound is 0.25 s; on two shared cores one stall of the
+    scheduler can exceed it, so a second upload gets the same chance, and a parse that
+    blocks fails both."""
+    api, db_url = served
+    if not db_url.startswith("sqlite"):
+        pytest.skip("one database is enough: the event loop is the same")
+    data = _big_stl()
+    tries = []
+    for k in range(2):
+        slowest, polls = _slowest_healthz_during_upload(api, data, f"big-{k}")
+        print(f"upload {k}: slowest /healthz {slowest:.3f} s over {polls} polls")
+        tries.append(round(slowest, 3))
+        if slowest < 0.25:
+            break
+    assert min(tries) < 0.25, f"/healthz took {tries} s (slowest per upload) during the uploads"
 
 
 def test_parallel_uploads_of_one_fixture_name_store_one_part(served: tuple[str, str]) -> None:
