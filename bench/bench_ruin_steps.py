@@ -25,35 +25,14 @@ import time
 
 import numba
 import numpy as np
-from scenes import drivaer_side
+from scenes import drivaer_side, search_instance
 
 from planner.config import PlanConfig
 from planner.example import example
-from planner.geometry.body import Body
-from planner.machine import head_frame
-from planner.paths.matrix import build_time_matrix, prepare
 from planner.pipeline import SearchBudget
-from planner.points import MPSet
-from planner.probe.orientations import least_rotation, orientation_candidates
-from planner.sequencing import MaxRuntime, TourProblem, ruin_steps, solve
+from planner.sequencing import ruin_steps
 from planner.sequencing.assign_tables import adopt, extend, price_window, window
 from planner.sequencing.ruin import REMOVED, RESHAPE, _Tables, ruin_and_recreate
-
-
-def _instance(body: Body, mps: MPSet, config: PlanConfig, seconds: float
-              ) -> tuple[list[int], list, np.ndarray]:
-    """A start tour, every MP's candidates and the translation matrix, as a plan has them."""
-    checker = prepare(body, config, workers=2)
-    tm = build_time_matrix(checker, mps, config, workers=2)
-    frame = head_frame(config.machine, mps.normals)
-    cands = orientation_candidates(tm.points[1:], mps, tm.poses, config, checker.bvh, frame,
-                                   workers=2)
-    least = least_rotation(cands.poses, config.home_angles, config)
-    nodes = [0, *(v + 1 for v, c in enumerate(cands.poses) if c)]
-    index = np.array(nodes)
-    costs = (tm.translation + least)[np.ix_(index, index)]
-    tour = solve(TourProblem(costs), stop=MaxRuntime(seconds)).tour
-    return [nodes[int(k)] for k in tour], cands.poses, tm.translation
 
 
 @numba.njit(cache=True)
@@ -176,11 +155,11 @@ def main() -> None:
     body, mps = example()
     config = PlanConfig()
     _compare(f"example, {len(mps)} MPs, the CLI's defaults",
-             *_instance(body, mps, config, args.solve), config, args.trials)
+             *search_instance(body, mps, config, args.solve), config, args.trials)
     if args.drivaer:
         car, side, config = drivaer_side(args.mps)
         _compare(f"DrivAer -Y side, {len(side)} MPs, horizontal_arm",
-                 *_instance(car, side, config, args.solve), config, args.trials)
+                 *search_instance(car, side, config, args.solve), config, args.trials)
 
 
 if __name__ == "__main__":
