@@ -34,10 +34,9 @@ import time
 from collections import Counter
 
 import numpy as np
-from scenes import drivaer_side, search_instance
+from scenes import search_instances
 
 from planner.config import PlanConfig
-from planner.example import example
 from planner.pipeline import SearchBudget
 from planner.probe.head import rotation_time
 from planner.probe.orientations import assign_orientations, touch_cost
@@ -192,8 +191,12 @@ def _compare(name: str, tour: list[int], choices: list, translation: np.ndarray,
     for label, run in runs.items():
         began = time.monotonic()
         found = price(run())
-        print(f"  {label:32s} {found:8.1f} s ({found / base:.4f}x ours) in "
-              f"{time.monotonic() - began:5.1f} s", flush=True)
+        spent = time.monotonic() - began
+        if not np.isfinite(found):
+            print(f"  {label:32s} no tour of computed legs in {spent:5.1f} s", flush=True)
+            continue
+        print(f"  {label:32s} {found:8.1f} s ({found / base:.4f}x ours) in {spent:5.1f} s",
+              flush=True)
 
 
 def main() -> None:
@@ -205,15 +208,9 @@ def main() -> None:
     ap.add_argument("--extra", type=int, default=0)
     ap.add_argument("--solve", type=float, default=3.0)
     args = ap.parse_args()
-    body, mps = example()
-    config = PlanConfig()
-    _compare(f"example, {len(mps)} MPs, the CLI's defaults",
-             *search_instance(body, mps, config, args.solve), config, args)
-    if args.drivaer:
-        car, side, config = drivaer_side(args.mps)
-        _compare(f"DrivAer -Y side, {len(side)} MPs, horizontal_arm",
-                 *search_instance(car, side, config, args.solve), config, args)
-
+    for name, tour, choices, translation, config in search_instances(args.drivaer, args.mps,
+                                                                     args.solve):
+        _compare(name, tour, choices, translation, config, args)
 
 if __name__ == "__main__":
     main()

@@ -25,10 +25,9 @@ import time
 
 import numba
 import numpy as np
-from scenes import drivaer_side, search_instance
+from scenes import search_instances
 
 from planner.config import PlanConfig
-from planner.example import example
 from planner.pipeline import SearchBudget
 from planner.sequencing import ruin_steps
 from planner.sequencing.assign_tables import adopt, extend, price_window, window
@@ -152,15 +151,9 @@ def main() -> None:
     ap.add_argument("--trials", type=int, default=3000)
     ap.add_argument("--solve", type=float, default=3.0)
     args = ap.parse_args()
-    body, mps = example()
-    config = PlanConfig()
-    _compare(f"example, {len(mps)} MPs, the CLI's defaults",
-             *search_instance(body, mps, config, args.solve), config, args.trials)
-    if args.drivaer:
-        car, side, config = drivaer_side(args.mps)
-        _compare(f"DrivAer -Y side, {len(side)} MPs, horizontal_arm",
-                 *search_instance(car, side, config, args.solve), config, args.trials)
-
+    for name, tour, choices, translation, config in search_instances(args.drivaer, args.mps,
+                                                                     args.solve):
+        _compare(name, tour, choices, translation, config, args.trials)
 
 if __name__ == "__main__":
     main()

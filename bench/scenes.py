@@ -3,12 +3,14 @@ search's instance (matrix, candidates, start tour) of a scene."""
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 
 from planner.body_mps import side_mps
 from planner.config import PlanConfig
+from planner.example import example
 from planner.geometry.body import Body, load_body
 from planner.machine import head_frame
 from planner.paths.matrix import build_time_matrix, prepare
@@ -45,3 +47,18 @@ def search_instance(body: Body, mps: MPSet, config: PlanConfig, seconds: float
     costs = (tm.translation + least)[np.ix_(index, index)]
     tour = solve(TourProblem(costs), stop=MaxRuntime(seconds)).tour
     return [nodes[int(k)] for k in tour], cands.poses, tm.translation
+
+
+def search_instances(drivaer: bool, mps: int, seconds: float
+                     ) -> Iterator[tuple[str, list[int], list, np.ndarray, PlanConfig]]:
+    """(name, start tour, candidates, translation, config) of :func:`search_instance` for
+    the example (543 MPs, the CLI's defaults) and, with ``drivaer``, ``mps`` MPs of
+    :func:`drivaer_side`."""
+    body, points = example()
+    config = PlanConfig()
+    yield (f"example, {len(points)} MPs, the CLI's defaults",
+           *search_instance(body, points, config, seconds), config)
+    if drivaer:
+        car, side, config = drivaer_side(mps)
+        yield (f"DrivAer -Y side, {len(side)} MPs, horizontal_arm",
+               *search_instance(car, side, config, seconds), config)
