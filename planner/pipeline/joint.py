@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import copy
+import functools
 import time
 from collections.abc import Callable, Mapping
+from contextlib import AbstractContextManager
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
@@ -16,7 +19,7 @@ from planner.geometry.collision import CollisionChecker
 from planner.machine import HeadFrame
 from planner.paths.matrix import TimeMatrix, with_poses
 from planner.pipeline.budget import DEFAULT_BUDGET, SearchBudget
-from planner.pipeline.clock import StageReport
+from planner.pipeline.clock import StageReport, time_progress
 from planner.pipeline.tours import NoFiniteTourError, Sequencing, sequence
 from planner.points import MPSet
 from planner.probe.orientations import (
@@ -46,6 +49,14 @@ SIDE_BY_SIDE_MAX = 2000
 """Most nodes of a tour whose ruin and recreate runs once per worker: each process holds the
 translation and the candidates (at 5,000 MPs 200 MB and more each), and a plan that large
 spends its search's budget in its starts."""
+
+SIDE_BY_SIDE_MIN_SECONDS = 4.0
+"""Fewest seconds left of the search for its ruin and recreate to run once per worker.
+Starting the pool and loading the compiled steps in each worker took 0.8 to 1.0 s here when
+the fork server already ran and about 4 s when the pool started it (the 3-MP plate, two
+workers, idle machine); with less time left the seeds search little, and a plan given 1 s
+ended its search 2 to 6 s after the search's budget, reporting no progress meanwhile (a
+job's liveness check took that for a stall)."""
 
 
 @dataclass
@@ -136,17 +147,19 @@ class _Search:
 
     def ruin(self, seed: int, search: SearchBudget) -> None:
         """:func:`planner.sequencing.ruin.ruin_and_recreate` from the best tour until the
-        deadline (its steps without one), kept when it beats the best; with a deadline and
-        more than one worker, once per worker from the same tour with seeds of its own
+        deadline (its steps without one), kept when it beats the best; with a deadline at
+        least :data:`SIDE_BY_SIDE_MIN_SECONDS` away and more than one worker, once per
+        worker from the same tour with seeds of its own
         (:func:`planner.sequencing.ruin.ruin_side_by_side`), up to ``search.ruin_seeds``,
         for tours of at most :data:`SIDE_BY_SIDE_MAX` nodes."""
         poses = self.best_poses if self.best_poses is not None else list(self.tm.poses)
         hot = (search.ruin_hot_share, search.ruin_hot_temperature)
         args = (self.best.tour, poses, self.candidates.poses, self.tm.translation,
                 self.config.home_angles, self.config)
-        side = min(self.workers, search.ruin_seeds)
-        if self.deadline is not None and side > 1 and len(self.best.tour) <= SIDE_BY_SIDE_MAX:
-            order, chosen = ruin_side_by_side(*args, self.deadline,
+        side, deadline = min(self.workers, search.ruin_seeds), self.deadline
+        if (deadline is not None and deadline - time.monotonic() >= SIDE_BY_SIDE_MIN_SECONDS
+                and side > 1 and len(self.best.tour) <= SIDE_BY_SIDE_MAX):
+            order, chosen = ruin_side_by_side(*args, deadline,
                                               [seed + k for k in range(side)], side,
                                               search.ruin_temperature, hot)
         else:
@@ -210,26 +223,47 @@ def joint_sequence(tm: TimeMatrix, mps: MPSet, seq: Sequencing, candidates: Cand
     state.history.append(state.objective(tm, seq.tour))
     least = least_rotation(candidates.poses, config.home_angles, config)
     starts, rounds = search.joint_starts, config.orientation_rounds
-    for start in range(starts):
-        if passed(deadline):
-            break
-        if start == 0 and warm and search.warm_start:
-            costs = tm.optimistic(np.asarray(seq.tour), tm.translation + least)
-            tour: Sequencing | None = replace(seq, tour=warm_tour(warm, mps, seq.tour, costs))
-        else:
-            tour = state.first(least, seed + start)
-        if tour is None:  # this start found no tour of computed legs: the next
-            continue
-
-        def progress(r: int, k: int = start) -> None:
-            if report is not None:
-                report((k * rounds + r) / (starts * rounds))
-
-        state.rounds(tour, seed + start, progress)
-    if search.ruin_recreate and not passed(deadline):
-        state.ruin(seed, search)
+    tell, ticking = _search_progress(report, budget, starts * rounds)
+    with ticking:
+        for start in range(starts):
+            if passed(deadline):
+                break
+            if start == 0 and warm and search.warm_start:
+                costs = tm.optimistic(np.asarray(seq.tour), tm.translation + least)
+                tour: Sequencing | None = replace(seq, tour=warm_tour(warm, mps, seq.tour,
+                                                                      costs))
+            else:
+                tour = state.first(least, seed + start)
+            if tour is not None:  # else this start found no tour of computed legs
+                state.rounds(tour, seed + start, functools.partial(_after, tell, start * rounds))
+        if search.ruin_recreate and not passed(deadline):
+            state.ruin(seed, search)
     best = tm if state.best_poses is None else with_poses(tm, state.best_poses, config)
     return best, state.best, state.history
+
+
+def _after(tell: Callable[[int], None], before: int, done: int) -> None:
+    """``tell`` the rounds done: ``before`` of earlier starts and ``done`` of this one."""
+    tell(before + done)
+
+
+def _search_progress(report: Callable[[float], None] | None, budget: float | None, rounds: int
+                     ) -> tuple[Callable[[int], None], AbstractContextManager[None]]:
+    """The joint search's progress: a callable its rounds call with how many are done, and
+    a context to run the search in.
+
+    With a budget the progress is the share of it spent, also reported by a thread
+    (:func:`time_progress`) while the search runs, since its ruin and recreate reports
+    nothing until the budget ends; the thread stops at the budget's end, so a search that
+    overruns it shows no progress. Without, the share of its ``rounds`` done.
+    """
+    if report is None:
+        return (lambda done: None), contextlib.nullcontext()
+    if budget is None or budget <= 0:
+        return (lambda done: report(min(1.0, done / rounds))), contextlib.nullcontext()
+    began = time.monotonic()
+    return ((lambda done: report(min(1.0, (time.monotonic() - began) / budget))),
+            time_progress(report, MaxRuntime(budget)))
 
 
 def warm_tour(order: list[str], mps: MPSet, nodes: list[int], costs: FloatArray) -> list[int]:

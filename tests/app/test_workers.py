@@ -103,6 +103,20 @@ def test_a_job_that_stalls_on_its_last_attempt_fails_naming_the_stage(tmp_path) 
         assert f"limit {STALL:g} s" in got["error"]
 
 
+def test_a_search_longer_than_the_stall_limit_is_not_taken_for_a_stall(tmp_path) -> None:
+    """A job of 4 s gives its joint orientation search 8 s, mostly ruin and recreate, which
+    reports the share of its budget spent as it goes: with stall_seconds at 4 s (the plate's
+    other stages report within a second) the job succeeds on its first attempt. Reporting
+    nothing until its end, it was given back three times and failed."""
+    s = Settings(data_dir=tmp_path, workers=1, seed_example=False, poll_seconds=0.1,
+                 stall_seconds=4.0)
+    with TestClient(create_app(s)) as client:
+        job = _submit(client, {"solver": {"time_limit": 4}})
+        got = _wait(client, job, {"succeeded", "failed"}, seconds=120)
+        assert got["status"] == "succeeded", got.get("error")
+        assert got["attempts"] == 1
+
+
 def _redis_up() -> bool:
     try:
         import redis
