@@ -24,7 +24,7 @@ from planner.paths.legs import LegPlanner
 from planner.paths.matrix import TimeMatrix, build_time_matrix, prepare
 from planner.paths.memo import HOME_ID, MatrixMemo
 from planner.pipeline.bounds import Bounds, joint_lower_bound
-from planner.pipeline.clock import StageClock, StageReport
+from planner.pipeline.clock import StageClock, StageReport, time_progress
 from planner.pipeline.compare import compare_solvers
 from planner.pipeline.joint import JointOrientations, choose_orientations
 from planner.pipeline.polish import polish_realised
@@ -132,9 +132,12 @@ def realise_legs(run: Run, tm: TimeMatrix, seq: Sequencing, checker: CollisionCh
         raise PlanningError(f"no MP can be measured safely ({len(seq.inaccessible)} left out; "
                             f"{why[0]}: {why[1]})")
     if joint is not None:
-        seq, polished = polish_realised(run.mps, legs, seq, joint.candidates, run.config,
-                                        run.workers, fallback,
-                                        run.share(run.budget.polish_budget_share), run.budget)
+        polish = run.share(run.budget.polish_budget_share)
+        # its rounds report nothing of their own: the share of its budget spent, meanwhile
+        with time_progress(lambda f: report(0.9 + 0.1 * f),
+                           None if polish is None else MaxRuntime(polish)):
+            seq, polished = polish_realised(run.mps, legs, seq, joint.candidates, run.config,
+                                            run.workers, fallback, polish, run.budget)
         moved += polished
     return legs, seq, moved
 

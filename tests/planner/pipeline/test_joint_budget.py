@@ -70,3 +70,36 @@ def test_the_joint_search_reports_its_progress_while_its_ruin_and_recreate_runs(
     assert np.diff(times).max() < 1.5, "a stretch of the search reported nothing"
     assert fractions.max() <= 1.0
     assert fractions[-1] > 0.6
+
+
+def test_the_legs_stage_reports_its_progress_while_the_realised_polish_runs(
+        monkeypatch) -> None:
+    """A realised polish that takes its whole budget (2 s here: it is made to wait out what
+    its rounds leave) is reported on at least every 1.5 s: the share of its budget spent."""
+    import planner.pipeline.machine as machine
+    from planner.pipeline import SearchBudget
+
+    real = machine.polish_realised
+    ran: list[float] = []
+
+    def slow_polish(*args, **kwargs):
+        ran.append(time.monotonic())
+        got = real(*args, **kwargs)
+        time.sleep(max(0.0, args[7] - (time.monotonic() - ran[0])))  # its budget, s
+        ran.append(time.monotonic())
+        return got
+
+    monkeypatch.setattr(machine, "polish_realised", slow_polish)
+    heard: list[float] = []
+
+    def progress(stage: str, fraction: float) -> None:
+        if stage == "legs":
+            heard.append(time.monotonic())
+
+    budget = SearchBudget(polish_budget_share=2.0, joint_budget_share=0.2)
+    plan(_problem(), CONFIG, stop=MaxRuntime(1.0), workers=1, progress=progress,
+         budget=budget)
+    began, ended = ran
+    assert ended - began > 1.9
+    marks = np.array([began, *(t for t in heard if began < t < ended), ended])
+    assert np.diff(marks).max() < 1.5, "the polish reported nothing for 1.5 s"
