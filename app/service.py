@@ -31,6 +31,7 @@ from planner.geometry.body import Body, load_body
 from planner.geometry.scene import Scene, Table, load_fixture_part
 from planner.geometry.units import MESH_FORMATS, UNIT_SCALE
 from planner.io.mps import CSV_COLUMNS, OPTIONAL_COLUMNS, read_mp_file
+from planner.pipeline.budget import budgeted_seconds
 from planner.pipeline.kinds import Result
 from planner.pipeline.load import load_result
 from planner.points import MPSet
@@ -261,9 +262,30 @@ def get_mp_set(session: Session, mp_set_id: str, tenant: str = DEFAULT_TENANT) -
     return _owned(session, MPSetRow, mp_set_id, tenant, "MP set", "mp_set_id")
 
 
+def _check_budget(request: JobCreate, job_time_limit: float) -> None:
+    """Raise :class:`Invalid` on ``solver.time_limit`` when the job's searches are given
+    more than ``job_time_limit`` seconds in all."""
+    limit, joint = request.solver.time_limit, request.config.orientations == "joint"
+    given = budgeted_seconds(limit, request.config.orientations)
+    if given <= job_time_limit:
+        return
+    most = job_time_limit / (given / limit)
+    searches = ("the sequencing solve gets it and the joint orientation search "
+                f"{given / limit - 1:g} times it" if joint else "the sequencing solve gets it")
+    raise Invalid(f"a time_limit of {limit:g} s gives the searches {given:g} s ({searches}), "
+                  f"more than the job's wall-clock limit of {job_time_limit:g} s "
+                  f"(PROBEPATH_JOB_TIME_LIMIT): give at most {most:g} s, or raise that limit",
+                  "solver.time_limit")
+
+
 def submit_job(session: Session, request: JobCreate, key: str | None,
-               tenant: str = DEFAULT_TENANT) -> tuple[JobRow, bool]:
+               tenant: str = DEFAULT_TENANT, job_time_limit: float | None = None
+               ) -> tuple[JobRow, bool]:
     """Add a queued job, or find the one with this idempotency key. True when new.
+
+    A job whose searches are given more than ``job_time_limit`` seconds in all
+    (:func:`~planner.pipeline.budget.budgeted_seconds`) would be stopped at that limit
+    however it went: it is refused, naming ``solver.time_limit``.
 
     With a key the row is inserted with ``ON CONFLICT DO NOTHING`` on the unique key and
     then read back, so concurrent requests with one key all get the one job: the database
@@ -280,6 +302,8 @@ def submit_job(session: Session, request: JobCreate, key: str | None,
     if mp_set.body_id != request.body_id:
         raise Invalid(f"MP set {mp_set.id!r} belongs to another body", "mp_set_id")
     config = request.config  # validated with the request (a 422 names the field)
+    if job_time_limit is not None:
+        _check_budget(request, job_time_limit)
     # every field as resolved now, not only those the request gave: a later release's
     # defaults must not change what a stored job's program and plan mean
     scene = scene_snapshot(session, get_body(session, request.body_id, tenant), request.table)

@@ -11,6 +11,7 @@ from app.deps import (
     ArtifactsDep,
     RunnerDep,
     SessionDep,
+    SettingsDep,
     StoreDep,
     TenantDep,
     UnitOfWorkDep,
@@ -49,11 +50,14 @@ router = APIRouter(tags=["jobs"])
                                 "get_job_picture",
                                 "get_job_scene", "get_job_view", "get_job_summary")})
 def post_job(uow: UnitOfWorkDep, runner: RunnerDep, tenant: TenantDep, response: Response,
-             request: JobCreate,
+             request: JobCreate, settings: SettingsDep,
              idempotency_key: Annotated[str | None, Header(max_length=200)] = None) -> JobRow:
     """Queue a planning job. Resubmitting with the same ``Idempotency-Key`` returns the
-    same job. The job is handed to the runner only after its row has committed."""
-    row, new = submit_job(uow.session, request, idempotency_key, tenant)
+    same job. The job is handed to the runner only after its row has committed. A job whose
+    searches' budgets exceed the wall-clock limit of a job is refused (422 naming
+    ``solver.time_limit``)."""
+    row, new = submit_job(uow.session, request, idempotency_key, tenant,
+                          settings.job_time_limit)
     if new:  # a failed commit enqueues nothing
         job_id = row.id
         uow.after_commit(lambda: hand_to_runner(runner, job_id))

@@ -100,3 +100,16 @@ class SearchBudget(BaseModel):
 
 
 DEFAULT_BUDGET = SearchBudget()
+
+
+def budgeted_seconds(time_limit: float, orientations: str,
+                     budget: SearchBudget = DEFAULT_BUDGET) -> float:
+    """The seconds a plan of ``time_limit`` gives the searches that use their whole budget:
+    the sequencing solve's ``time_limit`` and, with joint orientations, the joint search's
+    ``joint_budget_share`` of it (its ruin and recreate fill what its starts leave).
+
+    The realised polish (it stops when a round gains nothing), the bounds and the checks
+    come on top. A cell plans its arms side by side, so it takes at least as long.
+    """
+    joint = budget.joint_budget_share if orientations == "joint" else 0.0
+    return time_limit * (1.0 + joint)

@@ -238,6 +238,30 @@ def test_bad_job_requests_name_the_field(client: TestClient) -> None:
     assert r.status_code == 422 and "solver" in r.json()["field"]
 
 
+def test_a_job_whose_searches_outlast_the_wall_clock_limit_is_refused_naming_time_limit(
+        client: TestClient) -> None:
+    """With the default one-hour limit of a job, joint orientations' 1,201 s (the solve's
+    and twice that for the joint search: 3,603 s) is refused naming solver.time_limit and
+    the most it may be, and no job is stored; 1,200 s is queued, and so is 3,600 s with
+    fixed orientations (no joint search)."""
+    body = upload_body(client)
+    mps = add_mps(client, body)
+
+    def post(time_limit: float, orientations: str = "joint"):
+        return client.post("/api/v1/jobs", json={
+            "body_id": body, "mp_set_id": mps, "config": {"orientations": orientations},
+            "solver": {"time_limit": time_limit}})
+
+    r = post(1201)
+    assert r.status_code == 422 and r.json()["field"] == "solver.time_limit"
+    assert "at most 1200 s" in r.json()["detail"]
+    assert "PROBEPATH_JOB_TIME_LIMIT" in r.json()["detail"]
+    assert client.get("/api/v1/jobs").json()["total"] == 0
+    assert post(1200).status_code == 202
+    assert post(3600, "fixed").status_code == 202
+    assert client.get("/api/v1/jobs").json()["total"] == 2
+
+
 def test_cancel_a_queued_job_and_filter_by_status(client: TestClient) -> None:
     """Cancelling a queued job ends it at once; the list filters by status."""
     body = upload_body(client)

@@ -49,10 +49,12 @@ def test_disk_full_while_storing_a_mesh_leaves_no_file_and_no_row(client: TestCl
 
 
 def test_a_job_over_its_wall_clock_limit_fails_with_that_reason(tmp_path) -> None:
-    """A job running past job_time_limit is stopped and marked failed, saying why."""
+    """A job running past job_time_limit is stopped and marked failed, saying why (its
+    matrix stage hangs: tests.app.hooks)."""
     s = Settings(data_dir=tmp_path, workers=1, seed_example=False, job_time_limit=3,
-                 poll_seconds=0.1, job_lease_seconds=3)
+                 poll_seconds=0.1, job_lease_seconds=3,
+                 progress_hook="tests.app.hooks:hang_in_matrix")
     with TestClient(create_app(s)) as client:
-        job = _submit(client, {"solver": {"name": "sa", "time_limit": 60}})
+        job = _submit(client, {"solver": {"name": "sa", "time_limit": 1}})
         got = _wait(client, job, {"succeeded", "failed", "cancelled"}, seconds=40)
         assert got["status"] == "failed" and "wall-clock limit of 3 s" in got["error"]
