@@ -86,8 +86,9 @@ class SolverOptions(BaseModel):
     model_config = ConfigDict(extra="forbid")
     name: SolverName = SolverName.DEFAULT
     time_limit: float = Field(10.0, gt=0, le=3600, description=(
-        "seconds for sequencing; joint orientations' search gets twice this more, and a job "
-        "whose searches get more than PROBEPATH_JOB_TIME_LIMIT in all is refused"))
+        "seconds for sequencing; with joint orientations their search gets twice this and "
+        "the polish half; a job whose stages' budgets add up to more than "
+        "PROBEPATH_JOB_TIME_LIMIT is refused"))
     seed: int = Field(0, ge=0, le=2**31 - 1)
     compare_seconds: float | None = Field(None, gt=0, le=600, description="also run every "
                                           "solver this long (Table 3 in the report)")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Callable
 from typing import Any, TypeVar
 
@@ -31,7 +32,8 @@ from planner.geometry.body import Body, load_body
 from planner.geometry.scene import Scene, Table, load_fixture_part
 from planner.geometry.units import MESH_FORMATS, UNIT_SCALE
 from planner.io.mps import CSV_COLUMNS, OPTIONAL_COLUMNS, read_mp_file
-from planner.pipeline.budget import budgeted_seconds
+from planner.pipeline.budget import plan_budgets
+from planner.pipeline.compare import SOLVERS
 from planner.pipeline.kinds import Result
 from planner.pipeline.load import load_result
 from planner.points import MPSet
@@ -263,19 +265,22 @@ def get_mp_set(session: Session, mp_set_id: str, tenant: str = DEFAULT_TENANT) -
 
 
 def _check_budget(request: JobCreate, job_time_limit: float) -> None:
-    """Raise :class:`Invalid` on ``solver.time_limit`` when the job's searches are given
-    more than ``job_time_limit`` seconds in all."""
-    limit, joint = request.solver.time_limit, request.config.orientations == "joint"
-    given = budgeted_seconds(limit, request.config.orientations)
+    """Raise :class:`Invalid` on ``solver.time_limit`` when the job's stages are given more
+    than ``job_time_limit`` seconds in all (:func:`~planner.pipeline.budget.plan_budgets`)."""
+    solver = request.solver
+    budgets = plan_budgets(request.config, solver.bound_seconds, solver.compare_seconds,
+                           len(SOLVERS))
+    given = budgets.total(solver.time_limit)
     if given <= job_time_limit:
         return
-    most = job_time_limit / (given / limit)
-    searches = ("the sequencing solve gets it and the joint orientation search "
-                f"{given / limit - 1:g} times it" if joint else "the sequencing solve gets it")
-    raise Invalid(f"a time_limit of {limit:g} s gives the searches {given:g} s ({searches}), "
-                  f"more than the job's wall-clock limit of {job_time_limit:g} s "
-                  f"(PROBEPATH_JOB_TIME_LIMIT): give at most {most:g} s, or raise that limit",
-                  "solver.time_limit")
+    most = math.floor(budgets.most_time_limit(job_time_limit) * 100) / 100  # never above
+    advice = (f"give at most {most:.2f}".rstrip("0").rstrip(".") + " s" if most > 0 else
+              "lower bound_seconds or compare_seconds")
+    raise Invalid(f"a time_limit of {solver.time_limit:g} s gives the plan's stages "
+                  f"{given:.0f} s of budgets in all ({budgets.per_second:g} times the time "
+                  f"limit, and {budgets.fixed:g} s of bounds and comparison), more than the "
+                  f"job's wall-clock limit of {job_time_limit:g} s (PROBEPATH_JOB_TIME_LIMIT): "
+                  f"{advice}, or raise that limit", "solver.time_limit")
 
 
 def submit_job(session: Session, request: JobCreate, key: str | None,
@@ -283,9 +288,9 @@ def submit_job(session: Session, request: JobCreate, key: str | None,
                ) -> tuple[JobRow, bool]:
     """Add a queued job, or find the one with this idempotency key. True when new.
 
-    A job whose searches are given more than ``job_time_limit`` seconds in all
-    (:func:`~planner.pipeline.budget.budgeted_seconds`) would be stopped at that limit
-    however it went: it is refused, naming ``solver.time_limit``.
+    A job whose stages are given more than ``job_time_limit`` seconds of budgets in all
+    (:func:`~planner.pipeline.budget.plan_budgets`) is refused, naming ``solver.time_limit``:
+    its worker would stop it at that limit with time of its budgets left.
 
     With a key the row is inserted with ``ON CONFLICT DO NOTHING`` on the unique key and
     then read back, so concurrent requests with one key all get the one job: the database

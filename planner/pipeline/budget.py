@@ -1,4 +1,5 @@
-"""The search's tuning constants, in one validated object.
+"""The search's tuning constants, in one validated object, and what a plan's stages are
+given in all (:func:`plan_budgets`).
 
 Each was measured where its description says (bench/README.md); a plan takes the defaults
 unless it is given another :class:`SearchBudget` (``PlanOptions.budget``).
@@ -6,7 +7,13 @@ unless it is given another :class:`SearchBudget` (``PlanOptions.budget``).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
 from pydantic import BaseModel, ConfigDict, Field
+
+if TYPE_CHECKING:
+    from planner.config import PlanConfig
 
 
 class SearchBudget(BaseModel):
@@ -102,14 +109,40 @@ class SearchBudget(BaseModel):
 DEFAULT_BUDGET = SearchBudget()
 
 
-def budgeted_seconds(time_limit: float, orientations: str,
-                     budget: SearchBudget = DEFAULT_BUDGET) -> float:
-    """The seconds a plan of ``time_limit`` gives the searches that use their whole budget:
-    the sequencing solve's ``time_limit`` and, with joint orientations, the joint search's
-    ``joint_budget_share`` of it (its ruin and recreate fill what its starts leave).
 
-    The realised polish (it stops when a round gains nothing), the bounds and the checks
-    come on top. A cell plans its arms side by side, so it takes at least as long.
+@dataclass(frozen=True)
+class PlanBudgets:
+    """The seconds a plan's stages are given in all: ``per_second`` for each second of its
+    time limit, and ``fixed`` whatever the limit (the bounds, the solver comparison)."""
+
+    per_second: float
+    fixed: float
+
+    def total(self, time_limit: float) -> float:
+        """The seconds given with ``time_limit``."""
+        return self.per_second * time_limit + self.fixed
+
+    def most_time_limit(self, seconds: float) -> float:
+        """The longest time limit whose budgets fit in ``seconds`` (0 or less: none)."""
+        return (seconds - self.fixed) / self.per_second
+
+
+def plan_budgets(config: PlanConfig, bound_seconds: float, compare_seconds: float | None,
+                 compared: int, budget: SearchBudget = DEFAULT_BUDGET) -> PlanBudgets:
+    """What a plan's stages are given: the sequencing solve its time limit; with joint
+    orientations the joint search ``joint_budget_share`` of it and the realised polish
+    ``polish_budget_share``; the bounds ``bound_seconds``; the comparison
+    ``compare_seconds`` for each of ``compared`` solvers. A balanced cell plans up to
+    ``1 + balance_rounds`` splits one after another, each of them all of that (its two
+    arms side by side).
+
+    These are budgets, not a forecast: a small tour's solve or search can end early, and
+    the matrix, the legs and the checks come on top.
     """
-    joint = budget.joint_budget_share if orientations == "joint" else 0.0
-    return time_limit * (1.0 + joint)
+    joint = config.orientations == "joint"
+    per_second = 1.0 + (budget.joint_budget_share + budget.polish_budget_share if joint
+                        else 0.0)
+    fixed = bound_seconds + (compare_seconds or 0.0) * compared
+    cell = config.cell
+    splits = 1 + cell.balance_rounds if cell is not None and cell.split == "balanced" else 1
+    return PlanBudgets(per_second * splits, fixed * splits)

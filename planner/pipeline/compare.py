@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Callable
 from typing import Any
 
 from planner.paths.matrix import TimeMatrix
 from planner.pipeline.bounds import Bounds
-from planner.pipeline.clock import StageClock
+from planner.pipeline.clock import StageClock, time_progress
 from planner.pipeline.problem import Run
 from planner.pipeline.tours import sequence
 from planner.sequencing import MaxRuntime
@@ -31,11 +33,18 @@ def compare_solvers(run: Run, tm: TimeMatrix, bounds: Bounds,
     with clock.stage("compare") as report:
         runs = []
         for k, name in enumerate(SOLVERS):
-            runs.append((name, sequence(tm, run.mps, name, MaxRuntime(seconds), run.seed,
-                                        bound=False, budget=run.budget)))
+            # within a solve, the share of its time spent (a solve may take minutes)
+            with time_progress(functools.partial(_within, report, k), MaxRuntime(seconds)):
+                runs.append((name, sequence(tm, run.mps, name, MaxRuntime(seconds),
+                                            run.seed, bound=False, budget=run.budget)))
             report((k + 1) / len(SOLVERS))
         common = bounds.over(runs[0][1].tour, min(r.result.cost for _, r in runs))
     return [{"solver": name, "cost": r.result.cost, "runtime": r.result.runtime,
              "iterations": r.result.iterations, "bound": common,
              "gap": (r.result.cost - common) / common if common else 0.0}
             for name, r in runs]
+
+
+def _within(report: Callable[[float], None], k: int, fraction: float) -> None:
+    """The compare stage's progress ``fraction`` of the way through solver ``k``'s solve."""
+    report((k + fraction) / len(SOLVERS))

@@ -238,28 +238,39 @@ def test_bad_job_requests_name_the_field(client: TestClient) -> None:
     assert r.status_code == 422 and "solver" in r.json()["field"]
 
 
-def test_a_job_whose_searches_outlast_the_wall_clock_limit_is_refused_naming_time_limit(
+def test_a_job_whose_budgets_outlast_the_wall_clock_limit_is_refused_naming_time_limit(
         client: TestClient) -> None:
-    """With the default one-hour limit of a job, joint orientations' 1,201 s (the solve's
-    and twice that for the joint search: 3,603 s) is refused naming solver.time_limit and
-    the most it may be, and no job is stored; 1,200 s is queued, and so is 3,600 s with
-    fixed orientations (no joint search)."""
+    """Under the default one-hour limit of a job: joint orientations give 3.5 times the
+    time limit (the solve, twice that for the joint search, half for the polish) plus 30 s
+    of bounds, so 1,021 s is refused naming solver.time_limit and saying 1,020 s, and no
+    job is stored; 1,020 s is queued, and 3,570 s with fixed orientations. A balanced
+    cell's three splits and a comparison of four solvers count too, and the most the
+    refusal names is itself accepted."""
     body = upload_body(client)
     mps = add_mps(client, body)
 
-    def post(time_limit: float, orientations: str = "joint"):
+    def post(time_limit: float, config: dict | None = None, **solver: float):
         return client.post("/api/v1/jobs", json={
-            "body_id": body, "mp_set_id": mps, "config": {"orientations": orientations},
-            "solver": {"time_limit": time_limit}})
+            "body_id": body, "mp_set_id": mps, "config": config or {},
+            "solver": {"time_limit": time_limit, **solver}})
 
-    r = post(1201)
+    r = post(1021)
     assert r.status_code == 422 and r.json()["field"] == "solver.time_limit"
-    assert "at most 1200 s" in r.json()["detail"]
+    assert "give at most 1020 s" in r.json()["detail"]
     assert "PROBEPATH_JOB_TIME_LIMIT" in r.json()["detail"]
     assert client.get("/api/v1/jobs").json()["total"] == 0
-    assert post(1200).status_code == 202
-    assert post(3600, "fixed").status_code == 202
-    assert client.get("/api/v1/jobs").json()["total"] == 2
+    assert post(1020).status_code == 202
+    assert post(3570, {"orientations": "fixed"}).status_code == 202
+    assert post(3571, {"orientations": "fixed"}).status_code == 422
+    # (3600 - 3 * 30) / (3 * 3.5) = 334.2857... s for the cell's three splits
+    r = post(335, {"cell": "two-arms"})
+    assert r.status_code == 422 and "give at most 334.28 s" in r.json()["detail"]
+    assert post(334.28, {"cell": "two-arms"}).status_code == 202
+    # (3600 - 30 - 4 * 600) / 3.5 = 334.2857... s beside a comparison of 600 s a solver
+    r = post(335, compare_seconds=600)
+    assert r.status_code == 422 and "give at most 334.28 s" in r.json()["detail"]
+    assert post(334.28, compare_seconds=600).status_code == 202
+    assert client.get("/api/v1/jobs").json()["total"] == 4
 
 
 def test_cancel_a_queued_job_and_filter_by_status(client: TestClient) -> None:

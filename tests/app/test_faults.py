@@ -55,6 +55,9 @@ def test_a_job_over_its_wall_clock_limit_fails_with_that_reason(tmp_path) -> Non
                  poll_seconds=0.1, job_lease_seconds=3,
                  progress_hook="tests.app.hooks:hang_in_matrix")
     with TestClient(create_app(s)) as client:
-        job = _submit(client, {"solver": {"name": "sa", "time_limit": 1}})
+        # budgets of 2 s in all: accepted under the 3 s limit (tests/app/test_api.py)
+        job = _submit(client, {"config": {"home": [100.0, 0.0, 300.0],
+                                          "orientations": "fixed"},
+                               "solver": {"name": "sa", "time_limit": 1, "bound_seconds": 1}})
         got = _wait(client, job, {"succeeded", "failed", "cancelled"}, seconds=40)
         assert got["status"] == "failed" and "wall-clock limit of 3 s" in got["error"]

@@ -153,6 +153,28 @@ def test_mps_with_no_finite_tour_are_refused_naming_the_legs() -> None:
         plan(Problem(body, mps), cfg, stop=MaxIterations(10), workers=1)
 
 
+def test_the_compare_stage_reports_progress_within_each_solvers_run() -> None:
+    """Four solvers of 2 s each are reported on as they go, at least every 1.5 s (it used
+    to report once a solver had finished), up to 1."""
+    import time
+
+    from planner.sequencing import MaxRuntime
+    body, mps = _scene()
+    heard: list[tuple[float, float]] = []
+
+    def progress(stage: str, fraction: float) -> None:
+        if stage == "compare":
+            heard.append((time.monotonic(), fraction))
+
+    fixed = CFG.model_copy(update={"orientations": "fixed"})
+    plan(Problem(body, mps), fixed, stop=MaxRuntime(0.2), workers=1, verify=False,
+         compare_seconds=2.0, progress=progress)
+    times = np.array([t for t, _ in heard])
+    assert times[-1] - times[0] > 5.0, "the comparison did not run its solvers' budgets"
+    assert np.diff(times).max() < 1.5, "a solver's run reported nothing"
+    assert max(f for _, f in heard) == 1.0
+
+
 def test_the_sequence_stage_reports_progress_while_the_solver_runs() -> None:
     """A 2 s solver budget is reported as it goes (the stage used to show 0 throughout)."""
     from planner.sequencing import MaxRuntime
