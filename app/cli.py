@@ -83,9 +83,10 @@ def _settings_error(exc: Exception) -> int:
     if not isinstance(exc, ValidationError):
         raise exc
     err = exc.errors()[0]
-    name = "PROBEPATH_" + "_".join(str(x) for x in err["loc"]).upper()
-    print(f"probepath: error: {name}: {str(err['msg']).removeprefix('Value error, ')}",
-          file=sys.stderr)
+    reason = str(err["msg"]).removeprefix("Value error, ")
+    if err["loc"]:  # a check of several settings names them in its reason
+        reason = "PROBEPATH_" + "_".join(str(x) for x in err["loc"]).upper() + ": " + reason
+    print(f"probepath: error: {reason}", file=sys.stderr)
     return 2
 
 

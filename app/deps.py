@@ -1,15 +1,23 @@
-"""Typed dependencies for the routes."""
+"""Typed dependencies for the routes.
+
+Every dependency here is ``async def``: FastAPI runs a sync dependency in the route thread
+pool, one thread hop each, and none of these blocks (the unit of work's commit goes to a
+thread of its own accord).
+"""
 
 from __future__ import annotations
 
 import hashlib
 import hmac
-from collections.abc import Iterator
+from collections.abc import AsyncIterator
 from typing import Annotated
 
+import anyio
 from fastapi import Depends, Header, Request
+from fastapi.concurrency import run_in_threadpool
 from sqlalchemy.orm import Session
 
+from app.admission import Admission
 from app.artifacts import Artifacts
 from app.db import Database
 from app.jobs.runner import Runner
@@ -21,61 +29,83 @@ from app.storage import MeshStore
 from app.unit_of_work import UnitOfWork
 
 
-def _db(request: Request) -> Database:
+async def _db(request: Request) -> Database:
     db: Database = request.app.state.db
     return db
 
 
-def get_unit_of_work(request: Request) -> Iterator[UnitOfWork]:
-    """The request's unit of work: committed when the route succeeds (before the response
-    is sent: the dependency's scope is the route function), rolled back otherwise."""
-    with _db(request).sessions() as s:
-        uow = UnitOfWork(s)
+async def get_unit_of_work(request: Request) -> AsyncIterator[UnitOfWork]:
+    """The request's unit of work, its one session: committed when the route succeeds
+    (before the response is sent: the dependency's scope is the route function), rolled
+    back otherwise, and closed, its connection back in the pool, before the response.
+
+    It first takes one of the service's database slots (:mod:`app.admission`), so it never
+    waits in the pool; with none free within ``PROBEPATH_QUEUE_SECONDS`` the request is
+    answered 503 with ``Retry-After``.
+    """
+    admission: Admission = request.app.state.admission
+    db: Database = request.app.state.db
+    async with admission.slot():
+        uow = UnitOfWork(db.sessions())
         try:
             yield uow
         except BaseException:
-            uow.rollback()
+            with anyio.CancelScope(shield=True):  # a cancelled request still gives back
+                await run_in_threadpool(_end, uow, False)
             raise
-        uow.commit()
+        with anyio.CancelScope(shield=True):
+            await run_in_threadpool(_end, uow, True)
+
+
+def _end(uow: UnitOfWork, commit: bool) -> None:
+    """Commit (else roll back) and close, in one thread hop; the connection goes back to
+    the pool whatever the commit did."""
+    try:
+        if commit:
+            uow.commit()
+        else:
+            uow.rollback()
+    finally:
+        uow.session.close()
 
 
 UnitOfWorkDep = Annotated[UnitOfWork, Depends(get_unit_of_work, scope="function")]
 
 
-def get_session(uow: UnitOfWorkDep) -> Session:
+async def get_session(uow: UnitOfWorkDep) -> Session:
     """The request's session (its unit of work's)."""
     return uow.session
 
 
-def _settings(request: Request) -> Settings:
+async def _settings(request: Request) -> Settings:
     settings: Settings = request.app.state.settings
     return settings
 
 
-def _store(request: Request) -> MeshStore:
+async def _store(request: Request) -> MeshStore:
     store: MeshStore = request.app.state.store
     return store
 
 
-def _artifacts(request: Request) -> Artifacts:
+async def _artifacts(request: Request) -> Artifacts:
     artifacts: Artifacts = request.app.state.artifacts
     return artifacts
 
 
-def _parser(request: Request) -> MeshParser:
+async def _parser(request: Request) -> MeshParser:
     parser: MeshParser = request.app.state.parser
     return parser
 
 
-def _runner(request: Request) -> Runner:
+async def _runner(request: Request) -> Runner:
     runner: Runner = request.app.state.runner
     return runner
 
 
-def get_tenant(request: Request,
-               x_api_key: Annotated[str | None, Header(description="API key")] = None) -> str:
+async def get_tenant(request: Request,
+                     x_api_key: Annotated[str | None, Header(description="API key")] = None) -> str:
     """The caller's tenant: from the API key when keys are configured, else the default."""
-    keys = _settings(request).key_tenants
+    keys = (await _settings(request)).key_tenants
     if not keys:
         return DEFAULT_TENANT
     if not x_api_key:

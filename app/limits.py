@@ -38,7 +38,7 @@ class BodyLimit:
         what = "the body" if upload else "the JSON body"
         declared = headers.get(b"content-length", b"")
         if declared.isdigit() and int(declared) > limit:
-            await self._refuse(send, f"{what} of {int(declared)} bytes exceeds the limit of "
+            await self._refuse(scope, send, f"{what} of {int(declared)} bytes exceeds the limit of "
                                      f"{limit} bytes")
             return
         seen = 0
@@ -55,9 +55,12 @@ class BodyLimit:
         await self.app(scope, counted, send)
 
     @staticmethod
-    async def _refuse(send: Send, detail: str) -> None:
+    async def _refuse(scope: Scope, send: Send, detail: str) -> None:
         body: dict[str, Any] = {"type": "about:blank", "title": "Payload too large", "status": 413,
                                 "detail": detail, "field": "body"}
+        rid = (scope.get("state") or {}).get("request_id")
+        if rid:
+            body["request_id"] = rid
         data = json.dumps(body).encode()
         await send({"type": "http.response.start", "status": 413,
                     "headers": [(b"content-type", PROBLEM.encode()),

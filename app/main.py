@@ -8,16 +8,19 @@ from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from pathlib import Path
 
+import anyio
 from fastapi import APIRouter, FastAPI
 from fastapi.routing import APIRoute
 from fastapi.staticfiles import StaticFiles
 
 from app import problems, repository
+from app.admission import Admission
 from app.artifacts import Artifacts
 from app.db import Database, upgrade
 from app.jobs.runner import make_runner
 from app.limits import BodyLimit
 from app.parsing import shared_parser
+from app.request_ids import RequestIds
 from app.routers import bodies, health, jobs
 from app.service import create_body, create_mp_set
 from app.settings import Settings, get_settings
@@ -25,6 +28,17 @@ from app.storage import MeshStore
 
 log = logging.getLogger("probepath")
 EXAMPLE_NAME = "example"
+
+
+def log_to_stderr() -> None:
+    """Give the service's log (``probepath.*``: every 5xx with its request id) a time-stamped
+    stderr handler unless it has one; records still reach the root logger's handlers."""
+    if not log.handlers:
+        handler = logging.StreamHandler()
+        handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: "
+                                               "%(message)s"))
+        log.addHandler(handler)
+        log.setLevel(logging.INFO)
 
 
 def _operation_id(route: APIRoute) -> str:
@@ -56,8 +70,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         settings.data_dir.mkdir(parents=True, exist_ok=True)
         upgrade(settings.sqlalchemy_url)
+        # the sync routes' threads outnumber the connections (Settings checks it), and as
+        # many requests are admitted as there are connections (app.admission)
+        anyio.to_thread.current_default_thread_limiter().total_tokens = settings.route_threads
+        app.state.admission = Admission(settings.db_pool_size, settings.queue_seconds,
+                                        settings.retry_after_seconds)
+        app.state.probes = anyio.CapacityLimiter(health.PROBE_THREADS)
         app.state.settings = settings
-        app.state.db = Database(settings.sqlalchemy_url)
+        app.state.db = Database(settings.sqlalchemy_url, settings.db_pool_size,
+                                settings.queue_seconds)
         app.state.store = MeshStore(settings.data_dir)
         app.state.artifacts = Artifacts(settings.data_dir)
         app.state.parser = shared_parser()
@@ -75,9 +96,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app = FastAPI(title="probepath", version="0.1.0", lifespan=lifespan,
                   description="Collision-free, time-optimal CMM probe paths for car bodies.",
                   generate_unique_id_function=_operation_id)
-    problems.install(app)
+    problems.install(app, settings.retry_after_seconds)
     app.add_middleware(BodyLimit, limit=settings.max_upload_bytes,
                        json_limit=settings.max_json_bytes)
+    app.add_middleware(RequestIds)  # the outermost of ours: a 413 carries the id too
+    log_to_stderr()
     api = APIRouter(prefix="/api/v1", responses=problems.responses(
         problems.ProblemError, problems.Invalid, problems.Unauthorized, problems.Unavailable))
     api.include_router(bodies.router)

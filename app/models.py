@@ -140,7 +140,9 @@ class JobRow(Base):
     worker: Mapped[str | None] = mapped_column(String(100), nullable=True)
     heartbeat_at: Mapped[datetime | None] = mapped_column(UTCDateTime(), nullable=True)
     error: Mapped[str | None] = mapped_column(Text, nullable=True)
-    result: Mapped[str | None] = mapped_column(Text, nullable=True)
+    result: Mapped[str | None] = mapped_column(Text, nullable=True, deferred=True)
+    """The plan as JSON (megabytes for a cell's job): loaded only when read, not with every
+    status poll or page of jobs."""
     created_at: Mapped[datetime] = mapped_column(UTCDateTime(), default=now)
     started_at: Mapped[datetime | None] = mapped_column(UTCDateTime(), nullable=True)
     finished_at: Mapped[datetime | None] = mapped_column(UTCDateTime(), nullable=True)

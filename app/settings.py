@@ -6,7 +6,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-from pydantic import Field, field_validator
+from pydantic import Field, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 
@@ -81,8 +81,31 @@ class Settings(BaseSettings):
                                         "called in the worker with (job id, attempt, stage, "
                                         "fraction) on every progress report of a job: for "
                                         "monitoring (a test stalls a stage with it)")
+    db_pool_size: int = Field(20, ge=1, le=1000, description="database connections the "
+                              "service's process keeps, and so how many requests use the "
+                              "database at once; the others wait (queue_seconds)")
+    route_threads: int = Field(40, ge=2, le=10000, description="threads that run the sync "
+                               "routes; more than db_pool_size, so a request that holds a "
+                               "connection always finds a thread")
+    queue_seconds: float = Field(0.5, gt=0, le=60, description="how long a request waits for "
+                                 "one of the db_pool_size connections before it is answered "
+                                 "503 with Retry-After (s)")
+    retry_after_seconds: int = Field(1, ge=1, le=3600, description="the Retry-After of a 503 "
+                                     "(overloaded, or the database away) (s)")
+    ready_timeout: float = Field(1.0, gt=0, le=60, description="/readyz gives the database "
+                                 "this long to answer (s)")
+    worker_nice: int = Field(10, ge=0, le=19, description="the embedded workers' CPU "
+                             "niceness: planning yields the cores to the API's requests")
     host: str = "127.0.0.1"
     port: int = 8000
+
+    @model_validator(mode="after")
+    def _threads_exceed_connections(self) -> Settings:
+        if self.route_threads <= self.db_pool_size:
+            raise ValueError(f"PROBEPATH_ROUTE_THREADS ({self.route_threads}) must exceed "
+                             f"PROBEPATH_DB_POOL_SIZE ({self.db_pool_size}): a request that "
+                             "holds a connection must always find a thread")
+        return self
 
     @field_validator("api_keys")
     @classmethod

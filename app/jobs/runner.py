@@ -30,7 +30,9 @@ class Runner(Protocol):
 def _embedded_worker(settings_data: dict[str, Any], name: str, parent: int) -> None:
     from app.jobs.execution import work_loop
     signal.signal(signal.SIGTERM, lambda *_: os._exit(0))
-    work_loop(Settings(**settings_data), name, parent=parent)
+    settings = Settings(**settings_data)
+    os.nice(settings.worker_nice)  # the pools it starts inherit it
+    work_loop(settings, name, parent=parent)
 
 
 class EmbeddedRunner:

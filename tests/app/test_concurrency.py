@@ -210,3 +210,32 @@ def test_parallel_uploads_of_one_fixture_name_store_one_part(served: tuple[str, 
     assert all(r.json()["field"] == "name" for r in answers if r.status_code == 409)
     listed = httpx.get(f"{api}/bodies/{body}/fixtures", timeout=30).json()
     assert [p["name"] for p in listed["items"]] == ["clamp-1"]
+
+
+def test_a_hundred_simultaneous_status_reads_with_the_default_pool_never_stall_or_500(
+        served: tuple[str, str]) -> None:
+    """A hundred clients read one job's status at once, with the default pool and threads:
+    each is answered within 5 s, 200 or 503 with Retry-After, and /healthz right after
+    within a quarter second. (Before the admission, more waiting readers than route
+    threads stood the service still until the pool's timeout: 30 s, then 500s.)"""
+    api, _ = served
+    ids = _body_and_mps(api)
+    job = httpx.post(f"{api}/jobs", json={**ids, **JOB}, timeout=30).json()["id"]
+
+    def read(client: httpx.Client) -> tuple[int, str | None, float]:
+        t0 = time.monotonic()
+        try:
+            r = client.get(f"{api}/jobs/{job}", timeout=10)
+        except httpx.TimeoutException:
+            return 0, None, time.monotonic() - t0
+        return r.status_code, r.headers.get("retry-after"), time.monotonic() - t0
+
+    for _ in range(2):
+        answers = _together(100, read)
+        t0 = time.monotonic()
+        assert httpx.get(api.removesuffix("/api/v1") + "/healthz", timeout=5).status_code == 200
+        healthz = time.monotonic() - t0
+        assert {s for s, _, _ in answers} <= {200, 503}, sorted(answers)[:5]
+        assert all(retry for s, retry, _ in answers if s == 503)
+        assert max(t for _, _, t in answers) < 5.0
+        assert healthz < 0.25
