@@ -50,23 +50,13 @@ async def get_unit_of_work(request: Request) -> AsyncIterator[UnitOfWork]:
         try:
             yield uow
         except BaseException:
-            with anyio.CancelScope(shield=True):  # a cancelled request still gives back
-                await run_in_threadpool(_end, uow, False)
+            if not uow.closed:
+                with anyio.CancelScope(shield=True):  # a cancelled request still gives back
+                    await run_in_threadpool(uow.end, False)
             raise
-        with anyio.CancelScope(shield=True):
-            await run_in_threadpool(_end, uow, True)
-
-
-def _end(uow: UnitOfWork, commit: bool) -> None:
-    """Commit (else roll back) and close, in one thread hop; the connection goes back to
-    the pool whatever the commit did."""
-    try:
-        if commit:
-            uow.commit()
-        else:
-            uow.rollback()
-    finally:
-        uow.session.close()
+        if not uow.closed:  # a route that ran its work with UnitOfWork.run has ended it
+            with anyio.CancelScope(shield=True):
+                await run_in_threadpool(uow.end, True)
 
 
 UnitOfWorkDep = Annotated[UnitOfWork, Depends(get_unit_of_work, scope="function")]

@@ -103,8 +103,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     log_to_stderr()
     api = APIRouter(prefix="/api/v1", responses=problems.responses(
         problems.ProblemError, problems.Invalid, problems.Unauthorized, problems.Unavailable))
+    api.include_router(jobs.router)  # first: its status route is the one clients poll
     api.include_router(bodies.router)
-    api.include_router(jobs.router)
     app.include_router(api)
     app.include_router(health.router)
     static = Path(__file__).resolve().parent / "static"

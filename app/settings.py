@@ -81,7 +81,7 @@ class Settings(BaseSettings):
                                         "called in the worker with (job id, attempt, stage, "
                                         "fraction) on every progress report of a job: for "
                                         "monitoring (a test stalls a stage with it)")
-    db_pool_size: int = Field(20, ge=1, le=1000, description="database connections the "
+    db_pool_size: int = Field(10, ge=1, le=1000, description="database connections the "
                               "service's process keeps, and so how many requests use the "
                               "database at once; the others wait (queue_seconds)")
     route_threads: int = Field(40, ge=2, le=10000, description="threads that run the sync "

@@ -12,10 +12,12 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable
+from typing import TypeVar
 
 from sqlalchemy.orm import Session
 
 log = logging.getLogger("probepath.service")
+T = TypeVar("T")
 
 
 class UnitOfWork:
@@ -29,6 +31,7 @@ class UnitOfWork:
     def __init__(self, session: Session) -> None:
         self.session = session
         self._after: list[Callable[[], None]] = []
+        self.closed = False
 
     def after_commit(self, hook: Callable[[], None]) -> None:
         """Run ``hook`` once the transaction has committed (never when it does not)."""
@@ -51,3 +54,29 @@ class UnitOfWork:
         """Roll back and drop the hooks."""
         self._after.clear()
         self.session.rollback()
+
+    def end(self, commit: bool) -> None:
+        """Commit (else roll back), then close: the connection goes back to the pool
+        whatever the commit did. Ending twice does nothing."""
+        if self.closed:
+            return
+        self.closed = True
+        try:
+            if commit:
+                self.commit()
+            else:
+                self.rollback()
+        finally:
+            self.session.close()
+
+    def run(self, work: Callable[[Session], T]) -> T:
+        """``work(session)``, then the commit and the close, in the caller's thread: a
+        route that polls does its reads and ends its unit of work in one thread hop
+        (the dependency then has nothing left to do). Rolled back when ``work`` raises."""
+        try:
+            result = work(self.session)
+        except BaseException:
+            self.end(commit=False)
+            raise
+        self.end(commit=True)
+        return result

@@ -7,10 +7,12 @@ fixture to the seeded body and, per database:
 1. plans the README's first job (the example on the two-arm cell among its fixture, table at
    z = -400 mm, ``time_limit`` 10) with no load, as the reference plan;
 2. submits the same job again and, while it runs, polls it: N clients (10, 50, 100, 200),
-   each ``GET /api/v1/jobs/{id}`` every 0.5 s from a random phase, for ``--seconds`` each,
+   each ``GET /api/v1/jobs/{id}`` every 0.5 s, for ``--seconds`` each, started at random
+   phases (``spread``) and all at once, staying in step (``together``: a burst of N every
+   0.5 s),
    with ``/healthz`` asked 10 times a second beside them; p50, p99 and the slowest answer,
    the answers that were not 200 by status (0: no answer within 10 s), ``/healthz``'s p99;
-   a job that ends is replaced by another, and each phase says whether one ran throughout;
+   a job that ends is replaced by another within a second, and each phase counts them;
 3. bursts of 300 and 1,000 simultaneous requests, each on a new connection: the answers by
    status, how many 503s carried ``Retry-After``, the slowest answer, and ``/healthz``
    asked right after the burst's last answer;
@@ -20,7 +22,8 @@ Every loop is bounded and the servers stop by themselves. The client is
 :mod:`loopback_http` (httpx's own CPU made the client, not the service, the bottleneck).
 
 Run: ``.venv/bin/python bench/bench_polling.py [--database sqlite|postgresql|both]
-[--clients 10,50,100,200] [--seconds 60] [--bursts 300,1000] [--skip-reference]``.
+[--clients 10,50,100,200] [--seconds 60] [--start spread|together|both]
+[--bursts 300,1000] [--skip-reference]``.
 """
 
 from __future__ import annotations
@@ -94,7 +97,12 @@ def served(database: str) -> Iterator[tuple[str, int]]:
         yield "127.0.0.1", port
     finally:
         server.terminate()
-        server.wait(60)
+        try:
+            server.wait(60)
+        except subprocess.TimeoutExpired:
+            print("the service did not stop within 60 s of SIGTERM: killed")
+            server.kill()
+            server.wait(10)
         log.close()
         errors = [line for line in open(log.name) if " ERROR " in line]
         print(f"server log {log.name}: {len(errors)} ERROR lines")
@@ -123,8 +131,12 @@ def _submit(api: str, job: dict[str, Any]) -> str:
 def _wait(api: str, job_id: str, until: set[str], limit: float = 1800.0) -> dict[str, Any]:
     end = time.monotonic() + limit
     while time.monotonic() < end:
-        row: dict[str, Any] = httpx.get(f"{api}/jobs/{job_id}", timeout=30).json()
-        if row["status"] in until:
+        try:
+            row: dict[str, Any] = httpx.get(f"{api}/jobs/{job_id}", timeout=30).json()
+        except (httpx.HTTPError, ValueError):
+            time.sleep(1.0)  # an overloaded service: ask again
+            continue
+        if row.get("status") in until:
             return row
         time.sleep(1.0)
     raise RuntimeError(f"job {job_id} did not reach {until} in {limit:.0f} s")
@@ -151,9 +163,11 @@ def _quantile(values: list[float], q: int) -> float:
     return statistics.quantiles(values, n=100, method="inclusive")[q - 1]
 
 
-async def _poller(host: str, port: int, path: str, end: float, out: list[Answer]) -> None:
+async def _poller(host: str, port: int, path: str, end: float, out: list[Answer],
+                  spread: bool) -> None:
     conn = Connection(host, port)
-    await asyncio.sleep(random.random() * POLL_PERIOD)  # pollers start at their own phase
+    if spread:  # each poller at its own phase, as independent dashboards are
+        await asyncio.sleep(random.random() * POLL_PERIOD)
     tick = time.monotonic()
     while tick < end:
         out.append(await conn.get(path, TIMEOUT))
@@ -188,22 +202,24 @@ class JobKeeper:
 
 
 async def _phase(host: str, port: int, keeper: JobKeeper, clients: int,
-                 seconds: float) -> dict[str, Any]:
+                 seconds: float, spread: bool) -> dict[str, Any]:
     end = time.monotonic() + seconds
     polls: list[Answer] = []
     health: list[Answer] = []
     gaps = keeper.gaps
     path = f"/api/v1/jobs/{keeper.current}"
-    await asyncio.gather(*(_poller(host, port, path, end, polls) for _ in range(clients)),
+    await asyncio.gather(*(_poller(host, port, path, end, polls, spread)
+                           for _ in range(clients)),
                          _health(host, port, end, health), keeper.watch(end))
     ok = [a.seconds for a in polls if a.status == 200]
-    return {"clients": clients, "requests": len(polls),
+    return {"clients": clients, "start": "spread" if spread else "together",
+            "requests": len(polls),
             "errors": dict(Counter(a.status for a in polls if a.status != 200)),
             "p50_ms": 1000 * _quantile(ok, 50), "p99_ms": 1000 * _quantile(ok, 99),
             "max_ms": 1000 * max((a.seconds for a in polls), default=float("nan")),
             "healthz_p99_ms": 1000 * _quantile([a.seconds for a in health], 99),
             "healthz_max_ms": 1000 * max(a.seconds for a in health),
-            "job_throughout": keeper.gaps == gaps}
+            "jobs_ended": keeper.gaps - gaps}
 
 
 async def _burst(host: str, port: int, path: str, size: int) -> dict[str, Any]:
@@ -229,14 +245,14 @@ async def _burst(host: str, port: int, path: str, size: int) -> dict[str, Any]:
 
 
 def _print_phases(rows: list[dict[str, Any]]) -> None:
-    print("| clients | requests | not 200 | p50 | p99 | slowest | /healthz p99 | slowest "
-          "/healthz | a job ran throughout |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| clients | start | requests | not 200 | p50 | p99 | slowest | /healthz p99 | slowest "
+          "/healthz | jobs that ended (each replaced within 1 s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['clients']} | {r['requests']:,} | {r['errors'] or 0} | "
+        print(f"| {r['clients']} | {r['start']} | {r['requests']:,} | {r['errors'] or 0} | "
               f"{r['p50_ms']:.0f} ms | {r['p99_ms']:.0f} ms | {r['max_ms']:.0f} ms | "
               f"{r['healthz_p99_ms']:.0f} ms | {r['healthz_max_ms']:.0f} ms | "
-              f"{'yes' if r['job_throughout'] else 'no'} |")
+              f"{r['jobs_ended']} |")
 
 
 def _print_bursts(rows: list[dict[str, Any]]) -> None:
@@ -248,7 +264,7 @@ def _print_bursts(rows: list[dict[str, Any]]) -> None:
 
 
 def run(database: str, clients: list[int], seconds: float, bursts: list[int],
-        reference: bool) -> None:
+        reference: bool, starts: list[bool]) -> None:
     """One database's run, printed as Markdown tables."""
     print(f"\n## {database}")
     with served(database) as (host, port):
@@ -263,7 +279,8 @@ def run(database: str, clients: list[int], seconds: float, bursts: list[int],
         loaded = _submit(api, job)
         _wait(api, loaded, {"running"})
         keeper = JobKeeper(api, job, loaded)
-        phases = [asyncio.run(_phase(host, port, keeper, n, seconds)) for n in clients]
+        phases = [asyncio.run(_phase(host, port, keeper, n, seconds, spread))
+                  for n in clients for spread in starts]
         _print_phases(phases)
         path = f"/api/v1/jobs/{loaded}"
         burst_rows = [asyncio.run(_burst(host, port, path, size)) for size in bursts]
@@ -286,13 +303,17 @@ def main() -> None:
     ap.add_argument("--clients", default="10,50,100,200")
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--bursts", default="300,1000")
+    ap.add_argument("--start", choices=["spread", "together", "both"], default="both",
+                    help="pollers start at random phases, or all at once and stay in step "
+                    "(a burst of N every 0.5 s)")
     ap.add_argument("--skip-reference", action="store_true",
                     help="no reference job without load (no plan comparison)")
     args = ap.parse_args()
     clients = [int(x) for x in args.clients.split(",") if x]
     bursts = [int(x) for x in args.bursts.split(",") if x]
+    starts = {"spread": [True], "together": [False], "both": [True, False]}[args.start]
     for database in (["sqlite", "postgresql"] if args.database == "both" else [args.database]):
-        run(database, clients, args.seconds, bursts, not args.skip_reference)
+        run(database, clients, args.seconds, bursts, not args.skip_reference, starts)
 
 
 if __name__ == "__main__":

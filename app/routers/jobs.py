@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from fastapi import APIRouter, Header, Query, Response
+from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import HTMLResponse, PlainTextResponse
 
 from app.deps import (
@@ -66,18 +67,23 @@ def post_job(uow: UnitOfWorkDep, runner: RunnerDep, tenant: TenantDep, response:
 
 
 @router.get("/jobs", response_model=Page[JobRead], operation_id="list_jobs")
-def list_jobs(session: SessionDep, tenant: TenantDep, status: JobStatus | None = None,
-              limit: Annotated[int, Query(ge=1, le=200)] = 50,
-              offset: Annotated[int, Query(ge=0, le=1_000_000_000)] = 0) -> Page[JobRead]:
+async def list_jobs(uow: UnitOfWorkDep, tenant: TenantDep, status: JobStatus | None = None,
+                    limit: Annotated[int, Query(ge=1, le=200)] = 50,
+                    offset: Annotated[int, Query(ge=0, le=1_000_000_000)] = 0
+                    ) -> Page[JobRead]:
     """Jobs, newest first, optionally with one status."""
-    return list_stored_jobs(session, tenant, status, limit, offset)
+    return await run_in_threadpool(  # polled too: one thread hop, as read_job
+        uow.run, lambda s: list_stored_jobs(s, tenant, status, limit, offset))
 
 
 @router.get("/jobs/{job_id}", response_model=JobRead, operation_id="get_job",
             responses=responses(NotFound))
-def read_job(session: SessionDep, tenant: TenantDep, job_id: str) -> JobRow:
+async def read_job(uow: UnitOfWorkDep, tenant: TenantDep, job_id: str) -> JobRead:
     """A job's status, stage, progress, timings and error."""
-    return get_job(session, job_id, tenant)
+    # the route clients poll: its read, its answer's validation and the unit of work's end
+    # in one thread hop (a sync route takes three)
+    return await run_in_threadpool(
+        uow.run, lambda s: JobRead.model_validate(get_job(s, job_id, tenant)))
 
 
 @router.post("/jobs/{job_id}/cancel", response_model=JobRead, operation_id="cancel_job",

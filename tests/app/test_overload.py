@@ -140,3 +140,26 @@ def test_route_threads_must_exceed_the_pool_naming_both_settings() -> None:
     with pytest.raises(ValidationError, match="PROBEPATH_ROUTE_THREADS .* must exceed "
                                               "PROBEPATH_DB_POOL_SIZE"):
         Settings(db_pool_size=40, route_threads=40)
+
+
+def test_each_request_checks_out_at_most_one_connection(settings: Settings) -> None:
+    """One session per request: no route, dependency or handler opens a second connection
+    beside the request's (which could wait for a connection while holding one)."""
+    from sqlalchemy import event
+
+    with TestClient(create_app(settings)) as client:
+        job = _job(client)
+        engine = client.app.state.db.engine  # type: ignore[attr-defined]
+        checkouts: list[int] = []
+        event.listen(engine, "checkout", lambda *_: checkouts.append(1))
+        body = client.get(f"/api/v1/jobs/{job}").json()["body_id"]
+        paths = [f"/api/v1/jobs/{job}", "/api/v1/jobs", "/api/v1/bodies",
+                 f"/api/v1/bodies/{body}", f"/api/v1/bodies/{body}/mp-sets",
+                 f"/api/v1/jobs/{job}/plan", "/api/v1/jobs/nope"]
+        for path in paths:
+            before = len(checkouts)
+            client.get(path)
+            assert len(checkouts) - before <= 1, path
+        before = len(checkouts)
+        r = client.post(f"/api/v1/jobs/{job}/cancel")
+        assert r.status_code == 200 and len(checkouts) - before == 1

@@ -28,6 +28,9 @@ class _Session:
     def rollback(self) -> None:
         self.calls.append("rollback")
 
+    def close(self) -> None:
+        self.calls.append("close")
+
 
 def test_hooks_run_after_the_commit_in_order_and_a_failing_one_does_not_stop_the_rest(
         caplog: pytest.LogCaptureFixture) -> None:
@@ -41,6 +44,39 @@ def test_hooks_run_after_the_commit_in_order_and_a_failing_one_does_not_stop_the
         uow.commit()
     assert session.calls == ["commit", "first", "third"]
     assert "after-commit hook failed" in caplog.text
+
+
+def test_run_does_the_work_then_commits_its_hooks_and_closes_once() -> None:
+    """``run`` is the work, the commit, the hooks and the close in that order; ending the
+    unit of work again (the dependency's exit) does nothing more."""
+    session = _Session()
+    uow = UnitOfWork(session)  # type: ignore[arg-type]
+    uow.after_commit(lambda: session.calls.append("hook"))
+
+    def work(s: _Session) -> int:
+        s.calls.append("work")
+        return 42
+
+    assert uow.run(work) == 42  # type: ignore[arg-type]
+    uow.end(commit=True)
+    assert session.calls == ["work", "commit", "hook", "close"]
+
+
+def test_run_rolls_back_and_closes_when_the_work_raises_and_runs_no_hook() -> None:
+    session = _Session()
+    uow = UnitOfWork(session)  # type: ignore[arg-type]
+    uow.after_commit(lambda: session.calls.append("hook"))
+    with pytest.raises(ZeroDivisionError):
+        uow.run(lambda s: 1 / 0)
+    assert session.calls == ["rollback", "close"] and uow.closed
+
+
+def test_a_failed_commit_at_the_end_still_closes_the_session() -> None:
+    session = _Session(fail=True)
+    uow = UnitOfWork(session)  # type: ignore[arg-type]
+    with pytest.raises(RuntimeError):
+        uow.end(commit=True)
+    assert session.calls == ["close"]
 
 
 def test_a_failed_commit_or_a_rollback_runs_no_hook() -> None:
