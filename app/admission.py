@@ -22,6 +22,21 @@ import anyio
 from app.problems import Overloaded
 
 
+class Slot:
+    """One admitted request's hold on a slot; :meth:`release` gives it back once (in the
+    event loop: the semaphore is the loop's)."""
+
+    def __init__(self, free: anyio.Semaphore) -> None:
+        self._free = free
+        self.held = True
+
+    def release(self) -> None:
+        """Give the slot back; again, nothing."""
+        if self.held:
+            self.held = False
+            self._free.release()
+
+
 class Admission:
     """``slots`` requests at a time; a request waits at most ``wait`` s for one.
 
@@ -49,8 +64,9 @@ class Admission:
         return self.slots - self._free.value
 
     @asynccontextmanager
-    async def slot(self) -> AsyncIterator[None]:
-        """Hold one slot for the block; :class:`Overloaded` after ``wait`` s without one."""
+    async def slot(self) -> AsyncIterator[Slot]:
+        """Hold one slot for the block (or until its :meth:`Slot.release`);
+        :class:`Overloaded` after ``wait`` s without one."""
         self.waiting += 1
         try:
             with anyio.move_on_after(self.wait) as waited:
@@ -62,7 +78,8 @@ class Admission:
             raise Overloaded(f"all {self.slots} database connections stayed busy for "
                              f"{self.wait:g} s; try again in {self.retry_after} s",
                              retry_after=self.retry_after)
+        slot = Slot(self._free)
         try:
-            yield
+            yield slot
         finally:
-            self._free.release()
+            slot.release()

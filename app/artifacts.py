@@ -46,6 +46,14 @@ class Artifacts:
             raise
         return data
 
+    def kept(self, job_id: str, name: str) -> bytes | None:
+        """The stored artifact's bytes, or None when it has not been made."""
+        path = self._path(job_id, name)
+        try:
+            return path.read_bytes()
+        except FileNotFoundError:
+            return None
+
     def forget(self, job_id: str) -> None:
         """Remove a deleted job's artifacts."""
         folder = self._path(job_id, "x").parent

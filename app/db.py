@@ -10,7 +10,7 @@ from typing import Any
 
 from alembic import command
 from alembic.config import Config
-from sqlalchemy import Engine, create_engine, event, text
+from sqlalchemy import Engine, create_engine, event, make_url, text
 from sqlalchemy.orm import Session, sessionmaker
 from sqlalchemy.pool import NullPool
 
@@ -40,8 +40,8 @@ def make_engine(url: str, pool_size: int | None = None, pool_timeout: float = 10
     if pool_size is not None:
         pool.update(pool_size=pool_size, max_overflow=0)
     if url.startswith("sqlite"):
-        if url in ("sqlite://", "sqlite:///:memory:"):
-            pool = {}  # one in-memory database per connection: SQLAlchemy's own pool for it
+        if make_url(url).database in (None, "", ":memory:"):
+            pool = {}  # an in-memory database: SQLAlchemy's own pool for it
         engine = create_engine(url, connect_args={"check_same_thread": False, "timeout": 30},
                                **pool)
 
@@ -65,7 +65,7 @@ def ping(url: str, timeout: float) -> None:
         connect: dict[str, Any] = {"timeout": timeout}
     elif url.startswith("postgresql"):  # libpq counts whole seconds, at least 2
         connect = {"connect_timeout": max(2, math.ceil(timeout)),
-                   "options": f"-c statement_timeout={int(timeout * 1000)}"}
+                   "options": f"-c statement_timeout={max(1, int(timeout * 1000))}"}
     else:
         connect = {}
     engine = create_engine(url, poolclass=NullPool, connect_args=connect)

@@ -75,7 +75,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         anyio.to_thread.current_default_thread_limiter().total_tokens = settings.route_threads
         app.state.admission = Admission(settings.db_pool_size, settings.queue_seconds,
                                         settings.retry_after_seconds)
-        app.state.probes = anyio.CapacityLimiter(health.PROBE_THREADS)
+        app.state.probes = health.Probes()
         app.state.settings = settings
         app.state.db = Database(settings.sqlalchemy_url, settings.db_pool_size,
                                 settings.queue_seconds)

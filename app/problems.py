@@ -222,6 +222,11 @@ def install(app: FastAPI, retry_after: int = 1) -> None:
         headers = dict(exc.headers or {})
         if exc.status_code == 405:  # every route of the path, not just the first that matched
             headers["Allow"] = ", ".join(sorted(_allowed(request)))
+        if exc.status_code >= 500:
+            if exc.status_code == 503:
+                headers.setdefault("Retry-After", str(retry_after))
+            return _server_error(request, exc, exc.status_code, str(exc.detail),
+                                 str(exc.detail), headers)
         return _reply(request, exc.status_code, str(exc.detail), str(exc.detail),
                       headers=headers)
 

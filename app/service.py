@@ -344,14 +344,29 @@ def job_solver(job: JobRow) -> SolverOptions:
     return SolverOptions.model_validate(job.solver)
 
 
+def succeeded_job(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> JobRow:
+    """The tenant's succeeded job (404, or 409 while it has not succeeded), its result not
+    loaded."""
+    row = get_job(session, job_id, tenant)
+    if row.status != "succeeded":
+        raise Conflict(f"job {job_id!r} is {row.status}; results exist once it succeeded",
+                       "job_id")
+    return row
+
+
+def job_result_text(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> str:
+    """The stored result of a succeeded job as its JSON text (:meth:`Result.to_dict`), or
+    409 while it has not succeeded."""
+    row = succeeded_job(session, job_id, tenant)
+    if row.result is None:
+        raise Conflict(f"job {job_id!r} has no stored result", "job_id")
+    return row.result
+
+
 def job_result(session: Session, job_id: str, tenant: str = DEFAULT_TENANT) -> dict[str, Any]:
     """The stored result data of a succeeded job (:meth:`Result.to_dict`), or 409 while it
     is not."""
-    row = get_job(session, job_id, tenant)
-    if row.status != "succeeded" or row.result is None:
-        raise Conflict(f"job {job_id!r} is {row.status}; results exist once it succeeded",
-                       "job_id")
-    data: dict[str, Any] = json.loads(row.result)
+    data: dict[str, Any] = json.loads(job_result_text(session, job_id, tenant))
     return data
 
 

@@ -26,10 +26,14 @@ class UnitOfWork:
     Parameters
     ----------
     session : Session
+    release : callable, optional
+        Gives back the request's database slot (:mod:`app.admission`), called from the
+        event loop once the unit of work has ended (:func:`app.deps.run_unit`).
     """
 
-    def __init__(self, session: Session) -> None:
+    def __init__(self, session: Session, release: Callable[[], None] | None = None) -> None:
         self.session = session
+        self.release = release or (lambda: None)
         self._after: list[Callable[[], None]] = []
         self.closed = False
 

@@ -123,7 +123,12 @@ def _cell_job(api: str) -> dict[str, Any]:
 
 
 def _submit(api: str, job: dict[str, Any]) -> str:
-    r = httpx.post(f"{api}/jobs", json=job, timeout=30)
+    """Submit ``job``; a 503 (the service busy) is tried again after its Retry-After."""
+    for _ in range(60):
+        r = httpx.post(f"{api}/jobs", json=job, timeout=30)
+        if r.status_code != 503:
+            break
+        time.sleep(float(r.headers.get("retry-after", "1")))
     r.raise_for_status()
     return str(r.json()["id"])
 
@@ -193,8 +198,12 @@ class JobKeeper:
 
     async def watch(self, end: float) -> None:
         while time.monotonic() < end:
-            status = (await asyncio.to_thread(httpx.get, f"{self.api}/jobs/{self.current}",
-                                              timeout=30)).json()["status"]
+            r = await asyncio.to_thread(httpx.get, f"{self.api}/jobs/{self.current}",
+                                        timeout=30)
+            if r.status_code != 200:  # busy: ask again in a second
+                await asyncio.sleep(1.0)
+                continue
+            status = r.json()["status"]
             if status not in ("queued", "running"):
                 self.gaps += 1
                 self.current = await asyncio.to_thread(_submit, self.api, self.job)

@@ -31,7 +31,9 @@ def _embedded_worker(settings_data: dict[str, Any], name: str, parent: int) -> N
     from app.jobs.execution import work_loop
     signal.signal(signal.SIGTERM, lambda *_: os._exit(0))
     settings = Settings(**settings_data)
-    os.nice(settings.worker_nice)  # the pools it starts inherit it
+    # the pools and arms it starts come from its own fork server, started after this, so
+    # they run at its niceness too (the service's fork server stays at the service's)
+    os.nice(settings.worker_nice)
     work_loop(settings, name, parent=parent)
 
 

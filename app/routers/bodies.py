@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile
+from fastapi import APIRouter, Depends, File, Form, Query, Request, Response, UploadFile
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import PlainTextResponse
 from pydantic import ValidationError
@@ -184,6 +184,36 @@ def remove_fixture(session: SessionDep, tenant: TenantDep, body_id: str,
     return Response(status_code=204)
 
 
+async def read_mp_payload(request: Request, settings: SettingsDep, keep_valid: bool = False,
+                          type_from_label: bool = False) -> tuple[str, list[dict[str, Any]]]:
+    """The MP set's name and points from the request's body: a dependency, so FastAPI
+    reads and parses the body before it resolves the unit of work, and a slow client holds
+    none of the database's slots (:mod:`app.admission`)."""
+    kind = request.headers.get("content-type", "")
+    if kind.startswith("multipart/form-data"):
+        form = await request.form()
+        upload = form.get("file")
+        if not isinstance(upload, UploadFile) and not hasattr(upload, "read"):
+            raise Invalid("upload the CSV as the form field 'file'", "file")
+        data = await _read_capped(upload, settings.max_upload_bytes)  # type: ignore[arg-type]
+        name = str(form.get("name") or "mps")
+        points = await run_in_threadpool(read_mp_upload,
+                                         getattr(upload, "filename", "") or "mps.csv", data,
+                                         type_from_label, keep_valid)
+        return name, points
+    raw = await _read_body_capped(request, settings.max_json_bytes)
+    try:
+        payload = MPSetCreate.model_validate_json(raw)
+    except ValidationError as exc:
+        field, reason = first_error(exc.errors())
+        raise Invalid(f"expected JSON {{name, points}}: {reason}" if not field else reason,
+                      field or "body") from exc
+    return payload.name, payload.points
+
+
+MPPayloadDep = Annotated[tuple[str, list[dict[str, Any]]], Depends(read_mp_payload)]
+
+
 @router.post("/bodies/{body_id}/mp-sets", status_code=201, response_model=MPSetSummary,
              operation_id="create_mp_set",
              responses={**responses(NotFound, Invalid, TooLarge),
@@ -198,34 +228,13 @@ def remove_fixture(session: SessionDep, tenant: TenantDep, body_id: str,
                  "multipart/form-data": {"schema": {"type": "object", "properties": {
                      "file": {"type": "string", "format": "binary"},
                      "name": {"type": "string"}}, "required": ["file"]}}}}})
-async def post_mp_set(request: Request, session: SessionDep, settings: SettingsDep,
-                      tenant: TenantDep, response: Response, body_id: str,
-                      keep_valid: bool = False,
-                      type_from_label: bool = False) -> MPSetRow:
+async def post_mp_set(payload: MPPayloadDep, session: SessionDep, settings: SettingsDep,
+                      tenant: TenantDep, response: Response, body_id: str) -> MPSetRow:
     """Add MPs to a body, as JSON (``{"name", "points"}``) or as an upload (``file``: CSV,
     JSON or a QIF 3.0 plan, by its suffix). Every MP is validated; the error names each
     rejected row and why, and nothing is stored unless ``keep_valid`` is set.
     ``type_from_label`` takes the type from GM DES-style ids (S, T, X, V/Q)."""
-    kind = request.headers.get("content-type", "")
-    if kind.startswith("multipart/form-data"):
-        form = await request.form()
-        upload = form.get("file")
-        if not isinstance(upload, UploadFile) and not hasattr(upload, "read"):
-            raise Invalid("upload the CSV as the form field 'file'", "file")
-        data = await _read_capped(upload, settings.max_upload_bytes)  # type: ignore[arg-type]
-        name = str(form.get("name") or "mps")
-        points = await run_in_threadpool(read_mp_upload,
-                                         getattr(upload, "filename", "") or "mps.csv", data,
-                                         type_from_label, keep_valid)
-    else:
-        raw = await _read_body_capped(request, settings.max_json_bytes)
-        try:
-            payload = MPSetCreate.model_validate_json(raw)
-        except ValidationError as exc:
-            field, reason = first_error(exc.errors())
-            raise Invalid(f"expected JSON {{name, points}}: {reason}" if not field else reason,
-                          field or "body") from exc
-        name, points = payload.name, payload.points
+    name, points = payload
     row = await run_in_threadpool(create_mp_set, session, settings, body_id, name,
                                   points, tenant)
     response.headers["Location"] = f"/api/v1/mp-sets/{row.id}"

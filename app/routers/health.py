@@ -21,8 +21,7 @@ from app.settings import Settings
 
 router = APIRouter(tags=["health"])
 PROBE_THREADS = 2
-"""Threads for readiness probes (``app.state.probes``), apart from the routes': a probe
-stuck on a database that does not answer holds one until its connect timeout."""
+"""Threads for readiness checks (:class:`Probes`), apart from the routes'."""
 
 
 @router.get("/healthz", operation_id="healthz")
@@ -31,18 +30,36 @@ async def healthz() -> dict[str, str]:
     return {"status": "ok"}
 
 
-async def _passes(check: Callable[[], object], timeout: float,
-                  limiter: anyio.CapacityLimiter) -> bool:
-    """Whether ``check()`` returns a true value (None counts) within ``timeout`` s, run in
-    a probe thread; one that raises or takes longer fails."""
-    with anyio.move_on_after(timeout):
-        try:
-            answer = await anyio.to_thread.run_sync(check, limiter=limiter,
-                                                    abandon_on_cancel=True)
-        except Exception:
+class Probes:
+    """The readiness checks' threads (apart from the routes'): a check whose thread from an
+    earlier probe still runs (a database that accepted the connection and then stopped
+    answering) fails at once rather than starting another thread."""
+
+    def __init__(self) -> None:
+        self.limiter = anyio.CapacityLimiter(PROBE_THREADS)
+        self.running: set[str] = set()
+
+    async def passes(self, name: str, check: Callable[[], object], timeout: float) -> bool:
+        """Whether ``check()`` returns a true value (None counts) within ``timeout`` s; one
+        that raises, takes longer or is still running from an earlier probe fails."""
+        if name in self.running:
             return False
-        return answer is None or bool(answer)
-    return False
+
+        def run() -> object:
+            try:
+                return check()
+            finally:
+                self.running.discard(name)
+
+        self.running.add(name)
+        with anyio.move_on_after(timeout):
+            try:
+                answer = await anyio.to_thread.run_sync(run, limiter=self.limiter,
+                                                        abandon_on_cancel=True)
+            except Exception:
+                return False
+            return answer is None or bool(answer)
+        return False
 
 
 @router.get("/readyz", operation_id="readyz", responses={503: {"description": "not ready"}})
@@ -53,10 +70,17 @@ async def readyz(request: Request) -> JSONResponse:
     settings: Settings = request.app.state.settings
     runner: Runner = request.app.state.runner
     admission: Admission = request.app.state.admission
-    limiter: anyio.CapacityLimiter = request.app.state.probes
+    probes: Probes = request.app.state.probes
     url, timeout = request.app.state.db.url, settings.ready_timeout
-    checks = {"database": await _passes(lambda: ping(url, timeout), timeout, limiter),
-              "runner": await _passes(runner.healthy, timeout, limiter)}
+    checks: dict[str, bool] = {}
+
+    async def check(name: str, call: Callable[[], object]) -> None:
+        checks[name] = await probes.passes(name, call, timeout)
+
+    async with anyio.create_task_group() as both:  # at the same time: one timeout in all
+        both.start_soon(check, "database", lambda: ping(url, timeout))
+        both.start_soon(check, "runner", runner.healthy)
+    checks = {"database": checks["database"], "runner": checks["runner"]}
     ok = all(checks.values())
     return JSONResponse({"status": "ready" if ok else "not ready", **checks,
                          "requests": {"slots": admission.slots, "in_use": admission.in_use,

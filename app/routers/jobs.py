@@ -2,12 +2,18 @@
 
 from __future__ import annotations
 
+import json
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from fastapi import APIRouter, Header, Query, Response
 from fastapi.concurrency import run_in_threadpool
+from fastapi.encoders import jsonable_encoder
 from fastapi.responses import HTMLResponse, PlainTextResponse
+from pydantic import TypeAdapter
+from sqlalchemy.orm import Session
 
+from app.artifacts import Artifacts
 from app.deps import (
     ArtifactsDep,
     RunnerDep,
@@ -16,6 +22,7 @@ from app.deps import (
     StoreDep,
     TenantDep,
     UnitOfWorkDep,
+    run_unit,
 )
 from app.jobs.queue import cancel
 from app.jobs.runner import hand_to_runner
@@ -28,11 +35,16 @@ from app.service import (
     job_config,
     job_inputs,
     job_result,
+    job_result_text,
     submit_job,
+    succeeded_job,
 )
 from app.service import list_jobs as list_stored_jobs
+from app.storage import MeshStore
+from app.unit_of_work import UnitOfWork
 from planner.config import PlanConfig
 from planner.errors import InputError
+from planner.geometry.scene import Scene
 from planner.pipeline.kinds import Result
 from planner.pipeline.load import load_result
 from planner.points import MPSet
@@ -42,6 +54,13 @@ if TYPE_CHECKING:
     from planner.io.dmis import DmisOptions
 
 router = APIRouter(tags=["jobs"])
+_JSON_OBJECT = TypeAdapter(dict[str, Any])
+
+
+def _json_bytes(data: dict[str, Any]) -> bytes:
+    """``data`` as FastAPI would answer it (pydantic's JSON: NaN as null), made in a worker
+    thread: a plan of megabytes serialised in the event loop stalled every other request."""
+    return _JSON_OBJECT.dump_json(data)
 
 
 @router.post("/jobs", status_code=202, response_model=JobRead, operation_id="create_job",
@@ -72,8 +91,8 @@ async def list_jobs(uow: UnitOfWorkDep, tenant: TenantDep, status: JobStatus | N
                     offset: Annotated[int, Query(ge=0, le=1_000_000_000)] = 0
                     ) -> Page[JobRead]:
     """Jobs, newest first, optionally with one status."""
-    return await run_in_threadpool(  # polled too: one thread hop, as read_job
-        uow.run, lambda s: list_stored_jobs(s, tenant, status, limit, offset))
+    return await run_unit(  # polled too: one thread hop, as read_job
+        uow, lambda s: list_stored_jobs(s, tenant, status, limit, offset))
 
 
 @router.get("/jobs/{job_id}", response_model=JobRead, operation_id="get_job",
@@ -82,8 +101,7 @@ async def read_job(uow: UnitOfWorkDep, tenant: TenantDep, job_id: str) -> JobRea
     """A job's status, stage, progress, timings and error."""
     # the route clients poll: its read, its answer's validation and the unit of work's end
     # in one thread hop (a sync route takes three)
-    return await run_in_threadpool(
-        uow.run, lambda s: JobRead.model_validate(get_job(s, job_id, tenant)))
+    return await run_unit(uow, lambda s: JobRead.model_validate(get_job(s, job_id, tenant)))
 
 
 @router.post("/jobs/{job_id}/cancel", response_model=JobRead, operation_id="cancel_job",
@@ -96,38 +114,33 @@ def cancel_job(session: SessionDep, tenant: TenantDep, job_id: str) -> JobRow:
     return get_job(session, job_id, tenant)
 
 
-@router.get("/jobs/{job_id}/plan", operation_id="get_job_plan",
-            responses=responses(NotFound, Conflict))
-def read_plan(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, Any]:
+@router.get("/jobs/{job_id}/plan", operation_id="get_job_plan", response_model=None,
+            responses={200: {"content": {"application/json": {"schema": {"type": "object"}}},
+                             "description": "the plan"}, **responses(NotFound, Conflict)})
+async def read_plan(uow: UnitOfWorkDep, tenant: TenantDep, job_id: str) -> Response:
     """The optimised plan and the baseline, every move (``PlanResult`` as JSON)."""
-    return job_result(session, job_id, tenant)
+    text = await run_unit(uow, lambda s: job_result_text(s, job_id, tenant))
+    return Response(await run_in_threadpool(_json_bytes, json.loads(text)),
+                    media_type="application/json")
 
 
-def _program_inputs(session: SessionDep, tenant: str, job_id: str
-                    ) -> tuple[Result, MPSet, PlanConfig, DmisOptions]:
-    """What a job's DMIS programs are written from: its result, MPs, configuration, and
-    the options naming the program after the job (404, or 409 while not succeeded)."""
+def _program_inputs(session: Session, tenant: str, job_id: str
+                    ) -> tuple[dict[str, Any], MPSet, PlanConfig, DmisOptions]:
+    """What a job's DMIS programs are written from: its result's data, MPs, configuration,
+    and the options naming the program after the job (404, or 409 while not succeeded)."""
     from planner.io.dmis import DmisOptions
     data = job_result(session, job_id, tenant)
     job = get_job(session, job_id, tenant)
     mps = MPSet(get_mp_set(session, job.mp_set_id, tenant).points)
-    return (load_result(data), mps, job_config(job),
-            DmisOptions(program_name=f"JOB_{job_id[:12]}"))
+    return data, mps, job_config(job), DmisOptions(program_name=f"JOB_{job_id[:12]}")
 
 
-@router.get("/jobs/{job_id}/program.dms", operation_id="get_job_program",
-            response_class=PlainTextResponse, responses={
-                200: {"content": {"text/plain": {}}, "description": "the DMIS program"},
-                **responses(NotFound, Conflict, Invalid)})
-def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
-                 machine: Annotated[str | None, Query(max_length=64)] = None
-                 ) -> PlainTextResponse:
-    """The optimised plan as a DMIS 5.x program (``text/plain``, with a file name). A
-    cell's job has one per machine: name it with ``machine`` (``programs.zip`` has all)."""
+def _program(inputs: tuple[dict[str, Any], MPSet, PlanConfig, DmisOptions],
+             machine: str | None) -> str:
     from planner.cell import IdleMachineError
-    result, mps, config, options = _program_inputs(session, tenant, job_id)
+    data, mps, config, options = inputs
     try:
-        text = result.program(mps, config, machine, options)
+        return load_result(data).program(mps, config, machine, options)
     except InputError as exc:
         raise Invalid(exc.reason + (" (?machine=NAME), or get programs.zip"
                                     if machine is None else ""), "machine") from exc
@@ -135,6 +148,19 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
         raise NotFound(str(exc.args[0]), "machine") from exc
     except IdleMachineError as exc:
         raise Conflict(str(exc), "machine") from exc
+
+
+@router.get("/jobs/{job_id}/program.dms", operation_id="get_job_program",
+            response_class=PlainTextResponse, responses={
+                200: {"content": {"text/plain": {}}, "description": "the DMIS program"},
+                **responses(NotFound, Conflict, Invalid)})
+async def read_program(uow: UnitOfWorkDep, tenant: TenantDep, job_id: str,
+                       machine: Annotated[str | None, Query(max_length=64)] = None
+                       ) -> PlainTextResponse:
+    """The optimised plan as a DMIS 5.x program (``text/plain``, with a file name). A
+    cell's job has one per machine: name it with ``machine`` (``programs.zip`` has all)."""
+    inputs = await run_unit(uow, lambda s: _program_inputs(s, tenant, job_id))
+    text = await run_in_threadpool(_program, inputs, machine)
     filename = f"probepath-{job_id}" + (f"-{machine}" if machine else "") + ".dms"
     return PlainTextResponse(text, headers={
         "Content-Disposition": f'attachment; filename="{filename}"'})
@@ -145,62 +171,83 @@ def read_program(session: SessionDep, tenant: TenantDep, job_id: str,
                 200: {"content": {"application/zip": {}},
                       "description": "every machine's DMIS program"},
                 **responses(NotFound, Conflict)})
-def read_programs(session: SessionDep, tenant: TenantDep, job_id: str) -> Response:
+async def read_programs(uow: UnitOfWorkDep, tenant: TenantDep, job_id: str) -> Response:
     """Every machine's DMIS program in one zip: ``<machine>.dms`` for a cell's job,
     ``program.dms`` for one machine's."""
     from planner.io.outputs import zip_texts
-    result, mps, config, options = _program_inputs(session, tenant, job_id)
-    payload = zip_texts(result.programs(mps, config, options))
+    data, mps, config, options = await run_unit(
+        uow, lambda s: _program_inputs(s, tenant, job_id))
+    payload = await run_in_threadpool(
+        lambda: zip_texts(load_result(data).programs(mps, config, options)))
     return Response(payload, media_type="application/zip", headers={
         "Content-Disposition": f'attachment; filename="probepath-{job_id}.zip"'})
+
+
+def _stored_or_inputs(session: Session, store: MeshStore, artifacts: Artifacts,
+                      tenant: str, job_id: str, name: str
+                      ) -> bytes | tuple[Result, Scene, MPSet]:
+    """A succeeded job's artifact ``name`` when it is kept, else what renders it (404, or
+    409 while the job has not succeeded)."""
+    succeeded_job(session, job_id, tenant)
+    kept = artifacts.kept(job_id, name)
+    return kept if kept is not None else job_inputs(session, store, tenant, job_id)
+
+
+async def _artifact(uow: UnitOfWork, store: MeshStore, artifacts: Artifacts, tenant: str,
+                    job_id: str, name: str,
+                    render: Callable[[Result, Scene, MPSet], bytes]) -> bytes:
+    """The kept artifact, or rendered from the job's inputs once the request's unit of
+    work has ended (no connection or slot held while matplotlib draws)."""
+    got = await run_unit(uow, lambda s: _stored_or_inputs(s, store, artifacts, tenant,
+                                                          job_id, name))
+    if isinstance(got, bytes):
+        return got
+    return await run_in_threadpool(artifacts.get_or_make, job_id, name, lambda: render(*got))
 
 
 @router.get("/jobs/{job_id}/report.html", operation_id="get_job_report",
             response_class=HTMLResponse, responses={
                 200: {"content": {"text/html": {}}, "description": "the report"},
                 **responses(NotFound, Conflict)})
-def read_report(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
-                tenant: TenantDep, job_id: str) -> HTMLResponse:
+async def read_report(uow: UnitOfWorkDep, store: StoreDep, artifacts: ArtifactsDep,
+                      tenant: TenantDep, job_id: str) -> HTMLResponse:
     """A one-page report: Table 4 against the baseline, gap, pictures, MPs left out."""
-    def make() -> bytes:
-        result, body, mps = job_inputs(session, store, tenant, job_id)
-        return result.report(body, mps, title=f"probepath job {job_id}").encode()
-
-    job_result(session, job_id, tenant)  # 404 / 409 before anything is rendered or read
-    return HTMLResponse(artifacts.get_or_make(job_id, "report.html", make))
+    title = f"probepath job {job_id}"
+    return HTMLResponse(await _artifact(
+        uow, store, artifacts, tenant, job_id, "report.html",
+        lambda result, body, mps: result.report(body, mps, title=title).encode()))
 
 
 @router.get("/jobs/{job_id}/picture.png", operation_id="get_job_picture",
             response_class=Response, responses={
                 200: {"content": {"image/png": {}}, "description": "a picture"},
                 **responses(NotFound, Conflict)})
-def read_picture(session: SessionDep, store: StoreDep, artifacts: ArtifactsDep,
-                 tenant: TenantDep, job_id: str,
-                 view: Literal["side", "top", "front", "iso"] = "side") -> Response:
+async def read_picture(uow: UnitOfWorkDep, store: StoreDep, artifacts: ArtifactsDep,
+                       tenant: TenantDep, job_id: str,
+                       view: Literal["side", "top", "front", "iso"] = "side") -> Response:
     """The body, MPs and path from a standard view, as PNG."""
-    def make() -> bytes:
-        result, body, mps = job_inputs(session, store, tenant, job_id)
-        return result.picture(body, mps, view)
-
-    job_result(session, job_id, tenant)
-    return Response(artifacts.get_or_make(job_id, f"{view}.png", make), media_type="image/png")
+    return Response(await _artifact(
+        uow, store, artifacts, tenant, job_id, f"{view}.png",
+        lambda result, body, mps: result.picture(body, mps, view)), media_type="image/png")
 
 
-@router.get("/jobs/{job_id}/scene.json", operation_id="get_job_scene",
-            responses=responses(NotFound, Conflict))
-def read_scene(session: SessionDep, store: StoreDep, tenant: TenantDep,
-               job_id: str) -> dict[str, Any]:
+@router.get("/jobs/{job_id}/scene.json", operation_id="get_job_scene", response_model=None,
+            responses={200: {"content": {"application/json": {"schema": {"type": "object"}}},
+                             "description": "the scene"}, **responses(NotFound, Conflict)})
+async def read_scene(uow: UnitOfWorkDep, store: StoreDep, tenant: TenantDep,
+                     job_id: str) -> Response:
     """What the 3D view draws: the body decimated for display, MPs, path legs, rotations."""
-    result, body, mps = job_inputs(session, store, tenant, job_id)
-    return result.scene_data(body, mps)
+    result, body, mps = await run_unit(uow, lambda s: job_inputs(s, store, tenant, job_id))
+    payload = await run_in_threadpool(lambda: _json_bytes(result.scene_data(body, mps)))
+    return Response(payload, media_type="application/json")
 
 
 @router.get("/jobs/{job_id}/view", operation_id="get_job_view", response_class=HTMLResponse,
             responses={200: {"content": {"text/html": {}}, "description": "the 3D view"},
                        **responses(NotFound, Conflict)})
-def read_view(session: SessionDep, tenant: TenantDep, job_id: str) -> HTMLResponse:
+async def read_view(uow: UnitOfWorkDep, tenant: TenantDep, job_id: str) -> HTMLResponse:
     """The interactive 3D view of a finished job (orbit and zoom with the mouse)."""
-    job_result(session, job_id, tenant)
+    await run_unit(uow, lambda s: succeeded_job(s, job_id, tenant))
     return HTMLResponse(VIEW_PAGE.replace("{job}", job_id))
 
 
@@ -221,7 +268,10 @@ table { border-collapse: collapse; } td, th { border: 1px solid #ddd; padding: 2
 
 @router.get("/jobs/{job_id}/summary", operation_id="get_job_summary",
             responses=responses(NotFound, Conflict))
-def read_summary(session: SessionDep, tenant: TenantDep, job_id: str) -> dict[str, Any]:
+async def read_summary(uow: UnitOfWorkDep, tenant: TenantDep, job_id: str) -> dict[str, Any]:
     """Table-4 metrics of the plan and the baseline, improvement rates, gap, stage times
     (a cell's: the makespan, the splits tried and each machine's)."""
-    return load_result(job_result(session, job_id, tenant)).figures()
+    data = await run_unit(uow, lambda s: job_result(s, job_id, tenant))
+    figures: dict[str, Any] = await run_in_threadpool(
+        lambda: jsonable_encoder(load_result(data).figures()))
+    return figures

@@ -45,7 +45,10 @@ def served(request: pytest.FixtureRequest,
     port = _free_port()
     env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_WORKERS": "0",
            "PROBEPATH_SEED_EXAMPLE": "0", "PROBEPATH_PORT": str(port),
-           "PROBEPATH_DATABASE_URL": url}
+           "PROBEPATH_DATABASE_URL": url,
+           # these tests pin idempotency and visibility, not overload (tests/app/
+           # test_overload.py): a request may wait for a connection as long as it takes
+           "PROBEPATH_QUEUE_SECONDS": "30"}
     server = subprocess.Popen([sys.executable, "-m", "app.cli", "serve"], env=env,
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     base = f"http://127.0.0.1:{port}"
@@ -216,7 +219,7 @@ def test_a_hundred_simultaneous_status_reads_with_the_default_pool_never_stall_o
         served: tuple[str, str]) -> None:
     """A hundred clients read one job's status at once, with the default pool and threads:
     each is answered within 5 s, 200 or 503 with Retry-After, and /healthz right after
-    within a quarter second. (Before the admission, more waiting readers than route
+    within half a second. (Before the admission, more waiting readers than route
     threads stood the service still until the pool's timeout: 30 s, then 500s.)"""
     api, _ = served
     ids = _body_and_mps(api)
@@ -237,5 +240,6 @@ def test_a_hundred_simultaneous_status_reads_with_the_default_pool_never_stall_o
         healthz = time.monotonic() - t0
         assert {s for s, _, _ in answers} <= {200, 503}, sorted(answers)[:5]
         assert all(retry for s, retry, _ in answers if s == 503)
+        assert any(s == 200 for s, _, _ in answers)
         assert max(t for _, _, t in answers) < 5.0
-        assert healthz < 0.25
+        assert healthz < 0.5

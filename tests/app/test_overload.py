@@ -3,18 +3,23 @@ the log. Each answer is 200 or a quick 503 with Retry-After, never a 500 or a lo
 
 from __future__ import annotations
 
+import json
 import logging
+import socket
 import threading
 import time
+from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
 
+import httpx
 import pytest
 from fastapi.testclient import TestClient
 from pydantic import ValidationError
 
 from app.main import create_app
 from app.settings import Settings
-from tests.app.conftest import add_mps, upload_body
+from tests.app.conftest import MPS, add_mps, upload_body
 
 POOL, THREADS, WAIT = 2, 3, 1.0
 SLACK = 2.0  # seconds past the wait that scheduling on two shared cores may add
@@ -57,13 +62,17 @@ def test_twenty_concurrent_readers_on_a_pool_of_two_are_served_or_refused_fast(
     thread while the two holding one waited for a thread to validate their answer: each
     round stood still for the pool's timeout and ended in 500s.)"""
     with TestClient(create_app(tight)) as client:
-        path = f"/api/v1/jobs/{_job(client)}"
-        for _ in range(3):
-            answers = _read_together(client, path, 20)
-            assert {s for s, _, _ in answers} <= {200, 503}, answers
-            assert all(retry for s, retry, _ in answers if s == 503), answers
-            assert max(t for _, _, t in answers) < WAIT + SLACK, answers
-            assert any(s == 200 for s, _, _ in answers), answers
+        job = _job(client)
+        body = client.get(f"/api/v1/jobs/{job}").json()["body_id"]
+        # a sync route (its read, its answer's validation and its commit: three thread
+        # hops) and the polled one (one hop)
+        for path in (f"/api/v1/bodies/{body}", f"/api/v1/jobs/{job}"):
+            for _ in range(3):
+                answers = _read_together(client, path, 20)
+                assert {s for s, _, _ in answers} <= {200, 503}, answers
+                assert all(retry for s, retry, _ in answers if s == 503), answers
+                assert max(t for _, _, t in answers) < WAIT + SLACK, answers
+                assert any(s == 200 for s, _, _ in answers), answers
 
 
 def test_healthz_answers_and_reads_get_a_quick_503_while_every_connection_is_held(
@@ -93,6 +102,83 @@ def test_healthz_answers_and_reads_get_a_quick_503_while_every_connection_is_hel
         assert any(rec.exc_info and type(rec.exc_info[1]).__name__ == "TimeoutError"
                    for rec in caplog.records), "the pool's timeout was not logged"
         assert client.get(path).status_code == 200
+
+
+def test_with_every_slot_taken_a_request_is_refused_after_the_wait_without_a_connection(
+        tight: Settings, caplog: pytest.LogCaptureFixture) -> None:
+    """Both database slots held (two slow requests): the next request waits the queue's
+    bound, is answered 503 with Retry-After, never checks out a connection, and leaves one
+    WARNING line naming the refusal; once the slots are back it is served."""
+    from sqlalchemy import event
+
+    with TestClient(create_app(tight)) as client:
+        path = f"/api/v1/jobs/{_job(client)}"
+        app = client.app
+        free = app.state.admission._free  # type: ignore[attr-defined]  # the slots themselves
+        checkouts: list[int] = []
+        event.listen(app.state.db.engine, "checkout",  # type: ignore[attr-defined]
+                     lambda *_: checkouts.append(1))
+        for _ in range(POOL):
+            client.portal.call(free.acquire)  # type: ignore[union-attr]
+        try:
+            t0 = time.monotonic()
+            r = client.get(path, headers={"X-Request-ID": "queued-1"})
+            waited = time.monotonic() - t0
+        finally:
+            for _ in range(POOL):
+                client.portal.call(free.release)  # type: ignore[union-attr]
+        assert r.status_code == 503 and r.headers["retry-after"] == "1"
+        assert WAIT * 0.9 <= waited < WAIT + SLACK
+        assert checkouts == []
+        refusals = [rec for rec in caplog.records if "queued-1" in rec.getMessage()]
+        assert [rec.levelno for rec in refusals] == [logging.WARNING]
+        assert "Overloaded" in refusals[0].getMessage()
+        assert client.get(path).status_code == 200
+
+
+@contextmanager
+def _serving(settings: Settings) -> Iterator[tuple[str, int]]:
+    """(host, port) of the app served by uvicorn in a thread of this process: real HTTP,
+    so a client can send a body as slowly as it likes (TestClient reads it whole first)."""
+    import uvicorn
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = int(s.getsockname()[1])
+    server = uvicorn.Server(uvicorn.Config(create_app(settings), host="127.0.0.1", port=port,
+                                           log_level="warning"))
+    thread = threading.Thread(target=server.run, daemon=True)
+    thread.start()
+    try:
+        deadline = time.monotonic() + 30
+        while not server.started and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert server.started, "uvicorn did not start"
+        yield "127.0.0.1", port
+    finally:
+        server.should_exit = True
+        thread.join(30)
+
+
+def test_a_slow_upload_of_mps_holds_no_database_slot(tight: Settings) -> None:
+    """While a client sends an MP set's JSON body slowly, a pool of one still serves other
+    readers at once: the body is read before the request takes its slot (it took the slot
+    first, and the reader got 503 after the queue's wait)."""
+    one = tight.model_copy(update={"db_pool_size": 1, "route_threads": 2})
+    with TestClient(create_app(one)) as client:
+        body = upload_body(client)
+    with _serving(one) as (host, port):
+        payload = json.dumps({"name": "slow", "points": MPS}).encode()
+        with socket.create_connection((host, port), timeout=30) as slow:
+            slow.sendall(f"POST /api/v1/bodies/{body}/mp-sets HTTP/1.1\r\nHost: {host}\r\n"
+                         f"Content-Type: application/json\r\nContent-Length: {len(payload)}"
+                         f"\r\n\r\n".encode() + payload[:10])
+            time.sleep(0.3)  # the request is in, its body not
+            t0 = time.monotonic()
+            r = httpx.get(f"http://{host}:{port}/api/v1/bodies/{body}", timeout=30)
+            assert r.status_code == 200 and time.monotonic() - t0 < WAIT
+            slow.sendall(payload[10:])
+            assert slow.recv(64).startswith(b"HTTP/1.1 201")
 
 
 def test_a_5xx_is_logged_with_its_exception_route_and_request_id(
