@@ -132,6 +132,19 @@ def test_a_malformed_api_key_setting_refuses_to_start_naming_it(tmp_path: Path,
     assert "Traceback" not in done.stderr
 
 
+def test_a_pool_as_large_as_the_route_threads_refuses_to_start_naming_both(
+        tmp_path: Path) -> None:
+    """PROBEPATH_DB_POOL_SIZE not below PROBEPATH_ROUTE_THREADS could stall the service
+    again (app/admission.py): `serve` exits with status 2 naming both, before it listens."""
+    env = {**os.environ, "PROBEPATH_DATA_DIR": str(tmp_path), "PROBEPATH_WORKERS": "0",
+           "PROBEPATH_DB_POOL_SIZE": "40", "PROBEPATH_ROUTE_THREADS": "40"}
+    done = subprocess.run([str(SCRIPT), "serve"], capture_output=True, text=True, timeout=60,
+                          env=env)
+    assert done.returncode == 2, done.stderr
+    assert "PROBEPATH_ROUTE_THREADS (40) must exceed PROBEPATH_DB_POOL_SIZE (40)" in done.stderr
+    assert "Traceback" not in done.stderr
+
+
 def test_api_keys_are_checked_when_the_settings_are_read() -> None:
     """A good entry gives its tenant; a digest that is not 64 hex digits is refused."""
     from pydantic import ValidationError
