@@ -9,8 +9,6 @@ from pathlib import Path
 from typing import Literal, Self
 
 from pydantic import (
-    BaseModel,
-    ConfigDict,
     Field,
     ValidationError,
     field_validator,
@@ -18,6 +16,9 @@ from pydantic import (
 )
 
 from planner.errors import InputError, first_error
+from planner.probe_config import DEFAULT_BUILDS, ProbeBuild, RackConfig
+from planner.probe_config import FrozenModel as _Model
+from planner.probe_config import ProbeConfig as ProbeConfig  # re-exported: its old home
 
 
 def read_table(path: str | Path, field: str) -> dict[str, object]:
@@ -56,44 +57,6 @@ class CollisionMode(StrEnum):
     """Free only when both tests say so."""
 
 
-class _Model(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
-
-
-class ProbeConfig(_Model):
-    """An indexing head (PH10M-like) carrying a touch probe and a straight stylus.
-
-    Lengths in mm, angles in degrees. The stylus direction of head angles (A, B)
-    is ``(sin A sin B, -sin A cos B, -cos A)``: A0 points down (-Z), A90B0 points
-    to -Y, A90B90 to +X.
-    """
-
-    a_min: float = Field(0.0, ge=0, le=180)
-    a_max: float = Field(105.0, ge=0, le=180)
-    b_min: float = Field(-180.0, ge=-180, le=180)
-    b_max: float = Field(180.0, ge=-180, le=180)
-    index_step: float = Field(7.5, gt=0, le=90)
-    stylus_length: float = Field(50.0, gt=0, description="tip centre to probe body")
-    tip_diameter: float = Field(4.0, gt=0)
-    stylus_diameter: float = Field(2.5, gt=0, description="stem diameter")
-    body_diameter: float = Field(13.5, gt=0, description="probe body (e.g. TP20)")
-    body_length: float = Field(40.0, gt=0)
-    head_diameter: float = Field(48.0, gt=0, description="indexing head housing")
-    head_length: float = Field(60.0, ge=0)
-    max_touch_angle: float = Field(45.0, ge=0, lt=90,
-                                   description="largest angle between stylus and -normal")
-
-    @model_validator(mode="after")
-    def _check_ranges(self) -> Self:
-        if self.a_max < self.a_min:
-            raise ValueError("a_max is smaller than a_min")
-        if self.b_max < self.b_min:
-            raise ValueError("b_max is smaller than b_min")
-        if self.stylus_diameter > self.tip_diameter:
-            raise ValueError("stylus_diameter is larger than tip_diameter")
-        return self
-
-
 class MachineKind(StrEnum):
     """How the indexing head is carried."""
 
@@ -114,6 +77,7 @@ class PartClearances(_Model):
     tip: float = Field(4.0, ge=0, description="tip centre to the body (D0)")
     stem: float = Field(2.0, ge=0)
     probe_body: float = Field(3.0, ge=0)
+    extension: float = Field(3.0, ge=0)
     head: float = Field(5.0, ge=0)
     ram: float = Field(10.0, ge=0)
     touch: float = Field(0.5, ge=0, description="parts entering a feature during its touches")
@@ -345,6 +309,11 @@ class PlanConfig(_Model):
                                "(A0 at any B is one direction, though each (A, B) is its own "
                                "SNSDEF; raise it for fewer directions at some time)")
     probe: ProbeConfig = ProbeConfig()
+    probes: tuple[ProbeBuild, ...] = Field(
+        DEFAULT_BUILDS, min_length=1, max_length=8, description="the probe builds of the "
+        "rack, on probe's head; the first is on at home and measures every MP it can, each "
+        "next one what those before it could not (one build: the single probe of the paper)")
+    rack: RackConfig = RackConfig()
     machine: MachineConfig = MachineConfig()
     cell: CellConfig | None = Field(
         None, description="two machines measuring together: their list or a preset, and "
@@ -363,6 +332,34 @@ class PlanConfig(_Model):
             return {"preset": value}
         return value
 
+    def for_build(self, build: ProbeBuild | str) -> PlanConfig:
+        """This configuration with one build on: ``probe`` carries it, ``probes`` holds it
+        alone (what one stretch of a program is planned with).
+
+        Raises
+        ------
+        KeyError
+            When no build has that name.
+        """
+        if isinstance(build, str):
+            build = self.build_named(build)
+        return self.model_copy(update={"probe": build.on(self.probe), "probes": (build,)})
+
+    def build_named(self, name: str | None) -> ProbeBuild:
+        """The build called ``name`` (None: the first, on at home).
+
+        Raises
+        ------
+        KeyError
+        """
+        if name is None:
+            return self.probes[0]
+        for build in self.probes:
+            if build.name == name:
+                return build
+        raise KeyError(f"no probe build {name!r} (the builds: "
+                       f"{', '.join(b.name for b in self.probes)})")
+
     @property
     def max_local_length(self) -> float:
         """Longest local path, mm: a path longer than ``max_local_time * speed`` is A_inf."""
@@ -378,6 +375,15 @@ class PlanConfig(_Model):
                              "orientation leaning more may measure")
         if sum(c * c for c in self.home_normal) == 0:
             raise ValueError("home_normal is zero")
+        names = [b.name for b in self.probes]
+        if len(set(names)) < len(names):
+            raise ValueError(f"the probe builds' names must differ ({', '.join(names)})")
+        for k, build in enumerate(self.probes):
+            try:
+                build.on(self.probe)
+            except ValidationError as exc:
+                raise ValueError(f"probes.{k} ({build.name}): "
+                                 f"{exc.errors()[0]['msg']}") from exc
         if self.safety_distance - self.probe.tip_diameter / 2 < self.min_approach:
             raise ValueError("safety_distance (d) minus the tip radius must be at least "
                              "min_approach: the ball needs that much room to touch from the "

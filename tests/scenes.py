@@ -138,3 +138,17 @@ def wall_and_pocket() -> Body:
                    rectangle((190, 20, 0), (0, 25, 0), (0, 0, 20)),
                    rectangle((160, 20, 20), (30, 0, 0), (0, 25, 0)))
 
+
+
+def plate_with_well(depth: float = 150.0, width: float = 80.0) -> Body:
+    """A plate z = 0 over x in [0, 300], y in [-100, 100] with a square well's four walls
+    standing on it: ``width`` mm inside, around (140, 0), ``depth`` mm high. Its floor is
+    too deep for the head and ram to follow a straight stylus down (the pivot is 90 mm
+    behind the tip); an extension bar puts them above its rim."""
+    lo, hi = 140.0 - width / 2, 140.0 + width / 2
+    h = width / 2
+    return combine(rectangle((0, -100, 0), (300, 0, 0), (0, 200, 0)),
+                   rectangle((lo, -h, 0), (width, 0, 0), (0, 0, depth)),
+                   rectangle((lo, h, 0), (width, 0, 0), (0, 0, depth)),
+                   rectangle((lo, -h, 0), (0, width, 0), (0, 0, depth)),
+                   rectangle((hi, -h, 0), (0, width, 0), (0, 0, depth)))

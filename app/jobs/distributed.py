@@ -61,6 +61,8 @@ def distributed_runner(broker_url: str, context: dict[str, Any],
     """
 
     def run(chunks: list[Any], points: FloatArray, normals: FloatArray) -> Iterator[ChunkResult]:
+        if not chunks:  # nothing to hand out (Redis refuses an RPUSH of no values)
+            return
         r = redis.Redis.from_url(broker_url)
         tag = uuid.uuid4().hex
         ctx, todo, done, taken = _keys(tag)

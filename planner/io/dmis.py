@@ -8,7 +8,7 @@ its measurement block.
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -41,6 +41,9 @@ class DmisOptions:
         ``goto`` also writes a GOTO to each touch's pre-hit point (which the CMM otherwise
         derives from the PTMEAS vector and APPRCH).
     program_name : str
+    change_macro : str or None
+        A probe change also writes ``CALL/M(<change_macro>),'FROM','TO'`` before its
+        ``SNSLCT`` (the cell's own macro that puts a build away and picks another up).
     """
 
     precision: int = 3
@@ -49,6 +52,7 @@ class DmisOptions:
     feedrate_percent: float = 50.0
     touches: Literal["ptmeas", "goto"] = "ptmeas"
     program_name: str = "PROBEPATH"
+    change_macro: str | None = None
 
 
 def labels_for(ids: list[str]) -> dict[str, str]:
@@ -74,11 +78,19 @@ def labels_for(ids: list[str]) -> dict[str, str]:
     return out
 
 
-def sensor_label(angles: tuple[float, float]) -> str:
-    """``A7.5B-90`` style label of a head orientation (as the S(...) name)."""
+def sensor_label(angles: tuple[float, float], build: str | None = None) -> str:
+    """``A7P5BM90`` style label of a head orientation (as the S(...) name), after its
+    build's name when given.
+
+    Examples
+    --------
+    >>> sensor_label((7.5, -90.0)), sensor_label((90.0, 0.0), "ext200")
+    ('A7P5BM90', 'EXT200_A90B0')
+    """
     def fmt(v: float) -> str:
         return (f"{v:.1f}".rstrip("0").rstrip(".")).replace("-", "M").replace(".", "P")
-    return f"A{fmt(angles[0])}B{fmt(angles[1])}"
+    label = f"A{fmt(angles[0])}B{fmt(angles[1])}"
+    return label if build is None else f"{build.upper()}_{label}"
 
 
 class _Writer:
@@ -137,7 +149,9 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
     w = _Writer(opt)
     by_id = {p.id: p for p in mps}
     labels = labels_for([p.id for p in mps])
-    probe = config.probe
+    first = config.probes[0].name
+    builds = {b.name: config.for_build(b) for b in config.probes}
+    on = builds[first]
     name = re.sub(r"[^A-Z0-9_]", "_", opt.program_name.upper())
     w.add(f"DMISMN/'{name}',05.2")
     w.add("UNITS/MM,ANGDEC,MMPS")
@@ -147,33 +161,73 @@ def write_dmis(plan: Plan, mps: MPSet, config: PlanConfig,
     else:
         w.add(f"FEDRAT/POSVEL,PCENT,{w.num(opt.feedrate_percent)}")
     frame = head_frame(config.machine, mps.normals)
-    _machine_lines(w, config, frame)
+    _machine_lines(w, on, frame)
+    for build in builds.values():
+        _build_lines(w, build, frame)
     _scene_lines(w, scene or {})
-    w.approach_distance(config.safety_distance - probe.tip_diameter / 2)
-    orientations = [config.home_angles]
-    for m in plan.moves:
-        if m.angles is not None and m.angles not in orientations:
-            orientations.append(m.angles)
-    for a, b in orientations:
-        b_out = -b if opt.angle_convention == "b_negated" else b
-        w.add(f"S({sensor_label((a, b))})=SNSDEF/PROBE,INDEX,POL,{w.num(a)},{w.num(b_out)},"
-              f"0,0,1,{w.num(probe.stylus_length)},{w.num(probe.tip_diameter)}")
-        w.lines.append("$$ stylus direction " + ",".join(
-            f"{x:.6f}" for x in frame.stylus([a, b]) + 0.0))
-    w.add(f"SNSLCT/S({sensor_label(config.home_angles)})")
+    w.approach_distance(on.safety_distance - on.probe.tip_diameter / 2)
+    home = (float(config.home_angles[0]), float(config.home_angles[1]))
+    label = _sensors(w, plan, builds, first, home, frame, opt)
+    w.add(f"SNSLCT/S({label(first, home)})")
     w.add(f"GOTO/CART,{w.vec(np.asarray(config.home, dtype=np.float64))}")  # start at home
     measured: set[str] = set()
+    current = first
     for m in plan.moves:
         if m.kind == MoveKind.ROTATE:
             assert m.angles is not None
-            w.add(f"SNSLCT/S({sensor_label(m.angles)})")
+            w.add(f"SNSLCT/S({label(current, m.angles)})")
+        elif m.kind == MoveKind.CHANGE:
+            assert m.angles is not None and m.build is not None
+            w.lines.append(f"$$ probe change {current} -> {m.build}")
+            if opt.change_macro:
+                w.add(f"CALL/M({opt.change_macro.upper()}),'{current}','{m.build}'")
+            current = m.build
+            on = builds[current]
+            w.add(f"SNSLCT/S({label(current, m.angles)})")
         elif m.kind in TRAVEL:
             w.add(f"GOTO/CART,{w.vec(np.array(m.end))}")
         elif m.mp is not None and m.mp not in measured:
             measured.add(m.mp)
-            _feature(w, by_id[m.mp], labels[m.mp], config, opt)
+            _feature(w, by_id[m.mp], labels[m.mp], on, opt)
     w.add("ENDFIL")
     return "\n".join(w.lines) + "\n"
+
+
+def _sensors(w: _Writer, plan: Plan, builds: Mapping[str, PlanConfig], first: str,
+             home: tuple[float, float], frame: HeadFrame, opt: DmisOptions
+             ) -> Callable[[str, tuple[float, float]], str]:
+    """One ``SNSDEF`` per (build, A, B) the plan uses, the home sensor first, each followed
+    by its stylus direction and its build; returns the labeller of (build, angles)."""
+    sensors: list[tuple[str, tuple[float, float]]] = [(first, home)]
+    for m in plan.moves:
+        if m.angles is not None and (m.build or first, m.angles) not in sensors:
+            sensors.append((m.build or first, m.angles))
+    # one build: today's labels; several: each label names its build
+    named = len({b for b, _ in sensors}) > 1
+
+    def label(build: str, angles: tuple[float, float]) -> str:
+        return sensor_label(angles, build if named else None)
+
+    for build_name, (a, b) in sensors:
+        probe = builds[build_name].probe
+        b_out = -b if opt.angle_convention == "b_negated" else b
+        w.add(f"S({label(build_name, (a, b))})=SNSDEF/PROBE,INDEX,POL,{w.num(a)},"
+              f"{w.num(b_out)},0,0,1,{w.num(probe.stylus_length + probe.extension_length)},"
+              f"{w.num(probe.tip_diameter)}")
+        w.lines.append("$$ stylus direction " + ",".join(
+            f"{x:.6f}" for x in frame.stylus([a, b]) + 0.0))
+        w.lines.append(f"$$ build {build_name}")
+    return label
+
+
+def _build_lines(w: _Writer, config: PlanConfig, frame: HeadFrame) -> None:
+    """One build's block of the ``$$`` header: its name, its pivot and its parts, in the
+    forms of the lines before it (``config`` carries that build alone)."""
+    w.lines.append(f"$$ build {config.probes[0].name}")
+    w.lines.append(f"$$ pivot {config.probe.reach:.6g} mm behind the tip centre along -s")
+    for part in place_parts(np.zeros(3), frame.stylus([0.0, 0.0]), frame, config):
+        w.lines.append(f"$$ part {part.name}: {part.shape}, radius {part.radius:.6g}, "
+                       f"length {part.length:.6g}, clearance {part.clearance:.6g}")
 
 
 def _machine_lines(w: _Writer, config: PlanConfig, frame: HeadFrame) -> None:
@@ -185,8 +239,7 @@ def _machine_lines(w: _Writer, config: PlanConfig, frame: HeadFrame) -> None:
     w.lines.append("$$ stylus s = sinA sinB e1 - sinA cosB e2 - cosA e3")
     for k, axis in enumerate(frame.axes):
         w.lines.append(f"$$ e{k + 1} {w.vec(axis, 2)}")
-    w.lines.append(f"$$ pivot {probe.stylus_length + probe.body_length:.6g} mm behind "
-                   "the tip centre along -s")
+    w.lines.append(f"$$ pivot {probe.reach:.6g} mm behind the tip centre along -s")
     for part in parts:
         w.lines.append(f"$$ part {part.name}: {part.shape}, radius {part.radius:.6g}, "
                        f"length {part.length:.6g}, clearance {part.clearance:.6g}")

@@ -14,8 +14,9 @@ A90B90 to +X. For a horizontal arm A90B0 points down (-Z).
 
 The parts, from the tip centre T: the tip (a sphere); the stylus stem, from where it
 leaves the ball to ``stylus_length`` behind T along -s; the probe body continuing
-``body_length`` along -s; the pivot
-P = T - (stylus_length + body_length) s; the head housing, a cylinder on the ram axis from
+``body_length`` along -s; an extension bar (when the build has one) ``extension_length``
+further; the pivot P = T - (stylus_length + body_length + extension_length) s; the head
+housing, a cylinder on the ram axis from
 P back ``head_length`` along r; the ram, a square section ``ram_width`` wide for
 ``ram_length`` behind the housing (its sides along e1 and e2).
 """
@@ -31,10 +32,10 @@ import numpy.typing as npt
 from planner.arrays import FloatArray
 from planner.config import MachineConfig, MachineKind, PlanConfig
 
-PART_NAMES = ("tip", "stem", "probe_body", "head", "ram")
+PART_NAMES = ("tip", "stem", "probe_body", "extension", "head", "ram")
 """The parts of the assembly, from the tip back to the ram."""
 
-MOVING_IN_ROTATION = ("tip", "stem", "probe_body")
+MOVING_IN_ROTATION = ("tip", "stem", "probe_body", "extension")
 """The parts a head rotation moves (about P); the housing and the ram stand still."""
 
 
@@ -176,8 +177,8 @@ def _frame_along(axis: FloatArray, hint: FloatArray) -> FloatArray:
 
 def pivot(tip: FloatArray, stylus: FloatArray, config: PlanConfig) -> FloatArray:
     """(3,) float: the head's pivot P for the tip centre ``tip`` and stylus direction."""
-    reach = config.probe.stylus_length + config.probe.body_length
-    result: FloatArray = np.asarray(tip, dtype=np.float64) - reach * np.asarray(stylus)
+    result: FloatArray = (np.asarray(tip, dtype=np.float64)
+                          - config.probe.reach * np.asarray(stylus))
     return result
 
 
@@ -220,6 +221,11 @@ def place_parts(tip: FloatArray, stylus: FloatArray, frame: HeadFrame,
              t - (probe.stylus_length + probe.body_length / 2) * s, along_s,
              probe.body_diameter / 2, probe.body_length, c.probe_body),
     ]
+    if probe.extension_length > 0:
+        parts.append(Part("extension", PartShape.CYLINDER,
+                          t - (probe.stylus_length + probe.body_length
+                               + probe.extension_length / 2) * s, along_s,
+                          probe.extension_diameter / 2, probe.extension_length, c.extension))
     if probe.head_length > 0:
         parts.append(Part("head", PartShape.CYLINDER, p + probe.head_length / 2 * r, along_r,
                           probe.head_diameter / 2, probe.head_length, c.head))
@@ -264,13 +270,16 @@ def reach_from_pivot(part: str, config: PlanConfig) -> float:
     ``|dA| + |dB|``.
     """
     probe = config.probe
-    reach = probe.stylus_length + probe.body_length
+    reach = probe.reach
     if part == "tip":
         return reach + probe.tip_diameter / 2
     if part == "stem":
         return float(np.hypot(reach, probe.stylus_diameter / 2))
     if part == "probe_body":
-        return float(np.hypot(probe.body_length, probe.body_diameter / 2))
+        return float(np.hypot(probe.body_length + probe.extension_length,
+                              probe.body_diameter / 2))
+    if part == "extension":
+        return float(np.hypot(probe.extension_length, probe.extension_diameter / 2))
     raise ValueError(f"{part!r} does not turn with the stylus")
 
 
@@ -292,21 +301,38 @@ def describe_machine(config: PlanConfig, normals: FloatArray | None = None) -> d
         shape, radius, length, clearance and where it sits).
     """
     frame = head_frame(config.machine, normals)
-    probe, machine = config.probe, config.machine
-    where = {"tip": "sphere at T", "stem": "from T back along -s",
-             "probe_body": "after the stem along -s, ending at the pivot P",
-             "head": "from P back along the ram direction e3",
-             "ram": "after the head along e3; square section, sides along e1 and e2"}
-    parts = place_parts(np.zeros(3), frame.stylus([0.0, 0.0]), frame, config)
+    machine = config.machine
+    first = config.for_build(config.probes[0])
+    probe = first.probe
+    builds = [_build_parts(config.for_build(b), frame) for b in config.probes]
     return {
         "kind": machine.kind.value,
         "head_frame": frame.axes.tolist(),
         "stylus_formula": "s = sin A sin B e1 - sin A cos B e2 - cos A e3",
-        "pivot_behind_tip": probe.stylus_length + probe.body_length,
+        "pivot_behind_tip": probe.reach,
         "b_range": [probe.b_min, probe.b_max], "a_range": [probe.a_min, probe.a_max],
         "b_wraps": machine.b_wraps,
         "travel": {axis: None if r is None else [r.min, r.max] for axis, r in
                    (("x", machine.travel_x), ("y", machine.travel_y), ("z", machine.travel_z))},
-        "parts": [{"name": p.name, "shape": p.shape, "radius": p.radius, "length": p.length,
-                   "clearance": p.clearance, "where": where[p.name]} for p in parts],
+        "parts": builds[0]["parts"],
+        "builds": builds,
+        "rack": {"change_time": config.rack.change_time,
+                 "pivot": None if config.rack.position is None else list(config.rack.position)},
     }
+
+
+def _build_parts(config: PlanConfig, frame: HeadFrame) -> dict[str, object]:
+    """One build's name, pivot and parts as plain data (``config`` carries it alone)."""
+    probe = config.probe
+    ends = "extension" if probe.extension_length > 0 else "probe_body"
+    where = {"tip": "sphere at T", "stem": "from T back along -s",
+             "probe_body": "after the stem along -s",
+             "extension": "after the probe body along -s",
+             "head": "from P back along the ram direction e3",
+             "ram": "after the head along e3; square section, sides along e1 and e2"}
+    where[ends] += ", ending at the pivot P"
+    parts = place_parts(np.zeros(3), frame.stylus([0.0, 0.0]), frame, config)
+    return {"name": config.probes[0].name, "pivot_behind_tip": probe.reach,
+            "parts": [{"name": p.name, "shape": p.shape, "radius": p.radius,
+                       "length": p.length, "clearance": p.clearance, "where": where[p.name]}
+                      for p in parts]}

@@ -31,7 +31,7 @@ from planner.machine.model import (
     without_tip_end,
 )
 
-SLENDER = ("stem", "probe_body")
+SLENDER = ("stem", "probe_body", "extension")
 """Parts grown as capsules: a capsule of radius r + c contains the cylinder grown by c, and
 unlike a cylinder of length L + 2c it does not add corners where a tilted stylus nears a
 surface."""
@@ -50,7 +50,7 @@ def grown_solid(part: Part, extra: float) -> fcl.CollisionGeometry:
     return fcl.Box(2 * (part.radius + c), 2 * (part.radius + c), part.length + 2 * c)
 
 
-CHECK_ORDER = ("ram", "head", "probe_body", "stem", "tip")
+CHECK_ORDER = ("ram", "head", "extension", "probe_body", "stem", "tip")
 """The order a translation's parts are swept in: the biggest, most often in the way, first,
 so a blocked move is found before the others are swept (the verdict is the same in any
 order; on the example's bridge legs the ram blocks 85% of the blocked moves)."""
@@ -77,7 +77,7 @@ class AssemblySweep:
         self.config = config
         self.frame = frame
         self.resolution = resolution
-        self.reach = config.probe.stylus_length + config.probe.body_length
+        self.reach = config.probe.reach
         self._last: tuple[bytes, FloatArray, list[Part]] | None = None
         self._met: str | None = None  # what the last fixture check met
 

@@ -42,6 +42,9 @@ class MoveKind(StrEnum):
     """The measuring move onto the surface."""
     RETRACT = "retract"
     """Back off the surface after a touch."""
+    CHANGE = "change"
+    """The probe build changes at the rack (to ``build``), the head standing still: the
+    tip jumps from the old build's reach to the new one's along the stylus."""
 
 
 MOVE_KINDS = tuple(k.value for k in MoveKind)
@@ -82,6 +85,8 @@ class Move:
     mp: str | None = None
     angles: tuple[float, float] | None = None
     from_angles: tuple[float, float] | None = None
+    build: str | None = None
+    """The probe build on during the move (None: the configuration's first)."""
 
 
 @dataclass(frozen=True)
@@ -103,6 +108,12 @@ class Summary:
     touch_angle_max: float = 0.0
     touch_angles: dict[str, int] = field(default_factory=dict)
     """MPs per band of that angle (:data:`TOUCH_BANDS`), e.g. ``{"0-5": 120, ...}``."""
+    changes: int = 0
+    """Probe build changes at the rack."""
+    change_time: float = 0.0
+    """Their time, s, the travel to and from the rack included."""
+    builds: dict[str, str] = field(default_factory=dict)
+    """MP id to the probe build that measures it (empty: the only build measures all)."""
 
     @staticmethod
     def format_value(label: str, value: float, thousands: bool = False) -> str:
@@ -130,6 +141,24 @@ class Summary:
                 ("number of translation segments", self.translation_segments),
                 ("mean touch angle (deg)", self.touch_angle_mean),
                 ("total inspection time (s)", self.total_time)]
+
+    def build_line(self) -> str:
+        """The MPs each probe build measures and the changes, in one line (empty when one
+        build measures every MP).
+
+        Examples
+        --------
+        >>> Summary(0, 0, 0, 0, 0, 0, 0, 0, 2, changes=2, change_time=55.5,
+        ...         builds={"a": "straight", "b": "ext200"}).build_line()
+        'probe builds: straight 1 MPs, ext200 1 MPs; 2 changes at the rack, 55.5 s'
+        """
+        counts: dict[str, int] = {}
+        for build in self.builds.values():
+            counts[build] = counts.get(build, 0) + 1
+        if len(counts) < 2 and not self.changes:
+            return ""
+        each = ", ".join(f"{name} {n} MPs" for name, n in counts.items())
+        return f"probe builds: {each}; {self.changes} changes at the rack, {self.change_time:.1f} s"
 
     def touch_line(self) -> str:
         """The touch-angle distribution in one line.

@@ -242,7 +242,7 @@ class LegPlanner:
         q_i, q_j = tm.points[i], tm.points[j]
         a_i, a_j = tm.angles[i], tm.angles[j]
         s_i, s_j = self.frame.stylus(a_i), self.frame.stylus(a_j)
-        reach = config.probe.stylus_length + config.probe.body_length
+        reach = config.probe.reach
         lifts = [(0, tm.normals[j])] if j == 0 else self._lifts(tm.normals[j])
         for k, up in lifts:
             after = q_j + k * config.dummy_step * up
@@ -296,7 +296,7 @@ class LegPlanner:
         """How far along the ram the whole body and the probe lie behind: beyond it nothing
         is in the way (computed once: it reads every body vertex)."""
         probe = self.config.probe
-        reach = probe.stylus_length + probe.body_length + probe.head_length
+        reach = probe.reach + probe.head_length
         return (float((self.checker.body.vertices @ self.frame.ram).max()) + reach
                 + self.config.clearance_margin)
 

@@ -53,10 +53,9 @@ def part_reach(config: PlanConfig) -> float:
     nothing the machine's poses for the MP place."""
     probe, machine = config.probe, config.machine
     widest = max(probe.head_diameter / 2, machine.ram_width / 2 * 2 ** .5,
-                 probe.body_diameter / 2)
+                 probe.body_diameter / 2, probe.extension_diameter / 2)
     clearance = float(max(vars(machine.clearances).values()))
-    return float(config.safety_distance + config.touch_depth + probe.stylus_length
-                 + probe.body_length + widest + clearance)
+    return float(config.safety_distance + config.touch_depth + probe.reach + widest + clearance)
 
 
 def _plane(keep: KeepOut | None) -> tuple[tuple[float, float, float] | None, float]:

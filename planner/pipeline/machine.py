@@ -24,6 +24,7 @@ from planner.paths.legs import LegPlanner
 from planner.paths.matrix import TimeMatrix, build_time_matrix, prepare
 from planner.paths.memo import HOME_ID, MatrixMemo
 from planner.pipeline.bounds import Bounds, joint_lower_bound
+from planner.pipeline.builds import plan_builds
 from planner.pipeline.clock import StageClock, StageReport, time_progress
 from planner.pipeline.compare import compare_solvers
 from planner.pipeline.joint import JointOrientations, choose_orientations
@@ -41,7 +42,36 @@ from planner.sequencing import MaxRuntime, StoppingCriterion, tour_cost
 def plan_machine(problem: Problem, config: PlanConfig | None = None,
                  stop: StoppingCriterion | None = None, seed: int = 0,
                  options: PlanOptions | None = None) -> PlanResult:
-    """Plan the inspection of ``problem`` on one machine: matrix, sequence, path, baseline.
+    """Plan the inspection of ``problem`` on one machine with the builds of its rack: each
+    build's stretch by :func:`plan_stretch`, joined by the changes
+    (:func:`planner.pipeline.builds.plan_builds`); one build is one stretch.
+
+    Parameters
+    ----------
+    problem : Problem
+        A scene's fixture and table are obstacles of every check and of the verifier.
+    config : PlanConfig, optional
+    stop : StoppingCriterion, optional
+        For the sequencing stage (default 10 s).
+    seed : int
+    options : PlanOptions, optional
+
+    Returns
+    -------
+    PlanResult
+    """
+    config = config or PlanConfig()
+    options = options or PlanOptions()
+    if len(config.probes) == 1:
+        return plan_stretch(problem, config.for_build(config.probes[0]), stop, seed, options)
+    return plan_builds(problem, config, stop, seed, options, plan_stretch)
+
+
+def plan_stretch(problem: Problem, config: PlanConfig | None = None,
+                 stop: StoppingCriterion | None = None, seed: int = 0,
+                 options: PlanOptions | None = None) -> PlanResult:
+    """Plan the inspection of ``problem`` on one machine with one probe build (the first of
+    ``config.probes``): matrix, sequence, path, baseline.
 
     Parameters
     ----------
@@ -58,8 +88,9 @@ def plan_machine(problem: Problem, config: PlanConfig | None = None,
     PlanResult
     """
     options = options or PlanOptions()
-    run = Run(problem, config or PlanConfig(), stop or MaxRuntime(10.0), seed, options,
-              worker_count(options.workers))
+    config = config or PlanConfig()
+    run = Run(problem, config.for_build(config.probes[0]), stop or MaxRuntime(10.0), seed,
+              options, worker_count(options.workers))
     clock = StageClock(options.progress)
     with clock.stage("prepare") as report:
         checker = options.checker or prepare(run.scene, run.config, report, run.workers)

@@ -82,6 +82,9 @@ class PlanResult(JsonFile):
         s = self.plan.summary
         lines.append(f"MPs measured: {s.measured}, inaccessible: {len(s.inaccessible)}")
         lines.extend(f"  {k}: {why}" for k, why in s.inaccessible.items())
+        builds = s.build_line()
+        if builds:
+            lines.append(builds)
         lines.append("baseline: a competent hand program of the same MPs (each MP's closest "
                      "free tip, grouped by tip, nearest-neighbour sweeps)")
         lines.append(f"optimised {s.touch_line()}")

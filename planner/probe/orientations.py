@@ -192,7 +192,7 @@ def _candidate_chunk(state: Mapping[str, Any], chunk: IntArray) -> list[list[Pos
     dirs = frame.stylus(palette)
     shape = ProbeShape(config, frame)
     sweep = AssemblySweep(bvh, config, frame)
-    reach = probe.stylus_length + probe.body_length
+    reach = probe.reach
     b_values = sorted({float(b) for a, b in palette if abs(a) > tol.angle_deg})
     out: list[list[Pose]] = []
     for i in chunk.tolist():

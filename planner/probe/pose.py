@@ -140,8 +140,9 @@ def measuring_moves_free(mp: MeasuringPoint, stylus: FloatArray, sweep: Assembly
     if modelled and not opening_checked and not feature_clearance(mp, stylus, config,
                                                                   path).clear:
         return False
-    parts: tuple[str, ...] = (("probe_body", "head", "ram") if feature and not modelled
-                              else ("stem", "probe_body", "head", "ram"))
+    parts: tuple[str, ...] = (("probe_body", "extension", "head", "ram")
+                              if feature and not modelled
+                              else ("stem", "probe_body", "extension", "head", "ram"))
     touch = {"stem": config.machine.clearances.touch}
     covered = float(np.sqrt(max(radius ** 2 - (config.probe.stylus_diameter / 2) ** 2, 0.0)))
     trims = {"stem": stem_zone(mp, stylus, config) - covered} if modelled else None
@@ -238,7 +239,7 @@ def choose_poses(approach: FloatArray, normals: FloatArray, config: PlanConfig,
     dirs = frame.stylus(grid)
     shape = ProbeShape(config, frame)
     sweep = AssemblySweep(bvh, config, frame)
-    reach = probe.stylus_length + probe.body_length
+    reach = probe.reach
     cosines = -normals @ dirs.T
     poses = []
     for i in range(len(approach)):

@@ -138,6 +138,7 @@ MPs grouped by tip, groups in order of the quickest turn, each swept nearest-nei
 clearance moves where a straight move is blocked.</p>
 <table><tr><th>metric</th><th>baseline</th><th>optimised</th><th>change</th></tr>{rows}</table>
 <p>Optimised {esc(result.plan.summary.touch_line())}.<br>
+{esc(result.plan.summary.build_line() or "One probe build measures every MP.")}<br>
 Baseline {esc(result.baseline.summary.touch_line())}.<br>
 {esc(result.fixed_orientations() or "Head orientations: each MP's closest free one.")}</p>
 {solvers}

@@ -23,19 +23,17 @@ from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, replace
 from typing import Any
 
-import fcl
 import numpy as np
 
 from planner.arrays import FloatArray
 from planner.config import PlanConfig
 from planner.geometry.body import Body
-from planner.geometry.scene import Scene, as_scene
+from planner.geometry.scene import Scene
 from planner.machine.model import (
     MOVING_IN_ROTATION,
     PART_NAMES,
     HeadFrame,
     Part,
-    PartShape,
     head_frame,
     pivot,
     place_parts,
@@ -46,6 +44,7 @@ from planner.paths.assembly import MEASURING, Move, MoveKind, Plan
 from planner.points import MeasuringPoint, MPSet, MPType
 from planner.probe.feature_clearance import ZONE_MARGIN
 from planner.verify.findings import MIN_STEP, Contact, Verification
+from planner.verify.obstacles import ObstacleScene
 from planner.verify.openings import EPS, Sheet
 
 RIM_TOLERANCE = 1e-6
@@ -55,120 +54,6 @@ keeps it (the smallest holes' pre-hit points keep exactly min_approach from the 
 POOL_MIN_MOVES = 200
 """Plans of fewer moves than this are replayed in this process: a pool's start costs one to
 three seconds, a move some 7 ms (563 moves of 136 example MPs in 4.0 s)."""
-
-
-class _Scene:
-    """The body's triangles, the fixture's and the table, and one FCL solid per part,
-    moved pose by pose."""
-
-    def __init__(self, body: Body | Scene, config: PlanConfig) -> None:
-        # Our own BVHs, not the planner's BodyBVH: the verifier shares no collision code.
-        scene = as_scene(body)
-        self.body = _triangles(scene.body)
-        fixture = scene.fixture_mesh
-        self.fixture = None if fixture is None else _triangles(fixture)
-        self.fixture_names = [p.name for p in scene.fixture]
-        self.face_part = scene.face_part
-        self.table = scene.table
-        self.table_box = None
-        if scene.table is not None and scene.table.bounded:
-            centre, size = scene.table.box()
-            self.table_box = fcl.CollisionObject(fcl.Box(*size.tolist()),
-                                                 fcl.Transform(centre))
-        self.solids: dict[str, fcl.CollisionObject] = {}
-        self.config = config
-        self._source = body
-        keep = config.machine.keep_out
-        self.plane = None if keep is None else (np.asarray(keep.unit), float(keep.offset))
-        self.own = {p.name: p.clearance for p in place_parts(
-            np.zeros(3), np.array([0.0, 0.0, -1.0]), head_frame(config.machine), config)}
-
-    @property
-    def has_fixture(self) -> bool:
-        """True when a fixture part or the table is in the scene."""
-        return self.fixture is not None or self.table is not None
-
-    def __reduce__(self) -> tuple[type[_Scene], tuple[Body | Scene, PlanConfig]]:
-        """Pickled as the body (or scene) and configuration (FCL objects cannot be):
-        rebuilt on loading."""
-        return _Scene, (self._source, self.config)
-
-    def _solid(self, part: Part) -> fcl.CollisionObject:
-        obj = self.solids.get(part.name)
-        if obj is None:
-            if part.shape == PartShape.SPHERE:
-                geom = fcl.Sphere(part.radius)
-            elif part.shape == PartShape.CYLINDER:
-                geom = fcl.Cylinder(part.radius, part.length)
-            else:
-                geom = fcl.Box(2 * part.radius, 2 * part.radius, part.length)
-            obj = self.solids[part.name] = fcl.CollisionObject(geom, fcl.Transform())
-        obj.setTransform(fcl.Transform(part.rotation, part.centre))
-        return obj
-
-    def distance(self, part: Part) -> float:
-        """The part's distance from the body (0 when they touch or overlap), mm."""
-        d = fcl.distance(self._solid(part), self.body, fcl.DistanceRequest(),
-                         fcl.DistanceResult())
-        return max(float(d), 0.0)
-
-    def fixture_distance(self, part: Part) -> tuple[float, str]:
-        """The part's distance from the nearest fixture part or the table, mm, and that
-        obstacle's name (inf and "" without either)."""
-        best, name = float("inf"), ""
-        if self.fixture is not None:
-            result = fcl.DistanceResult()
-            d = max(float(fcl.distance(self._solid(part), self.fixture, fcl.DistanceRequest(),
-                                       result)), 0.0)
-            # the triangle's index: python-fcl gives it in b1 for a shape against a BVH in
-            # either order (the shape's own is -1); max() takes it whichever it fills
-            triangle = max(int(result.b1), int(result.b2))
-            best, name = d, self.fixture_names[int(self.face_part[triangle])]
-        if self.table is not None:
-            if self.table_box is not None:
-                d = max(float(fcl.distance(self._solid(part), self.table_box,
-                                           fcl.DistanceRequest(), fcl.DistanceResult())), 0.0)
-            else:  # the floor plate: the part's lowest point above its top
-                d = -self.table.z - _farthest(part, np.array([0.0, 0.0, -1.0]))
-            if d < best:
-                best, name = d, "table"
-        return best, name
-
-    def plane_distance(self, part: Part) -> float:
-        """How far the part's farthest point along the keep-out's normal stays short of its
-        plane, mm (negative: the part reaches across); inf without a keep-out."""
-        if self.plane is None:
-            return float("inf")
-        n, offset = self.plane
-        return offset - _farthest(part, n)
-
-
-def _farthest(part: Part, n: FloatArray) -> float:
-    """The farthest any point of the part reaches along the unit vector n (n . x).
-
-    Written out per shape here on purpose (not the planner's FCL half-space, nor its
-    ``farthest_along``: the verifier shares no check with the planner): the centre plus
-    half the length along the axis's share of n, plus the section's reach across it.
-    """
-    axis = part.rotation[:, 2]
-    along = abs(float(n @ axis))
-    if part.shape == PartShape.SPHERE:
-        reach = part.radius
-    elif part.shape == PartShape.CYLINDER:
-        reach = part.length / 2 * along + part.radius * float(np.sqrt(max(0.0, 1 - along ** 2)))
-    else:
-        across = abs(float(n @ part.rotation[:, 0])) + abs(float(n @ part.rotation[:, 1]))
-        reach = part.length / 2 * along + part.radius * across
-    return float(n @ part.centre) + reach
-
-
-def _triangles(mesh: Body) -> fcl.CollisionObject:
-    model = fcl.BVHModel()
-    model.beginModel(len(mesh.vertices), len(mesh.faces))
-    model.addSubModel(np.ascontiguousarray(mesh.vertices, dtype=np.float64),
-                      np.ascontiguousarray(mesh.faces, dtype=np.int32))
-    model.endModel()
-    return fcl.CollisionObject(model, fcl.Transform())
 
 
 def verify_plan(plan: Plan, mps: MPSet, body: Body | Scene, config: PlanConfig,
@@ -200,12 +85,14 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body | Scene, config: PlanConfig,
     """
     t0 = time.perf_counter()
     frame = head_frame(config.machine, mps.normals)
+    builds = {b.name: config.for_build(b) for b in config.probes}
     modelled = config.openings == "modelled"
     sheets = {mp.id: _sheet(mp, config) for mp in mps if mp.type.is_feature} if modelled else {}
-    scene = _Scene(body, config)
+    scene = ObstacleScene(body, config)
     state = {"scene": scene, "frame": frame, "moves": plan.moves,
-             "types": {mp.id: mp.type for mp in mps}, "starts": _starts(plan, config, frame),
-             "sheets": sheets}
+             "types": {mp.id: mp.type for mp in mps},
+             "starts": _starts(plan, builds, config.probes[0].name, config, frame),
+             "sheets": sheets, "builds": builds, "first": config.probes[0].name}
     inside = (["tip and stem inside holes, threads and slots against the body's mesh (it need "
                "not cut the opening): the stem beyond its first (depth + stem radius + touch "
                f"clearance + {ZONE_MARGIN:g} mm) / cos(tilt) from the tip centre meets the "
@@ -242,24 +129,29 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body | Scene, config: PlanConfig,
     return report
 
 
-def _starts(plan: Plan, config: PlanConfig, frame: HeadFrame) -> list[tuple[FloatArray,
-                                                                           FloatArray]]:
+def _starts(plan: Plan, builds: Mapping[str, PlanConfig], first: str, config: PlanConfig,
+            frame: HeadFrame) -> list[tuple[FloatArray, FloatArray]]:
     """Where the tip is and how the head stands before each move, as the CMM runs the plan
-    (a touch stops at contact; a turn swings the tip about the pivot)."""
+    (a touch stops at contact; a turn swings the tip about the pivot; a build change holds
+    the head still: the tip jumps from the old build's reach to the new one's)."""
     tip = np.asarray(config.home, dtype=np.float64)
     angles = np.asarray(config.home_angles, dtype=np.float64)
-    reach = config.probe.stylus_length + config.probe.body_length
+    on = builds[first]
     out = []
     for move in plan.moves:
         out.append((tip, angles))
         if move.kind == MoveKind.ROTATE:
             assert move.angles is not None
             target = np.asarray(move.angles, dtype=np.float64)
-            tip = pivot(tip, frame.stylus(angles), config) + reach * frame.stylus(target)
+            tip = pivot(tip, frame.stylus(angles), on) + on.probe.reach * frame.stylus(target)
             angles = target
+        elif move.kind == MoveKind.CHANGE:
+            new = builds[move.build or first]
+            tip = pivot(tip, frame.stylus(angles), on) + new.probe.reach * frame.stylus(angles)
+            on = new
         elif move.kind == MoveKind.TOUCH:
             tip = _contact_point(tip, np.asarray(move.end, dtype=np.float64),
-                                 config.probe.tip_diameter / 2)
+                                 on.probe.tip_diameter / 2)
         else:
             tip = np.asarray(move.end, dtype=np.float64)
     return out
@@ -268,16 +160,21 @@ def _starts(plan: Plan, config: PlanConfig, frame: HeadFrame) -> list[tuple[Floa
 def _replay(state: Mapping[str, Any], stretch: tuple[int, int]) -> Verification:
     """The moves ``stretch[0]`` up to ``stretch[1]`` of the plan in ``state``."""
     scene, frame, types = state["scene"], state["frame"], state["types"]
-    config = scene.config
     report = Verification()
     for k in range(*stretch):
         move = state["moves"][k]
+        config = state["builds"][move.build or state["first"]]
         tip, angles = state["starts"][k]
         report.moves += 1
         if move.kind == MoveKind.ROTATE:
             assert move.angles is not None
             _rotate(scene, report, k, move, tip, angles,
-                    np.asarray(move.angles, dtype=np.float64), frame)
+                    np.asarray(move.angles, dtype=np.float64), frame, config)
+            continue
+        if move.kind == MoveKind.CHANGE:  # the new build, standing at the rack
+            at = state["starts"][k + 1][0] if k + 1 < len(state["moves"]) else tip
+            _translate(scene, report, k, move, at, at, frame.stylus(angles), frame,
+                       PART_NAMES, set(), config.machine.clearances.touch, config)
             continue
         measuring = move.kind in MEASURING
         sheet = state["sheets"].get(move.mp or "") if measuring else None
@@ -291,9 +188,9 @@ def _replay(state: Mapping[str, Any], stretch: tuple[int, int]) -> Verification:
         if sheet is not None:
             inside = _Inside(sheet, _zone(sheet, stylus, config),
                              ("stem", "probe_body") if move.kind != "position"
-                             else ("tip", "stem", "probe_body"))
+                             else ("tip", "stem", "probe_body"), config.probe.tip_diameter / 2)
         _translate(scene, report, k, move, tip, end, stylus, frame, active, lowered,
-                   config.machine.clearances.touch, inside)
+                   config.machine.clearances.touch, config, inside)
     return report
 
 
@@ -305,6 +202,7 @@ class _Inside:
     sheet: Sheet
     zone: float
     parts: tuple[str, ...]
+    tip_radius: float
 
 
 def _sheet(mp: MeasuringPoint, config: PlanConfig) -> Sheet:
@@ -351,7 +249,7 @@ def _record(report: Verification, part: str, kind: str, d: float) -> None:
     kinds[kind] = min(kinds.get(kind, np.inf), d)
 
 
-def _advance(scene: _Scene, report: Verification, k: int, move: Move,
+def _advance(scene: ObstacleScene, report: Verification, k: int, move: Move,
              place: Callable[[float], list[Part]], bound: Callable[[str], float],
              tip_at: Callable[[float], FloatArray],
              against_body: Collection[str] = PART_NAMES, inside: _Inside | None = None,
@@ -400,15 +298,15 @@ def _advance(scene: _Scene, report: Verification, k: int, move: Move,
         u = min(1.0, min((due[p.name] for p in parts), default=1.0))
 
 
-def _measures(scene: _Scene, part: Part, against_body: Collection[str], inside: _Inside | None,
-              touch: float) -> list[tuple[str, float, float, str]]:
+def _measures(scene: ObstacleScene, part: Part, against_body: Collection[str],
+              inside: _Inside | None, touch: float) -> list[tuple[str, float, float, str]]:
     """(against, distance, clearance kept, obstacle) of every finite distance the part is
     measured by in this pose."""
     out = []
     if part.name in against_body:
         body_part: Part | None = part
         if inside is not None and part.name == "stem":
-            body_part = _beyond(part, inside.zone, scene.config)
+            body_part = _beyond(part, inside.zone, inside.tip_radius)
         if body_part is not None:
             out.append(("body", scene.distance(body_part), part.clearance, ""))
     if scene.has_fixture:  # every part, its own clearance: the body's exemptions are its own
@@ -426,10 +324,9 @@ def _measures(scene: _Scene, part: Part, against_body: Collection[str], inside: 
     return out
 
 
-def _beyond(stem: Part, zone: float, config: PlanConfig) -> Part | None:
+def _beyond(stem: Part, zone: float, radius: float) -> Part | None:
     """The stem less what lies within ``zone`` of the tip centre (None when that is all of
-    it): the part the body's mesh measures inside a feature."""
-    radius = config.probe.tip_diameter / 2
+    it; ``radius`` the tip's): the part the body's mesh measures inside a feature."""
     starts = float(np.sqrt(max(radius ** 2 - stem.radius ** 2, 0.0)))  # where it leaves the ball
     cut = zone - starts
     if cut <= 0:
@@ -440,14 +337,15 @@ def _beyond(stem: Part, zone: float, config: PlanConfig) -> Part | None:
     return replace(stem, centre=stem.centre - toward_tip * cut / 2, length=stem.length - cut)
 
 
-def _translate(scene: _Scene, report: Verification, k: int, move: Move, a: FloatArray,
+def _translate(scene: ObstacleScene, report: Verification, k: int, move: Move, a: FloatArray,
                b: FloatArray, stylus: FloatArray, frame: HeadFrame, active: tuple[str, ...],
-               lowered: set[str], touch: float, inside: _Inside | None = None) -> None:
+               lowered: set[str], touch: float, config: PlanConfig,
+               inside: _Inside | None = None) -> None:
     travel = float(np.linalg.norm(b - a))
     # a translation moves every part rigidly: place them once, then shift their centres
     wanted = set(active) | set(inside.parts if inside is not None else ())
     start = [p if p.name not in lowered else replace(p, clearance=touch)
-             for p in place_parts(a, stylus, frame, scene.config)
+             for p in place_parts(a, stylus, frame, config)
              if p.name in wanted or scene.plane is not None or scene.has_fixture]
 
     def place(u: float) -> list[Part]:
@@ -458,17 +356,18 @@ def _translate(scene: _Scene, report: Verification, k: int, move: Move, a: Float
              active, inside, touch)
 
 
-def _rotate(scene: _Scene, report: Verification, k: int, move: Move, tip: FloatArray,
-            start: FloatArray, end: FloatArray, frame: HeadFrame) -> FloatArray:
+def _rotate(scene: ObstacleScene, report: Verification, k: int, move: Move, tip: FloatArray,
+            start: FloatArray, end: FloatArray, frame: HeadFrame,
+            config: PlanConfig) -> FloatArray:
     """Turn the head about its pivot from ``start`` to ``end`` (A and B together, B within
-    its range unless it may wrap); returns where the tip ends up."""
-    config = scene.config
+    its range unless it may wrap; ``config`` carries the build on); returns where the tip
+    ends up."""
     p = pivot(tip, frame.stylus(start), config)
     delta = end - start
     if config.machine.b_wraps:
         delta[1] = (delta[1] + 180.0) % 360.0 - 180.0
     turn = float(np.radians(np.abs(delta).sum()))
-    reach = config.probe.stylus_length + config.probe.body_length
+    reach = config.probe.reach
 
     def angles_at(u: float) -> FloatArray:
         result: FloatArray = start + u * delta

@@ -20,7 +20,7 @@ from planner.pipeline.budget import SearchBudget
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime
 from planner.verify import verify_plan
-from planner.verify.replay import _Scene
+from planner.verify.obstacles import ObstacleScene
 from tests.scenes import mp
 
 
@@ -163,7 +163,7 @@ def test_the_verifiers_plane_distance_is_the_farthest_corner_of_each_part() -> N
     config = PlanConfig(machine={"kind": "horizontal_arm", "ram_direction": (0, -1, 0),
                                  "keep_out": {"normal": (0.3, 1.0, 0.2), "offset": 50.0}})
     frame = head_frame(config.machine)
-    scene = _Scene(BOX, config)
+    scene = ObstacleScene(BOX, config)
     n = np.array(config.machine.keep_out.unit)  # type: ignore[union-attr]
     stylus = frame.stylus([60.0, 30.0])
     for part in place_parts(np.array([10.0, -40.0, 80.0]), stylus, frame, config):
