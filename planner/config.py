@@ -169,6 +169,9 @@ class CellMachine(_Model):
     machine: MachineConfig = MachineConfig(kind=MachineKind.HORIZONTAL_ARM)
     home: tuple[float, float, float] = Field(description="home point, mm")
     home_angles: tuple[float, float] = Field((0.0, 0.0), description="head (A, B) at home")
+    rack_position: tuple[float, float, float] | None = Field(
+        None, description="the head's pivot at a change at this machine's rack, mm (None: "
+        "beside its home, as rack.offset says)")
 
     @model_validator(mode="after")
     def _no_keep_out(self) -> Self:
@@ -375,8 +378,11 @@ class PlanConfig(_Model):
                              "orientation leaning more may measure")
         if sum(c * c for c in self.home_normal) == 0:
             raise ValueError("home_normal is zero")
+        if self.cell is not None and self.rack.position is not None:
+            raise ValueError("rack.position is one machine's: in a cell give each machine's "
+                             "rack_position")
         names = [b.name for b in self.probes]
-        if len(set(names)) < len(names):
+        if len({n.casefold() for n in names}) < len(names):  # DMIS labels are upper case
             raise ValueError(f"the probe builds' names must differ ({', '.join(names)})")
         for k, build in enumerate(self.probes):
             try:

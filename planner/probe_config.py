@@ -72,8 +72,9 @@ class ProbeBuild(FrozenModel):
     """
 
     name: str = Field(pattern=BUILD_NAME)
-    extension_length: float = Field(0.0, ge=0, description="extension bar, mm (0: none)")
-    extension_diameter: float = Field(13.5, gt=0)
+    extension_length: float | None = Field(None, ge=0, description="extension bar, mm "
+                                           "(0: none)")
+    extension_diameter: float | None = Field(None, gt=0)
     stylus_length: float | None = Field(None, gt=0)
     tip_diameter: float | None = Field(None, gt=0)
     stylus_diameter: float | None = Field(None, gt=0)

@@ -99,7 +99,8 @@ def machine_config(config: PlanConfig, machine: CellMachine, limit: KeepOut | No
     machine's own machine model, home and head angles, and its keep-out (None: none)."""
     return config.model_copy(update={
         "machine": machine.machine.model_copy(update={"keep_out": limit}),
-        "home": machine.home, "home_angles": machine.home_angles, "cell": None})
+        "home": machine.home, "home_angles": machine.home_angles, "cell": None,
+        "rack": config.rack.model_copy(update={"position": machine.rack_position})})
 
 
 def sides(positions: FloatArray, cell: CellConfig, offset: float) -> FloatArray:

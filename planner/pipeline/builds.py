@@ -18,6 +18,7 @@ stiffer), so a build change is made only for MPs no build before it measures.
 from __future__ import annotations
 
 import copy
+import time
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 from typing import Any
@@ -38,6 +39,7 @@ from planner.pipeline.problem import PlanOptions, Problem
 from planner.pipeline.result import PlanResult
 from planner.points import MeasuringPoint, MPSet
 from planner.probe.head import index_grid
+from planner.probe.pose import in_travel
 from planner.probe.touches import feature_fit, touch_cone
 from planner.sequencing import MaxRuntime, StoppingCriterion
 
@@ -89,8 +91,12 @@ def visit_blocked(checker: CollisionChecker, config: PlanConfig, frame: HeadFram
     home = np.asarray(config.home, dtype=np.float64)
     legs = ((old, home, np.asarray(moves[0].end)), (new, np.asarray(moves[1].end), home))
     for build, a, b in legs:
-        sweep = AssemblySweep(checker.bvh, config.for_build(build), frame)
+        built = config.for_build(build)
+        sweep = AssemblySweep(checker.bvh, built, frame)
         way = "to" if build == old else "from"
+        at_rack = pivot(b if build == old else a, s, built)
+        if not in_travel(at_rack[None, :], built.machine)[0]:
+            return f"the rack's pivot {_mm3(at_rack)} is outside the machine's travel"
         if not checker.segment_is_free(a, b) or not sweep.translation_is_free(a, b, s):
             return f"the way {way} the rack meets the body with {build} on"
         met = sweep.fixture_blocks(a, b, s)
@@ -125,26 +131,21 @@ def plan_builds(problem: Problem, config: PlanConfig, stop: StoppingCriterion | 
     stop = stop or MaxRuntime(10.0)
     spare = copy.deepcopy(stop)  # asked nothing yet: a fresh criterion for later stretches
     report = options.progress or (lambda stage, f: None)
-    frame = head_frame(config.machine, problem.mps.normals)
-    # the machine's ram stays where all its MPs put it: a stretch's own few would choose
-    # its default direction anew
-    ram = tuple(float(x) for x in frame.ram)
-    config = config.model_copy(update={"machine": config.machine.model_copy(
-        update={"ram_direction": ram})})
-    checker = options.checker
-    if checker is None:
-        report("prepare", 0.0)
-        checker = prepare(problem.scene, config, lambda f: report("prepare", f),
-                          worker_count(options.workers))
-        options = replace(options, checker=checker)
+    config, frame, checker, prepared = _prepared(problem, config, options)
+    options = replace(options, checker=checker)
     first = config.probes[0].name
     stretches: list[tuple[str, PlanResult]] = []
     reasons: dict[str, list[str]] = {}
     pending = list(problem.mps)  # not measured by any build so far
+    visit_checks: list[dict[str, Any]] = []
+    visit_check: dict[str, Any] = {}
     for k, build in enumerate(config.probes):
         if not pending:
             break
-        why_not = _why_not(checker, config, frame, first, build.name) if k else None
+        why_not = None
+        if k:
+            why_not, visit_check = _why_not(checker, config, frame, problem, first,
+                                            build.name, options.verify)
         built = config.for_build(build)
         # the first build's own stretch says why it leaves an MP out
         tried, untried = _worth_trying(pending, built, frame) if k else (pending, {})
@@ -168,6 +169,8 @@ def plan_builds(problem: Problem, config: PlanConfig, stop: StoppingCriterion | 
                 reasons.setdefault(mp.id, []).append(f"{build.name}: {exc}")
             continue
         stretches.append((build.name, done))
+        if k:
+            visit_checks.append(visit_check)
         for mp_id, why in done.plan.summary.inaccessible.items():
             reasons.setdefault(mp_id, []).append(f"{build.name}: {why}")
         measured = set(done.plan.sequence)
@@ -177,15 +180,53 @@ def plan_builds(problem: Problem, config: PlanConfig, stop: StoppingCriterion | 
         raise PlanningError(f"no MP can be measured safely with any build "
                             f"({'; '.join(next(iter(reasons.values()), []))})")
     inaccessible = {mp.id: "; ".join(reasons[mp.id]) for mp in pending}
-    return joined(config, frame, problem, stretches, inaccessible, options.verify)
+    done = joined(config, frame, problem, stretches, inaccessible, visit_checks)
+    if prepared:
+        done.stage_seconds["prepare"] = prepared
+    return done
 
 
-def _why_not(checker: CollisionChecker, config: PlanConfig, frame: HeadFrame, first: str,
-             build: str) -> str | None:
+def _prepared(problem: Problem, config: PlanConfig, options: PlanOptions
+              ) -> tuple[PlanConfig, HeadFrame, CollisionChecker, float]:
+    """The configuration with the machine's ram direction fixed (where all its MPs put
+    it: a stretch's own few would choose the default direction anew), its head frame, the
+    prepared body (``options.checker``'s, else prepared here, once for every stretch) and
+    the seconds preparing it took."""
+    frame = head_frame(config.machine, problem.mps.normals)
+    ram = tuple(float(x) for x in frame.ram)
+    config = config.model_copy(update={"machine": config.machine.model_copy(
+        update={"ram_direction": ram})})
+    if options.checker is not None:
+        return config, frame, options.checker, 0.0
+    report = options.progress or (lambda stage, f: None)
+    report("prepare", 0.0)
+    t = time.perf_counter()
+    checker = prepare(problem.scene, config, lambda f: report("prepare", f),
+                      worker_count(options.workers))
+    return config, frame, checker, time.perf_counter() - t
+
+
+def _why_not(checker: CollisionChecker, config: PlanConfig, frame: HeadFrame,
+             problem: Problem, first: str, build: str, verify: bool
+             ) -> tuple[str | None, dict[str, Any]]:
     """Why no MP is tried with ``build`` for want of its change (None: the rack can be
-    visited to put it on and again to take it off)."""
-    return (visit_blocked(checker, config, frame, first, build)
-            or visit_blocked(checker, config, frame, build, first))
+    visited to put it on and again to take it off), and with ``verify`` the verifier's
+    report on those two visits (it replays them with its own code; a contact it finds
+    leaves the build unused)."""
+    blocked = (visit_blocked(checker, config, frame, first, build)
+               or visit_blocked(checker, config, frame, build, first))
+    if blocked is not None or not verify:
+        return blocked, {}
+    from planner.verify import verify_plan  # the verifier's own replay
+
+    moves = rack_visit(config, frame, first, build) + rack_visit(config, frame, build, first)
+    check = verify_plan(Plan("rack visits", [], moves, _empty()), problem.mps, problem.scene,
+                        config)
+    if check.contacts:
+        c = check.contacts[0]
+        return (f"the verifier finds the {c.part} of {moves[c.move].build} within "
+                f"{c.clearance:g} mm of the {c.against} on a visit to the rack"), {}
+    return None, check.to_dict()
 
 
 def _worth_trying(left: list[MeasuringPoint], config: PlanConfig, frame: HeadFrame
@@ -226,7 +267,7 @@ def _stretch_progress(report: Progress, k: int, build: str) -> Progress:
 
 def joined(config: PlanConfig, frame: HeadFrame, problem: Problem,
            stretches: Sequence[tuple[str, PlanResult]], inaccessible: dict[str, str],
-           verify: bool = True) -> PlanResult:
+           visit_checks: Sequence[dict[str, Any]] = ()) -> PlanResult:
     """One program of the stretches: the first's, then for each other a change to its
     build, its stretch, and at the end a change back to the first build.
 
@@ -240,13 +281,13 @@ def joined(config: PlanConfig, frame: HeadFrame, problem: Problem,
         In the order they run; each from home and back.
     inaccessible : dict
         MP id to why no build measures it.
-    verify : bool
-        Replay the rack visits with the verifier (the stretches were, when it is set).
+    visit_checks : sequence of dict
+        The verifier's reports on each later build's visits to the rack, there and back
+        (with more than two builds a change between two later builds runs legs of two of
+        them: each leg is in a report). Empty when not verified.
 
-    Raises
-    ------
-    PlanningError
-        When the verifier finds a contact on a rack visit.
+    Tour cost and lower bound are the stretches' sums: the changes' time is the same
+    whatever their tours, and the summary gives it apart (``change_time``).
     """
     first = config.probes[0].name
     mps = problem.mps
@@ -264,6 +305,11 @@ def joined(config: PlanConfig, frame: HeadFrame, problem: Problem,
                          first, inaccessible, builds)
     head = stretches[0][1]
     stats: dict[str, Any] = dict(head.matrix_stats)
+    later = [r.matrix_stats for _, r in stretches[1:]]
+    stats["verifier_repairs"] = sum(s.get("verifier_repairs", 0) for s in [stats, *later])
+    if "lower_bound_complete" in stats:
+        stats["lower_bound_complete"] = all(s.get("lower_bound_complete", True)
+                                            for s in [stats, *later])
     stats["builds"] = [{"name": n, "mps": len(r.plan.sequence),
                         "tour_cost": r.tour_cost, "lower_bound": r.lower_bound}
                        for n, r in stretches]
@@ -271,13 +317,9 @@ def joined(config: PlanConfig, frame: HeadFrame, problem: Problem,
     for name, r in stretches[1:]:
         for stage, t in r.stage_seconds.items():
             seconds[f"{name} {stage}"] = t
-    change_cost = float(sum(m.time for v in visits for m in v))
-    checks = [r.verification for _, r in stretches]
-    if verify and visits and all(checks):
-        checks.append(_visits_verified(visits, problem, config))
-    verification = _joined_checks(checks)
-    return PlanResult(plan, base, head.solver, sum(r.tour_cost for _, r in stretches)
-                      + change_cost, sum(r.lower_bound for _, r in stretches) + change_cost,
+    verification = _joined_checks([r.verification for _, r in stretches], visit_checks)
+    return PlanResult(plan, base, head.solver, sum(r.tour_cost for _, r in stretches),
+                      sum(r.lower_bound for _, r in stretches),
                       seconds, stats, head.solver_comparison, verification,
                       describe_machine(config, mps.normals),
                       [f for _, r in stretches for f in r.features], head.scene)
@@ -327,34 +369,14 @@ def _joined_plans(name: str, plans: Sequence[tuple[str, Plan]], visits: list[lis
     return Plan(name, [mp_id for _, p in plans for mp_id in p.sequence], moves, summary)
 
 
-def _visits_verified(visits: list[list[Move]], problem: Problem, config: PlanConfig
-                     ) -> dict[str, Any]:
-    """The verifier's report on the rack visits, one after the other from home.
-
-    Raises
-    ------
-    PlanningError
-        When it finds a contact (the planner's own checks found none).
-    """
-    from planner.verify import verify_plan  # the verifier's own replay
-
-    moves = [m for v in visits for m in v]
-    check = verify_plan(Plan("rack visits", [], moves, _empty()), problem.mps, problem.scene,
-                        config)
-    if check.contacts:
-        c = check.contacts[0]
-        raise PlanningError(f"the verifier finds the {c.part} of {moves[c.move].build} "
-                            f"within {c.clearance:g} mm of the {c.against} on a rack visit")
-    return check.to_dict()
-
-
-def _joined_checks(checks: list[dict[str, Any]]) -> dict[str, Any]:
+def _joined_checks(checks: list[dict[str, Any]], visit_checks: Sequence[dict[str, Any]]
+                   ) -> dict[str, Any]:
     """The verifier's reports on the stretches and on the rack visits as one (empty when
     the stretches were not verified)."""
     if not checks or not all(checks):
         return {}
     out: dict[str, Any] = copy.deepcopy(checks[0])
-    for check in checks[1:]:
+    for check in [*checks[1:], *(c for c in visit_checks if c)]:
         _merge(out, check)
     return out
 
@@ -364,14 +386,14 @@ def _empty() -> Summary:
 
 
 def _merge(into: dict[str, Any], other: dict[str, Any]) -> None:
-    """Fold one verifier report into another (counts add, least distances take the least;
-    a contact's move index counts from the joined program's start)."""
+    """Fold one verifier report into another (counts add, least distances take the least).
+    The reports folded are free of contacts: a stretch is repaired until it is, a build
+    whose rack visits are not is not used."""
     offset = into["moves"]
     into["moves"] += other["moves"]
     into["seconds"] += other["seconds"]
     into["repairs"] = into.get("repairs", 0) + other.get("repairs", 0)
     into["contacts"] += [{**c, "move": c["move"] + offset} for c in other["contacts"]]
-    # (the reports merged are free of contacts: the offsets matter only to a caller's own)
     for part, kinds in other["min_distance"].items():
         mine = into["min_distance"].setdefault(part, {})
         for kind, d in kinds.items():
@@ -382,6 +404,10 @@ def _merge(into: dict[str, Any], other: dict[str, Any]) -> None:
     for line in other["exempt"]:
         if line not in into["exempt"]:
             into["exempt"].append(line)
+
+
+def _mm3(p: FloatArray) -> str:
+    return "(" + ", ".join(f"{float(x):.0f}" for x in p) + ") mm"
 
 
 def _pt(p: FloatArray) -> tuple[float, float, float]:

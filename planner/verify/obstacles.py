@@ -32,7 +32,7 @@ class ObstacleScene:
             centre, size = scene.table.box()
             self.table_box = fcl.CollisionObject(fcl.Box(*size.tolist()),
                                                  fcl.Transform(centre))
-        self.solids: dict[str, fcl.CollisionObject] = {}
+        self.solids: dict[tuple[str, str, float, float], fcl.CollisionObject] = {}
         self.config = config
         self._source = body
         keep = config.machine.keep_out
@@ -53,7 +53,10 @@ class ObstacleScene:
         return ObstacleScene, (self._source, self.config)
 
     def _solid(self, part: Part) -> fcl.CollisionObject:
-        obj = self.solids.get(part.name)
+        # keyed by the solid's size too: builds differ in their parts, and inside a feature
+        # the stem is measured shortened (a solid cached by name alone kept its first size)
+        key = (part.name, part.shape, part.radius, part.length)
+        obj = self.solids.get(key)
         if obj is None:
             if part.shape == PartShape.SPHERE:
                 geom = fcl.Sphere(part.radius)
@@ -61,7 +64,7 @@ class ObstacleScene:
                 geom = fcl.Cylinder(part.radius, part.length)
             else:
                 geom = fcl.Box(2 * part.radius, 2 * part.radius, part.length)
-            obj = self.solids[part.name] = fcl.CollisionObject(geom, fcl.Transform())
+            obj = self.solids[key] = fcl.CollisionObject(geom, fcl.Transform())
         obj.setTransform(fcl.Transform(part.rotation, part.centre))
         return obj
 

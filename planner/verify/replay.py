@@ -172,7 +172,9 @@ def _replay(state: Mapping[str, Any], stretch: tuple[int, int]) -> Verification:
                     np.asarray(move.angles, dtype=np.float64), frame, config)
             continue
         if move.kind == MoveKind.CHANGE:  # the new build, standing at the rack
-            at = state["starts"][k + 1][0] if k + 1 < len(state["moves"]) else tip
+            old = state["builds"][_build_before(state["moves"], k) or state["first"]]
+            stylus = frame.stylus(angles)
+            at = pivot(tip, stylus, old) + config.probe.reach * stylus
             _translate(scene, report, k, move, at, at, frame.stylus(angles), frame,
                        PART_NAMES, set(), config.machine.clearances.touch, config)
             continue
@@ -192,6 +194,14 @@ def _replay(state: Mapping[str, Any], stretch: tuple[int, int]) -> Verification:
         _translate(scene, report, k, move, tip, end, stylus, frame, active, lowered,
                    config.machine.clearances.touch, config, inside)
     return report
+
+
+def _build_before(moves: list[Move], k: int) -> str | None:
+    """The build on before move k (None: the first)."""
+    for move in reversed(moves[:k]):
+        if move.kind == MoveKind.CHANGE or move.build is not None:
+            return move.build
+    return None
 
 
 @dataclass(frozen=True)

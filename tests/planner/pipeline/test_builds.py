@@ -137,3 +137,38 @@ def test_builds_are_validated_naming_the_field() -> None:
         PlanConfig.from_dict({"probes": [{"name": "with space"}]})
     with pytest.raises(InputError, match=r"config.probes"):
         PlanConfig.from_dict({"probes": []})
+
+
+def test_a_build_is_not_tried_where_no_head_orientation_can_touch() -> None:
+    """An MP facing down cannot be touched from a bridge's head whatever the build: the
+    extension's stretch is not planned for it, and its reason says so for each build."""
+    below = MPSet([MPS[0], mp("under", (40, 60, 0), (0, 0, -1))])
+    done = plan(Problem(WELL, below), CFG, stop=MaxIterations(30), workers=1)
+    why = done.plan.summary.inaccessible["under"]
+    assert why.startswith("straight: ")
+    assert why.endswith("; ext200: not tried: no head orientation within 45 deg of the normal")
+    assert done.plan.summary.changes == 0
+
+
+def test_a_rack_outside_the_travel_leaves_the_well_out_saying_why() -> None:
+    """The default rack stands 300 mm along +X from the pivot at home (x = 340 mm): a pivot
+    travel ending at x = 300 mm puts it out of reach."""
+    limited = bridge_config(home=(40.0, 0.0, 500.0),
+                            machine={"travel_x": {"min": -500.0, "max": 300.0}})
+    done = plan(Problem(WELL, MPS), limited, stop=MaxIterations(30), workers=1)
+    why = done.plan.summary.inaccessible["deep"]
+    assert "ext200: the rack's pivot (340, 0, 590) mm is outside the machine's travel" in why
+
+
+def test_build_names_differ_in_more_than_case_and_a_cell_rack_is_per_machine() -> None:
+    with pytest.raises(InputError, match="names must differ"):
+        PlanConfig.from_dict({"probes": [{"name": "ext"}, {"name": "EXT"}]})
+    with pytest.raises(InputError, match="rack_position"):
+        PlanConfig.from_dict({"cell": "two-arms", "rack": {"position": [0, 0, 0]}})
+
+
+def test_the_joined_tour_cost_is_the_stretches_and_the_changes_are_apart(result) -> None:
+    s = result.plan.summary
+    assert s.transition_time + s.rotation_time == pytest.approx(result.tour_cost)
+    assert (s.transition_time + s.rotation_time + s.measuring_time + s.change_time
+            == pytest.approx(s.total_time))
