@@ -213,6 +213,10 @@ class CellConfig(_Model):
     balance_rounds: int = Field(2, ge=0, le=10, description="balanced: plane moves tried")
     balance_tolerance: float = Field(0.02, ge=0, lt=1, description="balanced: programs "
                                      "within this share of the makespan count as balanced")
+    arm_gap: float = Field(10.0, ge=0, description="the least distance, mm, every part of "
+                           "one machine keeps from every part of the other at every pair "
+                           "of their poses (whatever the programs' timing): the verifier "
+                           "measures it, and a plan that comes closer is refused")
 
     @model_validator(mode="before")
     @classmethod

@@ -152,6 +152,10 @@ class CellResult(JsonFile):
         (:func:`planner.cell.reach.movable_offsets`); None when it did not look.
     notes : list of str
         What stopped the balancing early, if anything did.
+    arm_distance : dict or None
+        The verifier's least distance between the kept programs over every pair of their
+        poses (:class:`planner.verify.separation.Separation` as data: ``distance`` mm,
+        ``solids``); None when not measured.
     """
 
     cell: CellConfig
@@ -160,6 +164,7 @@ class CellResult(JsonFile):
     stage_seconds: dict[str, float]
     movable: list[float] | None = None
     notes: list[str] = field(default_factory=list)
+    arm_distance: dict[str, Any] | None = None
 
     @property
     def machines(self) -> tuple[MachinePlan, MachinePlan]:
@@ -206,7 +211,7 @@ class CellResult(JsonFile):
                 "machines": [m.to_dict() for m in self.machines],
                 "cell": self.cell.model_dump(mode="json"),
                 "movable": list(self.movable) if self.movable is not None else None,
-                "notes": self.notes,
+                "notes": self.notes, "arm_distance": self.arm_distance,
                 "stage_seconds": self.stage_seconds}
 
     @classmethod
@@ -220,7 +225,7 @@ class CellResult(JsonFile):
         movable = data.get("movable")
         return cls(cell, trials, int(data["kept"]), dict(data["stage_seconds"]),
                    [float(x) for x in movable] if movable is not None else None,
-                   list(data.get("notes", [])))
+                   list(data.get("notes", [])), data.get("arm_distance"))
 
     kind = ResultKind.CELL
 
@@ -313,6 +318,10 @@ class CellResult(JsonFile):
                          f"{t.makespan:.1f} s")
         lines.extend(f"  {note}" for note in self.notes)
         lines.append(self.separation())
+        if self.arm_distance is not None:
+            lines.append(f"the two programs (the verifier's sweep of every part on every "
+                         f"move): at least {self.arm_distance['distance']:.1f} mm apart at "
+                         f"every pair of poses (cell.arm_gap {self.cell.arm_gap:g} mm)")
         for m in self.machines:
             lines.append("")
             lines.append(f"== {m.name}: {m.total_time:.1f} s, {m.measured} MPs measured, "

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from typing import Any
 
 from planner.cell.arms import Arm, plan_arms
 from planner.cell.balance import next_offset
@@ -35,6 +36,7 @@ from planner.paths.memo import MatrixMemo
 from planner.pipeline.problem import PlanOptions, Problem
 from planner.points import MPSet
 from planner.sequencing import MaxRuntime, StoppingCriterion
+from planner.verify.separation import Program, separation
 
 
 def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | None = None,
@@ -92,9 +94,36 @@ def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | No
         _balance(splits, trials, movable, seconds, notes)
     # MPs measured first: a split that loses MPs is shorter, not better
     kept = min(range(len(trials)), key=lambda k: (-trials[k].measured, trials[k].makespan))
+    apart = None
+    if options.verify:
+        t = time.perf_counter()
+        apart = arms_apart(trials[kept], problem.mps, cell)
+        seconds["arm gap"] = time.perf_counter() - t
     report("done", 1.0)
     seconds["total"] = time.perf_counter() - started
-    return CellResult(cell, trials, kept, seconds, movable, notes)
+    return CellResult(cell, trials, kept, seconds, movable, notes, apart)
+
+
+def arms_apart(trial: CellTrial, mps: MPSet, cell: CellConfig) -> dict[str, Any] | None:
+    """The verifier's least distance between the trial's two programs over every pair of
+    their poses (None when a machine has no program).
+
+    Raises
+    ------
+    PlanningError
+        When they come closer than ``cell.arm_gap``.
+    """
+    programs = []
+    for m in trial.machines:
+        own = m.mps(mps)
+        if m.result is None or own is None:
+            return None
+        programs.append(Program(m.name, m.result.plan, own, m.config))
+    found = separation(programs[0], programs[1])
+    if found.distance < cell.arm_gap:
+        raise PlanningError(f"the two programs come within {found.distance:.1f} mm of each "
+                            f"other (cell.arm_gap {cell.arm_gap:g} mm): they could meet")
+    return {**found.to_dict(), "arm_gap": cell.arm_gap}
 
 
 def _placed(config: PlanConfig, cell: CellConfig, problem: Problem

@@ -91,7 +91,7 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body | Scene, config: PlanConfig,
     scene = ObstacleScene(body, config)
     state = {"scene": scene, "frame": frame, "moves": plan.moves,
              "types": {mp.id: mp.type for mp in mps},
-             "starts": _starts(plan, builds, config.probes[0].name, config, frame),
+             "starts": program_starts(plan, builds, config.probes[0].name, config, frame),
              "sheets": sheets, "builds": builds, "first": config.probes[0].name}
     inside = (["tip and stem inside holes, threads and slots against the body's mesh (it need "
                "not cut the opening): the stem beyond its first (depth + stem radius + touch "
@@ -129,7 +129,7 @@ def verify_plan(plan: Plan, mps: MPSet, body: Body | Scene, config: PlanConfig,
     return report
 
 
-def _starts(plan: Plan, builds: Mapping[str, PlanConfig], first: str, config: PlanConfig,
+def program_starts(plan: Plan, builds: Mapping[str, PlanConfig], first: str, config: PlanConfig,
             frame: HeadFrame) -> list[tuple[FloatArray, FloatArray]]:
     """Where the tip is and how the head stands before each move, as the CMM runs the plan
     (a touch stops at contact; a turn swings the tip about the pivot; a build change holds

@@ -11,7 +11,7 @@ import trimesh
 from planner.cell import keep_out, next_offset, place_machines
 from planner.cell.result import CellTrial, MachinePlan
 from planner.config import CellConfig, KeepOut, PlanConfig
-from planner.errors import InputError
+from planner.errors import InputError, PlanningError
 from planner.geometry.body import Body, body_from_arrays
 from planner.geometry.bvh import BodyBVH
 from planner.machine import head_frame, place_parts
@@ -91,6 +91,21 @@ def test_a_symmetric_body_gives_two_mirror_image_programs() -> None:
     assert result.cell.machines is not None
     home_l, home_r = (np.array(m.home) for m in result.cell.machines)
     assert np.allclose(home_l * (1, -1, 1), home_r)
+
+
+def test_the_two_programs_are_measured_apart_and_a_plan_closer_than_arm_gap_is_refused(
+        ) -> None:
+    """Each arm keeps half the plane's 20 mm gap plus its parts' clearances from the plane:
+    the programs are at least 20 mm apart at every pair of poses. Asking for more than the
+    two arms on a 300 mm standoff from a 300 mm wide box can keep is refused."""
+    top = [mp(f"T{s}{k}", (x, sign * 60, 200), (0, 0, 1))
+           for s, sign in (("L", -1), ("R", 1)) for k, x in enumerate((-100, 0, 100))]
+    mps = MPSet(_sides() + top)
+    result = _plan(mps, split="plane")
+    assert result.arm_distance is not None and result.arm_distance["distance"] >= 20.0
+    assert "at every pair of poses (cell.arm_gap 10 mm)" in result.summary()
+    with pytest.raises(PlanningError, match=r"come within .* \(cell.arm_gap 5000 mm\)"):
+        _plan(mps, split="plane", arm_gap=5000.0)
 
 
 def test_an_mp_only_the_left_arm_reaches_goes_to_the_left_program() -> None:
@@ -246,6 +261,7 @@ def test_a_plan_json_of_a_cell_reads_back() -> None:
     back = CellResult.from_dict(json.loads(json.dumps(result.to_dict())))
     assert back.kept == result.kept and back.offset == result.offset
     assert back.movable == result.movable and back.notes == result.notes
+    assert back.arm_distance == result.arm_distance is not None
     for a, b in zip(back.trials, result.trials, strict=True):
         assert a.offset == b.offset
         assert [(m.name, m.total_time, m.measured) for m in a.machines] == [
