@@ -50,10 +50,14 @@ def _run(name: str, scene: Body | Scene, mps: MPSet, config: PlanConfig,
     extension = sum(sum(b != first for b in r.plan.summary.builds.values()) for r in results)
     contacts = sum(len(r.verification.get("contacts", [])) for r in results)
     per_arm = ", ".join(f"{m.name} {m.measured}" for m in cell.machines)
+    apart = cell.arm_distance
+    between = ("" if apart is None else f"; the programs at least {apart['distance']:.1f} mm "
+               f"apart ({cell.stage_seconds.get('arm gap', 0.0):.1f} s to measure)")
+    splits = sum(k.startswith("split") for k in cell.stage_seconds)
     print(f"  {name}: {measured} of {len(mps)} measured ({per_arm}); {extension} by a build "
           f"other than the first; {changes} changes, {change_time:.1f} s; makespan "
-          f"{cell.makespan:,.1f} s; wall {wall:.1f} s; verifier {contacts} contacts",
-          flush=True)
+          f"{cell.makespan:,.1f} s; wall {wall:.1f} s ({splits} splits); verifier "
+          f"{contacts} contacts{between}", flush=True)
     return {"measured": measured, "makespan": cell.makespan, "wall": wall}
 
 

@@ -67,6 +67,13 @@ class MachineKind(StrEnum):
     the arm, away from its column."""
 
 
+HORIZONTAL_RAM = 2500.0
+"""mm: a horizontal arm's ram behind its head housing by default, the whole beam."""
+
+BRIDGE_QUILL = 800.0
+"""mm: a bridge's quill behind its head housing by default, without a Z travel."""
+
+
 class PartClearances(_Model):
     """The gap each part of the probe assembly keeps from the body, mm.
 
@@ -134,7 +141,11 @@ class MachineConfig(_Model):
         None, description="unit vector from the head back along the ram; default +Z for a "
         "bridge, for a horizontal arm the horizontal axis the MPs face most")
     ram_width: float = Field(100.0, gt=0, description="side of the ram's square section")
-    ram_length: float = Field(800.0, ge=0, description="ram modelled behind the housing")
+    ram_length: float | None = Field(
+        None, ge=0, description="the ram behind the housing, mm; None: a horizontal arm's "
+        "whole ram, 2,500 mm (one beam that slides through its column's carriage: drawn in, "
+        "its tail stands out behind the column), a bridge's quill its Z travel (800 mm "
+        "without one)")
     b_wraps: bool = Field(False, description="B may turn through +-180 deg (else it moves "
                           "within [b_min, b_max] only)")
     travel_x: AxisRange | None = Field(None, description="pivot X travel; None: unlimited")
@@ -143,6 +154,17 @@ class MachineConfig(_Model):
     clearances: PartClearances = PartClearances()
     keep_out: KeepOut | None = Field(None, description="a half-space no part may enter (in "
                                      "a cell: the other machine's side of the plane)")
+
+    @property
+    def ram(self) -> float:
+        """The ram's modelled length behind the housing, mm (see ``ram_length``)."""
+        if self.ram_length is not None:
+            return self.ram_length
+        if self.kind == MachineKind.HORIZONTAL_ARM:
+            return HORIZONTAL_RAM
+        if self.travel_z is not None:
+            return self.travel_z.max - self.travel_z.min
+        return BRIDGE_QUILL
 
     @model_validator(mode="after")
     def _check_ram(self) -> Self:

@@ -229,10 +229,10 @@ def place_parts(tip: FloatArray, stylus: FloatArray, frame: HeadFrame,
     if probe.head_length > 0:
         parts.append(Part("head", PartShape.CYLINDER, p + probe.head_length / 2 * r, along_r,
                           probe.head_diameter / 2, probe.head_length, c.head))
-    if machine.ram_length > 0:
+    if machine.ram > 0:
         parts.append(Part("ram", PartShape.BOX,
-                          p + (probe.head_length + machine.ram_length / 2) * r, along_r,
-                          machine.ram_width / 2, machine.ram_length, c.ram))
+                          p + (probe.head_length + machine.ram / 2) * r, along_r,
+                          machine.ram_width / 2, machine.ram, c.ram))
     return parts
 
 
