@@ -13,7 +13,7 @@ change at the rack 20 s). Scenes:
 Prints per run: MPs measured, changes and their time, the makespan, the wall time and the
 verifier's contacts; per scene the ratios. Run:
 ``.venv/bin/python bench/bench_builds.py [--scenes readme,drivaer] [--mps 600]
-[--time-limit 10]``.
+[--time-limit 10] [--split balanced|plane]``.
 """
 
 from __future__ import annotations
@@ -78,9 +78,12 @@ def main() -> None:
     ap.add_argument("--scenes", default="readme,drivaer")
     ap.add_argument("--mps", type=int, default=600, help="DrivAer MPs over the whole body")
     ap.add_argument("--time-limit", type=float, default=10.0, help="solver budget, s")
+    ap.add_argument("--split", choices=["balanced", "plane"], default="balanced",
+                    help="the cell's split: balanced (the default configuration's; the two "
+                    "runs may plan different numbers of splits) or plane (one split each)")
     args = ap.parse_args()
     scenes = args.scenes.split(",")
-    cell = PlanConfig.from_dict({"cell": "two-arms"})
+    cell = PlanConfig.from_dict({"cell": {"preset": "two-arms", "split": args.split}})
     if "readme" in scenes:
         body, mps = example()
         parts, _ = sill_fixture(body)
