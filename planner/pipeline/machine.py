@@ -71,21 +71,8 @@ def plan_stretch(problem: Problem, config: PlanConfig | None = None,
                  stop: StoppingCriterion | None = None, seed: int = 0,
                  options: PlanOptions | None = None) -> PlanResult:
     """Plan the inspection of ``problem`` on one machine with one probe build (the first of
-    ``config.probes``): matrix, sequence, path, baseline.
-
-    Parameters
-    ----------
-    problem : Problem
-        A scene's fixture and table are obstacles of every check and of the verifier.
-    config : PlanConfig, optional
-    stop : StoppingCriterion, optional
-        For the sequencing stage (default 10 s).
-    seed : int
-    options : PlanOptions, optional
-
-    Returns
-    -------
-    PlanResult
+    ``config.probes``): matrix, sequence, path, baseline. Parameters and result as
+    :func:`plan_machine`'s.
     """
     options = options or PlanOptions()
     config = config or PlanConfig()
