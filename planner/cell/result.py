@@ -322,6 +322,11 @@ class CellResult(JsonFile):
             lines.append(f"the two programs (the verifier's sweep of every part on every "
                          f"move): at least {self.arm_distance['distance']:.1f} mm apart at "
                          f"every pair of poses (cell.arm_gap {self.cell.arm_gap:g} mm)")
+            near = self.arm_distance.get("near")
+            if near:
+                lines.append("  nearest: " + " and ".join(
+                    f"{n['program']}'s {n['part']} ({n['kind']}"
+                    + (f" of {n['mp']})" if n["mp"] else ")") for n in near))
         for m in self.machines:
             lines.append("")
             lines.append(f"== {m.name}: {m.total_time:.1f} s, {m.measured} MPs measured, "

@@ -121,8 +121,11 @@ def arms_apart(trial: CellTrial, mps: MPSet, cell: CellConfig) -> dict[str, Any]
         programs.append(Program(m.name, m.result.plan, own, m.config))
     found = separation(programs[0], programs[1])
     if found.distance < cell.arm_gap:
+        where = ("" if found.near is None else ": " + " and ".join(
+            f"{n.program}'s {n.part} on move {n.move} ({n.kind}"
+            + (f" of {n.mp})" if n.mp else ")") for n in found.near))
         raise PlanningError(f"the two programs come within {found.distance:.1f} mm of each "
-                            f"other (cell.arm_gap {cell.arm_gap:g} mm): they could meet")
+                            f"other (cell.arm_gap {cell.arm_gap:g} mm): they could meet{where}")
     return {**found.to_dict(), "arm_gap": cell.arm_gap}
 
 

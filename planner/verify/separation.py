@@ -74,6 +74,31 @@ class Program:
 
 
 @dataclass(frozen=True)
+class Near:
+    """Where one program comes nearest the other: the move and the part.
+
+    Attributes
+    ----------
+    program : str
+    move : int
+        Index in its plan's moves (-1: resting at home before the first).
+    kind : str
+        The move's kind (``home`` at rest).
+    mp : str or None
+        The MP the move belongs to.
+    part : str
+    build : str
+    """
+
+    program: str
+    move: int
+    kind: str
+    mp: str | None
+    part: str
+    build: str
+
+
+@dataclass(frozen=True)
 class Separation:
     """The least distance between two programs' swept spaces.
 
@@ -83,14 +108,18 @@ class Separation:
         mm; 0 when they meet.
     solids : (int, int)
         Convex solids each program's swept space was built of.
+    near : (Near, Near) or None
+        Where each program comes nearest the other.
     """
 
     distance: float
     solids: tuple[int, int]
+    near: tuple[Near, Near] | None = None
 
     def to_dict(self) -> dict[str, object]:
         """Plain data for JSON."""
-        return {"distance": self.distance, "solids": list(self.solids)}
+        return {"distance": self.distance, "solids": list(self.solids),
+                "near": None if self.near is None else [vars(n) for n in self.near]}
 
 
 def separation(a: Program, b: Program, chord: float = CHORD) -> Separation:
@@ -107,33 +136,50 @@ def separation(a: Program, b: Program, chord: float = CHORD) -> Separation:
     -------
     Separation
     """
-    solids = [_swept(a, chord), _swept(b, chord)]
+    swept = [_swept(a, chord), _swept(b, chord)]
     managers = []
-    for objects in solids:
+    for objects, _ in swept:
         manager = fcl.DynamicAABBTreeCollisionManager()
         manager.registerObjects(objects)
         manager.setup()
         managers.append(manager)
     data = fcl.DistanceData(fcl.DistanceRequest())
     managers[0].distance(managers[1], data, fcl.defaultDistanceCallback)
+    # the result names the two geometries (python-fcl hands back the objects it was given)
+    tags = {**swept[0][1], **swept[1][1]}
+    first, second = tags.get(id(data.result.o1)), tags.get(id(data.result.o2))
+    if first is not None and second is not None and first.program != a.name:
+        first, second = second, first
+    near = (first, second) if first is not None and second is not None else None
     return Separation(max(float(data.result.min_distance), 0.0),
-                      (len(solids[0]), len(solids[1])))
+                      (len(swept[0][0]), len(swept[1][0])), near)
 
 
-def _swept(program: Program, chord: float) -> list[fcl.CollisionObject]:
-    """The program's swept space as convex solids."""
+def _swept(program: Program, chord: float
+           ) -> tuple[list[fcl.CollisionObject], dict[int, Near]]:
+    """The program's swept space as convex solids, and by each solid's geometry's id where
+    it lies."""
     objects: list[fcl.CollisionObject] = []
-    for before, after, grow in _pieces(program, chord):
+    tags: dict[int, Near] = {}
+    moves = program.plan.moves
+    first = program.config.probes[0].name
+    for k, before, after, grow in _pieces(program, chord):
+        move = moves[k] if k >= 0 else None
         for p, q in zip(before, after, strict=True):
             extra = grow.get(p.name, 0.0)
-            objects.append(_hull(_grown(p, extra), _grown(q, extra)))
-    return objects
+            geometry, obj = _hull(_grown(p, extra), _grown(q, extra))
+            objects.append(obj)
+            tags[id(geometry)] = Near(
+                program.name, k, "home" if move is None else move.kind.value,
+                None if move is None else move.mp, p.name,
+                (move.build if move is not None else None) or first)
+    return objects, tags
 
 
 def _pieces(program: Program, chord: float
-            ) -> Iterator[tuple[list[Part], list[Part], dict[str, float]]]:
-    """(parts at a piece's start, parts at its end, growth by part) of every piece of every
-    move, from home."""
+            ) -> Iterator[tuple[int, list[Part], list[Part], dict[str, float]]]:
+    """(move index, parts at a piece's start, parts at its end, growth by part) of every
+    piece of every move, from home (index -1: at rest there)."""
     config = program.config
     frame = head_frame(config.machine, program.mps.normals)
     builds = {b.name: config.for_build(b) for b in config.probes}
@@ -143,23 +189,24 @@ def _pieces(program: Program, chord: float
     on = builds[first]
     at_home = place_parts(np.asarray(config.home, dtype=np.float64),
                           frame.stylus(config.home_angles), frame, on)
-    yield at_home, at_home, {}
+    yield -1, at_home, at_home, {}
     for k, move in enumerate(moves):
         tip, angles = starts[k]
         end = starts[k + 1][0] if k + 1 < len(moves) else np.asarray(move.end, np.float64)
         cfg = builds[move.build or first]
         if move.kind == MoveKind.ROTATE:
             assert move.angles is not None
-            yield from _turn(tip, angles, np.asarray(move.angles, np.float64), cfg, frame,
-                             chord)
+            for piece in _turn(tip, angles, np.asarray(move.angles, np.float64), cfg, frame,
+                               chord):
+                yield (k, *piece)
         elif move.kind == MoveKind.CHANGE:
             s = frame.stylus(angles)
             new_tip = pivot(tip, s, on) + cfg.probe.reach * s
             parts = place_parts(new_tip, s, frame, cfg)
-            yield parts, parts, {}
+            yield k, parts, parts, {}
         else:
             s = frame.stylus(angles)
-            yield place_parts(tip, s, frame, cfg), place_parts(end, s, frame, cfg), {}
+            yield k, place_parts(tip, s, frame, cfg), place_parts(end, s, frame, cfg), {}
         on = cfg
 
 
@@ -213,23 +260,25 @@ def _corners(part: Part) -> FloatArray:
     return result
 
 
-def _hull(p: Part, q: Part) -> fcl.CollisionObject:
-    """An FCL solid containing the part's sweep from pose ``p`` to pose ``q`` (one part)."""
+def _hull(p: Part, q: Part) -> tuple[fcl.CollisionGeometry, fcl.CollisionObject]:
+    """An FCL solid containing the part's sweep from pose ``p`` to pose ``q`` (one part),
+    and its geometry (what a distance result names)."""
     if p.shape == PartShape.SPHERE:
         a, b = np.asarray(p.centre, np.float64), np.asarray(q.centre, np.float64)
         length = float(np.linalg.norm(b - a))
         if length < 1e-9:
-            return fcl.CollisionObject(fcl.Sphere(p.radius), fcl.Transform(a))
+            ball = fcl.Sphere(p.radius)
+            return ball, fcl.CollisionObject(ball, fcl.Transform(a))
         z = (b - a) / length
         x = np.cross(z, [1.0, 0.0, 0.0] if abs(z[0]) < 0.9 else [0.0, 1.0, 0.0])
         x /= np.linalg.norm(x)
         rotation = np.array([x, np.cross(z, x), z]).T
-        return fcl.CollisionObject(fcl.Capsule(p.radius, length),
-                                   fcl.Transform(rotation, (a + b) / 2))
+        capsule = fcl.Capsule(p.radius, length)
+        return capsule, fcl.CollisionObject(capsule, fcl.Transform(rotation, (a + b) / 2))
     points = np.vstack([_corners(p), _corners(q)])
     centre = points.mean(axis=0)
     local = points - centre
     hull = ConvexHull(local, qhull_options="QJ")  # joggled: coplanar corners of a pose
     faces = np.hstack([np.full((len(hull.simplices), 1), 3), hull.simplices]).ravel()
-    return fcl.CollisionObject(fcl.Convex(local, len(hull.simplices), faces),
-                               fcl.Transform(centre))
+    convex = fcl.Convex(local, len(hull.simplices), faces)
+    return convex, fcl.CollisionObject(convex, fcl.Transform(centre))

@@ -28,6 +28,8 @@ def test_two_bridges_side_by_side_are_their_rams_gap_apart() -> None:
     far = _travel("b", bridge_config(home=(0.0, 300.0, 500.0)), (200.0, 300.0, 500.0))
     near = _travel("b", bridge_config(home=(0.0, 105.0, 500.0)), (200.0, 105.0, 500.0))
     assert separation(a, far).distance == pytest.approx(200.0, abs=0.01)
+    nearest = separation(a, far).near
+    assert nearest is not None and [n.part for n in nearest] == ["ram", "ram"]
     assert separation(a, near).distance == pytest.approx(5.0, abs=0.01)
 
 
@@ -50,8 +52,15 @@ def test_a_head_turn_is_swept_not_only_its_ends() -> None:
     arm = PlanConfig(machine={"kind": "horizontal_arm", "ram_direction": (0.0, -1.0, 0.0)},
                      home=tuple(q))
     b = Program("b", Plan("b", [], [], NOTHING), MPS, arm)
-    d = separation(a, b).distance
-    assert 5.0 < d <= 6.0 + 1e-6
+    found = separation(a, b)
+    assert 5.0 < found.distance <= 6.0 + 1e-6
+    assert found.near is not None
+    turning, resting = found.near
+    assert (turning.program, turning.move, turning.kind, turning.part) == ("a", 0, "rotate",
+                                                                          "tip")
+    assert (resting.program, resting.move, resting.kind, resting.part) == ("b", -1, "home",
+                                                                          "tip")
+    assert turning.build == resting.build == "straight"
     # the same two programs with the turn left out keep the end poses' distance
     still = Program("a", Plan("a", [], [], NOTHING), MPS, bridge_config(home=(0.0, 0.0, 500.0)))
     assert separation(still, b).distance > 50.0
