@@ -381,11 +381,16 @@ def cell_report_html(result: CellResult, body: Body | Scene, mps: MPSet,
         sections.append(f'<section style="border-left: 6px solid {colour}; '
                         f'padding-left: 1em"><h2>{esc(m.name)}</h2>{inner}</section>')
     total = sum(m.total_time for m in result.machines)
+    apart = result.arm_distance
+    between = ("The two programs were not measured against each other." if apart is None else
+               f"The verifier's sweep of every part of both programs over every move keeps "
+               f"them at least {apart['distance']:.1f} mm apart at every pair of poses "
+               f"(cell.arm_gap {result.cell.arm_gap:g} mm).")
     return html_page(title, f"""<p>Makespan (the longer program; the two run at the same time)
 <b>{result.makespan:,.1f} s</b>; the two programs take {total:,.1f} s together. Split:
 {esc(result.cell.split)}; the paper's split at the plane's first offset gives
 {result.plane_split_makespan:,.1f} s.</p>
-<p>{esc(result.separation())}.</p>
+<p>{esc(result.separation())}. {esc(between)}</p>
 <table><tr><th>plane offset (mm)</th>{names}<th>makespan (s)</th><th></th></tr>{trials}
 </table>
 {"".join(sections)}""")

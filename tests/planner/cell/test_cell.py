@@ -105,6 +105,7 @@ def test_the_two_programs_are_measured_apart_and_a_plan_closer_than_arm_gap_is_r
     assert result.arm_distance is not None and result.arm_distance["distance"] >= 20.0
     assert "at every pair of poses (cell.arm_gap 10 mm)" in result.summary()
     assert "  nearest: left's " in result.summary()
+    assert "at every pair of poses (cell.arm_gap 10 mm)." in result.report(BOX, mps)
     with pytest.raises(PlanningError, match=r"come within .* \(cell.arm_gap 5000 mm\): "
                        r"they could meet: left's \w+ on move"):
         _plan(mps, split="plane", arm_gap=5000.0)
