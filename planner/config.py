@@ -19,6 +19,7 @@ from planner.errors import InputError, first_error
 from planner.probe_config import DEFAULT_BUILDS, ProbeBuild, RackConfig
 from planner.probe_config import FrozenModel as _Model
 from planner.probe_config import ProbeConfig as ProbeConfig  # re-exported: its old home
+from planner.region import Region
 
 
 def read_table(path: str | Path, field: str) -> dict[str, object]:
@@ -152,8 +153,9 @@ class MachineConfig(_Model):
     travel_y: AxisRange | None = None
     travel_z: AxisRange | None = None
     clearances: PartClearances = PartClearances()
-    keep_out: KeepOut | None = Field(None, description="a half-space no part may enter (in "
-                                     "a cell: the other machine's side of the plane)")
+    keep_out: KeepOut | Region | None = Field(
+        None, description="a half-space (or a region of pieces) no part may enter (in a "
+        "cell: the other machine's side of the plane)")
 
     @property
     def ram(self) -> float:

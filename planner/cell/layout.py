@@ -23,7 +23,8 @@ from planner.config import (
     PlanConfig,
 )
 from planner.errors import InputError
-from planner.machine.model import farthest_along, head_frame, place_parts
+from planner.machine.model import Part, farthest_along, head_frame, place_parts
+from planner.region import Region
 
 HOME_ABOVE = 300.0
 """mm: how far above the body's top the preset's homes are."""
@@ -93,7 +94,7 @@ def keep_out(cell: CellConfig, side: int, offset: float) -> KeepOut:
     return KeepOut(normal=(-n[0], -n[1], -n[2]), offset=-(offset + half))
 
 
-def machine_config(config: PlanConfig, machine: CellMachine, limit: KeepOut | None
+def machine_config(config: PlanConfig, machine: CellMachine, limit: KeepOut | Region | None
                    ) -> PlanConfig:
     """The configuration one machine of a cell is planned with: ``config`` with the
     machine's own machine model, home and head angles, and its keep-out (None: none)."""
@@ -111,12 +112,25 @@ def sides(positions: FloatArray, cell: CellConfig, offset: float) -> FloatArray:
     return result
 
 
-def home_keeps_out(config: PlanConfig, machine: CellMachine, limit: KeepOut) -> bool:
+def home_keeps_out(config: PlanConfig, machine: CellMachine, limit: KeepOut | Region
+                   ) -> bool:
     """True when the machine's whole assembly at its home (tip at ``home``, head at
-    ``home_angles``) keeps every part's clearance from the keep-out's plane."""
+    ``home_angles``) keeps every part's clearance from the keep-out (each piece of a
+    region: some face of it has the part beyond it)."""
     cfg = machine_config(config, machine, limit)
     frame = head_frame(cfg.machine)
-    n = np.asarray(limit.unit, dtype=np.float64)
     tip = np.asarray(machine.home, dtype=np.float64)
     parts = place_parts(tip, frame.stylus(np.asarray(machine.home_angles)), frame, cfg)
+    if isinstance(limit, Region):
+        return all(limit.extent_clear(*part_extent(p, limit.frame), p.clearance)
+                   for p in parts)
+    n = np.asarray(limit.unit, dtype=np.float64)
     return all(farthest_along(p, n) + p.clearance <= limit.offset for p in parts)
+
+
+def part_extent(part: Part, frame: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """(3,) float each: the part's lowest and highest coordinates along the frame's columns
+    (its clearance not included)."""
+    high = np.array([farthest_along(part, frame[:, k]) for k in range(3)])
+    low = -np.array([farthest_along(part, -frame[:, k]) for k in range(3)])
+    return low, high

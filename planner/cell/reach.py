@@ -34,7 +34,7 @@ import numpy.typing as npt
 from planner.arrays import FloatArray, IntArray
 from planner.cell.layout import home_keeps_out, keep_out, machine_config, sides
 from planner.config import CellConfig, CellMachine, PlanConfig
-from planner.geometry.bvh import BodyBVH
+from planner.geometry.bvh import BodyBVH, bvh_keep_out
 from planner.machine import head_frame
 from planner.paths.matrix import approach_points
 from planner.paths.memo import part_reach
@@ -209,7 +209,7 @@ class Thresholds:
         self.checks += 1
         limit = None if j is None else keep_out(self.cell, side, float(self.candidates[j]))
         cfg = machine_config(self.config, self.machines[side], limit)
-        bvh = self.bvh.with_keep_out(None if limit is None else (limit.unit, limit.offset))
+        bvh = self.bvh.with_keep_out(bvh_keep_out(limit))
         pose = choose_poses(self.approach[i:i + 1], self.mps.normals[i:i + 1], cfg, bvh,
                             self.frames[side], MPSet([self.mps[i]]))[0]
         return pose.accessible

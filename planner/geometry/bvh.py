@@ -14,9 +14,14 @@ import fcl
 import numpy as np
 
 from planner.arrays import FloatArray
+from planner.config import KeepOut
 from planner.geometry.body import Body
 from planner.geometry.scene import Scene, Table, as_scene
+from planner.region import Region
 from planner.tolerances import tol
+
+KeepOutSpec = tuple[tuple[float, float, float], float] | Region
+"""A BVH's keep-out: a half-space's unit normal and offset, or a region of pieces."""
 
 
 def quaternion_z_to(ux: float, uy: float, uz: float) -> FloatArray:
@@ -34,11 +39,37 @@ def quaternion_z_to(ux: float, uy: float, uz: float) -> FloatArray:
     return np.array([w / s, -uy / s, ux / s, 0.0])
 
 
-def _half_space(keep_out: tuple[tuple[float, float, float], float] | None
-                ) -> fcl.CollisionObject | None:
-    """The keep-out n . x > c as an FCL solid (FCL's half-space is n . x <= d: its flip)."""
+def bvh_keep_out(keep: KeepOut | Region | None) -> KeepOutSpec | None:
+    """A machine's ``keep_out`` setting as a BVH takes it."""
+    if keep is None or isinstance(keep, Region):
+        return keep
+    return (keep.unit, float(keep.offset))
+
+
+class _Pieces:
+    """A region's boxes in a broad-phase tree (which keeps no reference to them)."""
+
+    def __init__(self, boxes: list[fcl.CollisionObject]) -> None:
+        self.boxes = boxes
+        self.tree = fcl.DynamicAABBTreeCollisionManager()
+        self.tree.registerObjects(boxes)
+        self.tree.setup()
+
+    def collide(self, obj: fcl.CollisionObject) -> bool:
+        data = fcl.CollisionData()
+        self.tree.collide(obj, data, fcl.defaultCollisionCallback)
+        return bool(data.result.is_collision)
+
+
+def _half_space(keep_out: KeepOutSpec | None) -> fcl.CollisionObject | _Pieces | None:
+    """The keep-out as FCL solids: n . x > c as a half-space (FCL's is n . x <= d: its flip);
+    a region's pieces as boxes in a broad-phase tree (most queries are far from all)."""
     if keep_out is None:
         return None
+    if isinstance(keep_out, Region):
+        return _Pieces([fcl.CollisionObject(fcl.Box(*sides.tolist()),
+                                            fcl.Transform(rotation, centre))
+                        for centre, rotation, sides in keep_out.boxes()])
     return fcl.CollisionObject(fcl.Halfspace(-np.asarray(keep_out[0], dtype=np.float64),
                                              -float(keep_out[1])), fcl.Transform())
 
@@ -54,14 +85,14 @@ class BodyBVH:
         :meth:`fixture_collides` (for the parts the body exempts at an MP).
     clearance : float
         Radius D0 of the swept capsule in mm.
-    keep_out : ((3,) float, float), optional
+    keep_out : ((3,) float, float) or Region, optional
         A unit normal n and offset c: the half-space n . x > c counts as solid (what a
-        machine may not enter, such as the other machine's side of a cell). Every query
-        then answers for the body and the half-space together.
+        machine may not enter, such as the other machine's side of a cell), or a region's
+        pieces do. Every query then answers for the body and the keep-out together.
     """
 
     def __init__(self, body: Body | Scene, clearance: float,
-                 keep_out: tuple[tuple[float, float, float], float] | None = None) -> None:
+                 keep_out: KeepOutSpec | None = None) -> None:
         scene = as_scene(body)
         self.scene = scene
         self._source = body
@@ -80,8 +111,7 @@ class BodyBVH:
         self._all_fixture = (None if scene.fixture_mesh is None
                              else _mesh_object(scene.fixture_mesh))
 
-    def with_keep_out(self, keep_out: tuple[tuple[float, float, float], float] | None
-                      ) -> BodyBVH:
+    def with_keep_out(self, keep_out: KeepOutSpec | None) -> BodyBVH:
         """The same body (its BVH shared, not rebuilt) with another keep-out."""
         other = object.__new__(BodyBVH)  # not copy.copy: that pickles, and rebuilds the BVH
         other.__dict__.update(self.__dict__)
@@ -129,8 +159,11 @@ class BodyBVH:
         return all(self.segment_is_free(points[i], points[i + 1]) for i in range(len(points) - 1))
 
     def _collides(self, obj: fcl.CollisionObject) -> bool:
-        if self._beyond is not None and fcl.collide(obj, self._beyond, self._request,
-                                                    fcl.CollisionResult()) > 0:
+        if isinstance(self._beyond, _Pieces):
+            if self._beyond.collide(obj):
+                return True
+        elif self._beyond is not None and fcl.collide(obj, self._beyond, self._request,
+                                                      fcl.CollisionResult()) > 0:
             return True
         if self._table is not None and fcl.collide(obj, self._table, self._request,
                                                    fcl.CollisionResult()) > 0:

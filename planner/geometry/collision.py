@@ -13,10 +13,11 @@ import numpy.typing as npt
 from planner.arrays import FloatArray
 from planner.config import CollisionMode, PlanConfig
 from planner.geometry.body import Body
-from planner.geometry.bvh import BodyBVH
+from planner.geometry.bvh import BodyBVH, bvh_keep_out
 from planner.geometry.dsv import NodeClearance
 from planner.geometry.nodes import refine_nodes
 from planner.geometry.scene import Scene, as_scene
+from planner.region import Region
 
 
 class NodeTest(Protocol):
@@ -93,9 +94,7 @@ class CollisionChecker:
         self.dsv: NodeTest | None = (None if nodes is None or not need_dsv
                                      else NodeClearance(nodes, config.clearance))
         report(2 / 3)
-        keep = config.machine.keep_out
-        self.bvh = BodyBVH(self.scene, config.clearance,
-                           None if keep is None else (keep.unit, keep.offset))
+        self.bvh = BodyBVH(self.scene, config.clearance, bvh_keep_out(config.machine.keep_out))
         report(1.0)
 
     def for_machine(self, config: PlanConfig) -> CollisionChecker:
@@ -111,8 +110,7 @@ class CollisionChecker:
             raise ValueError("a machine's checker shares the cell's clearance and collision "
                              "mode")
         other = copy.copy(self)
-        keep = config.machine.keep_out
-        other.bvh = self.bvh.with_keep_out(None if keep is None else (keep.unit, keep.offset))
+        other.bvh = self.bvh.with_keep_out(bvh_keep_out(config.machine.keep_out))
         return other
 
     @property
@@ -186,7 +184,9 @@ class CollisionChecker:
         if table is not None:
             ok &= np.minimum(a[:, 2], b[:, 2]) >= table.z + self.clearance
         keep = self.bvh.keep_out
-        if keep is not None:
+        if isinstance(keep, Region):
+            ok &= keep.segments_clear(a, b, self.clearance)
+        elif keep is not None:
             n, c = np.asarray(keep[0], dtype=np.float64), float(keep[1])
             ok &= np.maximum(a @ n, b @ n) <= c - self.clearance
         return ok

@@ -30,6 +30,7 @@ from planner.machine.model import (
     reach_from_pivot,
     without_tip_end,
 )
+from planner.region import Region
 
 SLENDER = ("stem", "probe_body", "extension")
 """Parts grown as capsules: a capsule of radius r + c contains the cylinder grown by c, and
@@ -155,7 +156,10 @@ class AssemblySweep:
         start = self._placed(a, stylus)
         keep = self.bvh.keep_out
         tip = start["tip"]
-        if keep is not None:  # the tip too keeps off the keep-out (the node test ignores it)
+        if isinstance(keep, Region):  # the tip too keeps off the keep-out (as below)
+            if not keep.segments_clear(a[None], b[None], tip.radius + tip.clearance)[0]:
+                return False
+        elif keep is not None:  # the tip too keeps off the keep-out (the node test ignores it)
             n, c = np.asarray(keep[0], dtype=np.float64), float(keep[1])
             if max(float(a @ n), float(b @ n)) + tip.radius + tip.clearance > c:
                 return False

@@ -36,6 +36,7 @@ from planner.arrays import FloatArray
 from planner.config import KeepOut, PlanConfig
 from planner.paths.localpath import LocalPath, PathRule
 from planner.probe.pose import Pose
+from planner.region import Region
 
 HOME_ID = ""
 """The home position's key among the MP ids (no MP id is empty)."""
@@ -58,7 +59,11 @@ def part_reach(config: PlanConfig) -> float:
     return float(config.safety_distance + config.touch_depth + probe.reach + widest + clearance)
 
 
-def _plane(keep: KeepOut | None) -> tuple[tuple[float, float, float] | None, float]:
+def _plane(keep: KeepOut | Region | None) -> tuple[tuple[float, float, float] | None, float]:
+    """The keep-out's normal and offset (a region: none and 0, as it is served only by
+    entries found under the very same region: regions have no order to reason with)."""
+    if isinstance(keep, Region):
+        return None, 0.0
     return (None, np.inf) if keep is None else (keep.unit, float(keep.offset))
 
 
@@ -226,7 +231,7 @@ class MatrixMemo:
 
 def _without_offset(config: PlanConfig) -> PlanConfig:
     keep = config.machine.keep_out
-    if keep is None:
+    if keep is None or isinstance(keep, Region):
         return config
     return config.model_copy(update={"machine": config.machine.model_copy(
         update={"keep_out": keep.model_copy(update={"offset": 0.0})})})

@@ -1,6 +1,6 @@
 """The verifier's own model of what a plan must keep clear of: the body's triangles, the
-fixture's, the table and the keep-out plane, measured by exact FCL distances from each part
-(it shares no collision code with the planner)."""
+fixture's, the table and the keep-out (a plane, or a region's pieces), measured by exact FCL
+distances from each part (it shares no collision code with the planner)."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ from planner.config import PlanConfig
 from planner.geometry.body import Body
 from planner.geometry.scene import Scene, as_scene
 from planner.machine.model import Part, PartShape, head_frame, place_parts
+from planner.region import REGION_EXTENT, Region
 
 
 class ObstacleScene:
@@ -36,7 +37,12 @@ class ObstacleScene:
         self.config = config
         self._source = body
         keep = config.machine.keep_out
-        self.plane = None if keep is None else (np.asarray(keep.unit), float(keep.offset))
+        self.plane = None
+        self.pieces: list[tuple[FloatArray, FloatArray, fcl.CollisionObject]] = []
+        if isinstance(keep, Region):
+            self.pieces = _pieces(keep)
+        elif keep is not None:
+            self.plane = (np.asarray(keep.unit), float(keep.offset))
         # every build's parts' own clearances (the builds differ in their parts, not these)
         self.own = {p.name: p.clearance for build in config.probes for p in place_parts(
             np.zeros(3), np.array([0.0, 0.0, -1.0]), head_frame(config.machine),
@@ -99,10 +105,48 @@ class ObstacleScene:
     def plane_distance(self, part: Part) -> float:
         """How far the part's farthest point along the keep-out's normal stays short of its
         plane, mm (negative: the part reaches across); inf without a keep-out."""
+        if self.pieces:
+            return min(self._piece_distance(part, *piece) for piece in self.pieces)
         if self.plane is None:
             return float("inf")
         n, offset = self.plane
         return offset - _farthest(part, n)
+
+    def _piece_distance(self, part: Part, frame: FloatArray, box: FloatArray,
+                        solid: fcl.CollisionObject) -> float:
+        """The part's distance from one piece of a region (negative inside it): the most
+        any face of the box has the part beyond it, and where that is under
+        :data:`EXACT_WITHIN`, FCL's exact distance (larger at the box's edges)."""
+        beyond = max(max(float(box[0, k]) - _farthest(part, frame[:, k]),
+                         -float(box[1, k]) - _farthest(part, -frame[:, k])) for k in range(3))
+        if beyond >= EXACT_WITHIN:
+            return beyond
+        if fcl.collide(self._solid(part), solid, fcl.CollisionRequest(),
+                       fcl.CollisionResult()) > 0:
+            return min(beyond, -1e-9)
+        d = float(fcl.distance(self._solid(part), solid, fcl.DistanceRequest(),
+                               fcl.DistanceResult()))
+        return max(beyond, d)
+
+
+EXACT_WITHIN = 50.0
+"""mm: nearer a region's piece than this (by its faces), a part's distance is FCL's."""
+
+
+def _pieces(region: Region) -> list[tuple[FloatArray, FloatArray, fcl.CollisionObject]]:
+    """Each piece of the region: its frame (columns along, across, z), its box there (low
+    and high corners, (2, 3)) and the box as the verifier's own FCL solid."""
+    n = np.asarray(region.normal, dtype=np.float64)
+    n = n / np.linalg.norm(n)
+    frame = np.column_stack([np.cross(n, [0.0, 0.0, 1.0]), n, [0.0, 0.0, 1.0]])
+    out = []
+    for p in region.pieces:
+        box = np.array([[p.along[0], p.offset, p.height[0]],
+                        [p.along[1], 2 * REGION_EXTENT, p.height[1]]])
+        solid = fcl.CollisionObject(fcl.Box(*(box[1] - box[0]).tolist()),
+                                    fcl.Transform(frame, frame @ box.mean(axis=0)))
+        out.append((frame, box, solid))
+    return out
 
 
 def _farthest(part: Part, n: FloatArray) -> float:
