@@ -231,9 +231,14 @@ class CellConfig(_Model):
     plane_offset: float = Field(0.0, description="the plane's offset along its unit normal, "
                                 "mm (the paper's split: 0, the XOZ plane)")
     plane_gap: float = Field(20.0, ge=0, description="room kept free about the plane, mm")
-    split: Literal["balanced", "plane"] = Field(
+    split: Literal["balanced", "plane", "assigned"] = Field(
         "balanced", description="balanced: the plane moved so the longer program is as "
-        "short as it gets (the makespan); plane: the MPs split at plane_offset")
+        "short as it gets (the makespan); plane: the MPs split at plane_offset; assigned: "
+        "each MP to the machine that can measure it, the far one reaching across the body "
+        "in zones along the car where only it can, the plane elsewhere")
+    zone_margin: float = Field(30.0, ge=0, description="assigned: how far a zone reaches "
+                               "beyond its MPs' poses along the car and in height, mm (room "
+                               "for the moves into it)")
     balance_rounds: int = Field(2, ge=0, le=10, description="balanced: plane moves tried")
     balance_tolerance: float = Field(0.02, ge=0, lt=1, description="balanced: programs "
                                      "within this share of the makespan count as balanced")
@@ -320,6 +325,10 @@ class PlanConfig(_Model):
                                 "feature; smaller features are inaccessible")
     hole_touches: int = Field(4, ge=3, le=64, description="touches around a hole or thread")
     clearance_margin: float = Field(100.0, gt=0, description="baseline clearance cube margin")
+    exit_routes: bool = Field(False, description="a pair no dummy point joins may go out of "
+                              "the body back along the ram and in again (sideways first where "
+                              "a leaning stylus needs it): how a far arm reaches into the "
+                              "body; a cell's assigned split turns it on")
     orientations: Literal["fixed", "joint"] = Field(
         "joint", description="joint: each MP's head orientation chosen with the sequence "
                              "from its free candidates; fixed: each MP's closest free "

@@ -12,6 +12,7 @@ from planner.errors import InputError
 from planner.pipeline.kinds import JsonFile, ResultKind
 from planner.pipeline.result import PlanResult
 from planner.points import MPSet
+from planner.region import Region
 from planner.report.html import html_page, report_sections
 
 if TYPE_CHECKING:
@@ -345,10 +346,15 @@ class CellResult(JsonFile):
             least.append(min(d.values()) if d else None)
         if any(d is None for d in least):
             return "separation: not verified for every machine"
+        kept = ", ".join(f"{m.name} keeps {d:.1f} mm"
+                         for m, d in zip(self.machines, least, strict=True))
+        if any(isinstance(m.config.machine.keep_out, Region) for m in self.machines):
+            return (f"separation (verifier): {kept} from its region (the zones' steps about "
+                    f"the gap): the swept volumes stay at least {self.cell.plane_gap:.1f} mm "
+                    f"apart")
         apart = sum(d for d in least if d is not None) + self.cell.plane_gap
-        return ("separation (verifier): " + ", ".join(
-            f"{m.name} keeps {d:.1f} mm" for m, d in zip(self.machines, least, strict=True))
-            + f" from its side of the gap: the swept volumes stay {apart:.1f} mm apart")
+        return (f"separation (verifier): {kept} from its side of the gap: the swept volumes "
+                f"stay {apart:.1f} mm apart")
 
 
 def _figures_only(t: Mapping[str, Any], like: tuple[MachinePlan, MachinePlan]) -> CellTrial:

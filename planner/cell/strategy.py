@@ -23,11 +23,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from planner.cell.arms import Arm, plan_arms
+from planner.cell.assigned import Assignment, assigned_split
 from planner.cell.balance import next_offset
 from planner.cell.layout import home_keeps_out, keep_out, machine_config, place_machines, sides
 from planner.cell.reach import movable_offsets
 from planner.cell.result import CellResult, CellTrial, MachinePlan
-from planner.config import CellConfig, CellMachine, PlanConfig
+from planner.config import CellConfig, CellMachine, KeepOut, PlanConfig
 from planner.errors import InputError, PlanningError
 from planner.geometry.collision import CollisionChecker
 from planner.parallel import worker_count
@@ -35,6 +36,7 @@ from planner.paths.matrix import prepare
 from planner.paths.memo import MatrixMemo
 from planner.pipeline.problem import PlanOptions, Problem
 from planner.points import MPSet
+from planner.region import Region
 from planner.sequencing import MaxRuntime, StoppingCriterion
 from planner.verify.separation import Program, separation
 
@@ -72,6 +74,9 @@ def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | No
     options = options or PlanOptions()
     report = options.progress or (lambda stage, f: None)
     cell, machines = _placed(config, config.cell, problem)
+    if cell.split == "assigned":
+        # the far arm reaches into the body: out back along its ram is its way in and out
+        config = config.model_copy(update={"exit_routes": True})
     report("prepare", 0.0)
     # the body prepared once, with every core (as one machine's plan prepares it)
     checker = options.checker or prepare(problem.scene, config,
@@ -81,8 +86,18 @@ def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | No
                      options, checker)
     seconds: dict[str, float] = {}
     notes: list[str] = []
+    assignment = None
+    if cell.split == "assigned":
+        t = time.perf_counter()
+        report("assign", 0.0)
+        assignment = assigned_split(checker.bvh, problem.mps, config, cell, machines,
+                                    cell.plane_offset, cell.zone_margin)
+        notes += assignment.notes
+        notes.append(f"assigned: {assignment.across} MPs in {len(assignment.zones)} zones "
+                     f"measured across the body by the far arm")
+        seconds["assign"] = time.perf_counter() - t
     t = time.perf_counter()
-    trials = [splits.at(cell.plane_offset)]
+    trials = [splits.at(cell.plane_offset, assignment)]
     seconds["split 0"] = time.perf_counter() - t
     movable = None
     if cell.split == "balanced" and cell.balance_rounds and not _balanced(trials[0], cell):
@@ -166,16 +181,21 @@ class _Splits:
     checker: CollisionChecker
     memos: dict[str, MatrixMemo] = field(default_factory=dict)
 
-    def at(self, offset: float) -> CellTrial:
+    def at(self, offset: float, assignment: Assignment | None = None) -> CellTrial:
         """Both machines' plans with the plane at ``offset`` (side by side where the cores
-        allow: :func:`planner.cell.arms.plan_arms`)."""
+        allow: :func:`planner.cell.arms.plan_arms`), or with an assignment's shares and
+        regions."""
         mps = self.problem.mps
-        first = sides(mps.positions, self.cell, 0.0) < offset
+        first = (sides(mps.positions, self.cell, 0.0) < offset if assignment is None
+                 else assignment.owner == 0)
+        limits: tuple[KeepOut | Region, KeepOut | Region] = (
+            (keep_out(self.cell, 0, offset), keep_out(self.cell, 1, offset))
+            if assignment is None else assignment.regions)
         arms: list[Arm | None] = []
         for side, machine in enumerate(self.machines):
             mine = [m for m, here in zip(mps, first if side == 0 else ~first, strict=True)
                     if here]
-            cfg = machine_config(self.config, machine, keep_out(self.cell, side, offset))
+            cfg = machine_config(self.config, machine, limits[side])
             memo = (self.memos.setdefault(machine.name, MatrixMemo())
                     if self.options.reuse_splits else None)
             arms.append(Arm(machine.name, cfg, MPSet(mine), memo) if mine else None)
@@ -184,7 +204,7 @@ class _Splits:
         shares = []
         for side, (machine, arm) in enumerate(zip(self.machines, arms, strict=True)):
             if arm is None:
-                cfg = machine_config(self.config, machine, keep_out(self.cell, side, offset))
+                cfg = machine_config(self.config, machine, limits[side])
                 shares.append(MachinePlan.of(machine.name, cfg, [], None))
                 continue
             done = next(planned)

@@ -196,7 +196,7 @@ class LegPlanner:
                          else np.vstack([q_i[None], dummies, q_j[None]]))
             tails += [route[1:] for route in
                       self._crossings(q_i, n_i, q_j, tm.normals[j], first=max(k, 1))]
-            tails += [route[1:] for route in self._over_the_top(i, j)]
+            tails += [route[1:] for route in self._over_the_top(i, j, s_j)]
             for tail in tails:
                 route = np.vstack([swung, tail])
                 if self.checker.path_is_free(route) and self.sweep.path_is_free(route, s_j):
@@ -220,8 +220,9 @@ class LegPlanner:
         s_i, s_j = self.frame.stylus(tm.angles[i]), self.frame.stylus(tm.angles[j])
         n_i = np.zeros(3) if i == 0 else tm.normals[i]
         n_j = np.zeros(3) if j == 0 else tm.normals[j]
-        for route in self._envelope_routes(q_i, n_i, q_j, n_j):
-            out, tail = route[:3], route[3:]  # Q_i, off n_i, outside | outside, off n_j, Q_j
+        for route in self._envelope_routes(q_i, n_i, q_j, n_j, s_i, s_j):
+            half = len(route) // 2
+            out, tail = route[:half], route[half:]  # Q_i, off n_i, .., outside | outside, .., Q_j
             if not (self.checker.path_is_free(out) and self.sweep.path_is_free(out, s_i)):
                 continue
             free, swung = self.sweep.rotation(out[-1], tm.angles[i], tm.angles[j])
@@ -254,7 +255,7 @@ class LegPlanner:
             if not free:
                 continue
             path = q_j[None]  # the turn leaves the tip at ``after``
-            for route in self._routes(q_i, tm.normals[i], before, up):
+            for route in self._routes(q_i, tm.normals[i], before, up, s_i):
                 if self.checker.path_is_free(route) and self.sweep.path_is_free(route, s_i):
                     lift = route[1:]
                     return Leg(lift, True, swung, path,
@@ -262,11 +263,11 @@ class LegPlanner:
         return None
 
     def _routes(self, a: FloatArray, n_a: FloatArray, b: FloatArray,
-                n_b: FloatArray) -> list[FloatArray]:
+                n_b: FloatArray, stylus: FloatArray | None = None) -> list[FloatArray]:
         """Polylines from a to b: straight, then :meth:`_crossings`, then
-        :meth:`_envelope_routes`."""
+        :meth:`_envelope_routes` (``stylus``: the orientation they are travelled in)."""
         return [np.array([a, b]), *self._crossings(a, n_a, b, n_b),
-                *self._envelope_routes(a, n_a, b, n_b)]
+                *self._envelope_routes(a, n_a, b, n_b, stylus, stylus)]
 
     def _crossings(self, a: FloatArray, n_a: FloatArray, b: FloatArray, n_b: FloatArray,
                    first: int = 1) -> list[FloatArray]:
@@ -278,18 +279,39 @@ class LegPlanner:
                 for off_a, off_b in ((n_a, n_b), (ram, ram))]
 
     def _envelope_routes(self, a: FloatArray, n_a: FloatArray, b: FloatArray,
-                         n_b: FloatArray) -> list[FloatArray]:
+                         n_b: FloatArray, s_a: FloatArray | None = None,
+                         s_b: FloatArray | None = None) -> list[FloatArray]:
         """Routes that leave the body's envelope: off the normal by m h (m = 1 and k0), back
         along the ram to a plane beyond the whole body (and the probe), across, and in
-        again (how a hand program goes home: out, up, over)."""
+        again (how a hand program goes home: out, up, over). With ``exit_routes`` and the
+        stylus at each end, the same with the tip first moved sideways under its pivot (a
+        stylus leaning into an opening: the tip then follows its head out)."""
         h, ram = self.config.dummy_step, self.frame.ram
         routes = []
-        for m in (1, self.config.max_steps):
-            out_a, out_b = a + m * h * n_a, b + m * h * n_b
-            top_a = out_a + max(self._level - float(out_a @ ram), 0.0) * ram
-            top_b = out_b + max(self._level - float(out_b @ ram), 0.0) * ram
-            routes.append(np.array([a, out_a, top_a, top_b, out_b, b]))
+        shifts = [(np.zeros(3), np.zeros(3))]
+        if self.config.exit_routes and s_a is not None and s_b is not None:
+            shifts += list(zip(self._leans(s_a), self._leans(s_b), strict=True))
+        for lean_a, lean_b in shifts:
+            for m in (1, self.config.max_steps):
+                out_a, out_b = a + m * h * n_a + lean_a, b + m * h * n_b + lean_b
+                top_a = out_a + max(self._level - float(out_a @ ram), 0.0) * ram
+                top_b = out_b + max(self._level - float(out_b @ ram), 0.0) * ram
+                if lean_a.any() or lean_b.any():
+                    routes.append(np.array([a, out_a - lean_a, out_a, top_a, top_b, out_b,
+                                            out_b - lean_b, b]))
+                else:
+                    routes.append(np.array([a, out_a, top_a, top_b, out_b, b]))
         return routes
+
+    def _leans(self, stylus: FloatArray) -> list[FloatArray]:
+        """(3,) float each: sideways moves that bring the tip towards the line its pivot
+        runs out on: all the way across the ram, its share along the car or in height
+        alone, half of it (an opening's edge may be in the way of the others)."""
+        ram = self.frame.ram
+        back = -self.config.probe.reach * np.asarray(stylus, dtype=np.float64)
+        lean = back - float(back @ ram) * ram
+        height = np.array([0.0, 0.0, lean[2]])
+        return [lean, lean - height, height, lean / 2]
 
     @cached_property
     def _level(self) -> float:
@@ -316,19 +338,21 @@ class LegPlanner:
         q_i, q_j = tm.points[i], tm.points[j]
         empty = np.empty((0, 3))
         for route in (self._crossings(q_i, tm.normals[i], q_j, tm.normals[j])
-                      + self._over_the_top(i, j)):
+                      + self._over_the_top(i, j, stylus)):
             if self.checker.path_is_free(route) and self.sweep.path_is_free(route, stylus):
                 path = route[1:]
                 return Leg(empty, False, q_i, path, self._time(empty, q_i, False, i, j, q_i,
                                                                path))
         return None
 
-    def _over_the_top(self, i: int, j: int) -> list[FloatArray]:
-        """:meth:`_envelope_routes` from Q_i to Q_j (straight up from home: no offset)."""
+    def _over_the_top(self, i: int, j: int, stylus: FloatArray | None = None
+                      ) -> list[FloatArray]:
+        """:meth:`_envelope_routes` from Q_i to Q_j (straight up from home: no offset),
+        travelled with ``stylus``."""
         tm = self.tm
         n_i = np.zeros(3) if i == 0 else tm.normals[i]
         n_j = np.zeros(3) if j == 0 else tm.normals[j]
-        return self._envelope_routes(tm.points[i], n_i, tm.points[j], n_j)
+        return self._envelope_routes(tm.points[i], n_i, tm.points[j], n_j, stylus, stylus)
 
 
 def _realise_chunk(state: Mapping[str, Any], pairs: list[tuple[int, int]]) -> list[Leg | None]:

@@ -28,6 +28,7 @@ from planner.config import CollisionMode, PlanConfig
 from planner.geometry.collision import CollisionChecker
 from planner.geometry.dsv import NodeClearance
 from planner.geometry.nodetree import segment_clear
+from planner.paths.exits import WaysOut
 from planner.tolerances import tol
 
 AXES = np.array([[1.0, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]])
@@ -43,6 +44,9 @@ class PathRule(StrEnum):
     VIA = "via"
     """Through other nodes' approach points (a chain of local paths; see
     :func:`planner.paths.matrix.with_via_points`)."""
+    EXIT = "exit"
+    """Out of the body back along the ram and in again (:mod:`planner.paths.exits`, with
+    ``exit_routes`` on)."""
 
 
 @dataclass(frozen=True)
@@ -104,8 +108,10 @@ class LocalPathSearch:
     config: PlanConfig
     _rays: dict[tuple[int, int], _Ray] = field(default_factory=dict, repr=False)
     _stack: npt.NDArray[np.int64] = field(init=False, repr=False)
+    _exits: WaysOut = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        self._exits = WaysOut(self.checker, self.config)
         dsv = self.checker.dsv
         self._stack = (dsv.tree.scratch() if isinstance(dsv, NodeClearance)
                        else np.empty(0, dtype=np.int64))
@@ -141,8 +147,23 @@ class LocalPathSearch:
 
         Candidates are visited shortest first. The node test (when the mode has it)
         runs in a compiled loop that skips to the next candidate whose legs all pass
-        it; the capsule test (when the mode has it) then decides that candidate.
+        it; the capsule test (when the mode has it) then decides that candidate. With
+        ``exit_routes`` on, a pair no candidate joins goes out along the ram and in again.
         """
+        found = self._dummies(qa, na, qb, nb, ida, idb)
+        if found is not None or not self.config.exit_routes:
+            return found
+        dummies = self._exits.join((ida, qa, na), (idb, qb, nb))
+        if dummies is None:
+            return None
+        route = np.vstack([qa, dummies, qb])
+        length = float(np.linalg.norm(np.diff(route, axis=0), axis=1).sum())
+        if length > self.config.max_local_length:
+            return None
+        return LocalPath(dummies, length, PathRule.EXIT)
+
+    def _dummies(self, qa: FloatArray, na: FloatArray, qb: FloatArray, nb: FloatArray,
+                 ida: int, idb: int) -> LocalPath | None:
         cap = self.config.max_local_length
         dirs, dir_ids = self._directions(na, nb)
         rule1, offsets, lengths, order = _candidates(qa, qb, dirs, self.config.dummy_step,

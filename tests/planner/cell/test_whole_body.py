@@ -60,3 +60,40 @@ def test_the_whole_body_on_the_plane_split_replays_clean_and_keeps_the_arms_apar
         for why in left_out.values():
             assert why.startswith("straight: no head orientation within 45 deg")
             assert "ext200: not tried" in why
+
+
+ASSIGNED = PlanConfig.from_dict({"cell": {"preset": "two-arms", "split": "assigned",
+                                          "standoff": 600.0}})
+
+
+def test_the_far_arm_gets_into_the_cabin_only_by_its_way_out_along_the_ram() -> None:
+    """With nothing kept out, the right arm with the extension reaches the left side's
+    inner faces only when a pair no dummy point joins may go out back along the ram
+    (exit_routes): without, no chain of local paths joins them to home."""
+    _, machines = _placed(ASSIGNED, ASSIGNED.cell, Problem(SCENE, MPS))  # type: ignore[arg-type]
+    mine = MPSet([m for m in MPS if m.id.startswith(("RO", "LI"))])
+    cfg = machine_config(ASSIGNED, machines[1], None)
+    result = plan(Problem(SCENE, mine), cfg.model_copy(update={"exit_routes": True}),
+                  stop=MaxRuntime(1.0), workers=1)
+    assert sorted(result.plan.sequence) == sorted(m.id for m in mine)
+    assert not result.verification["contacts"]
+    without = plan(Problem(SCENE, mine), cfg, stop=MaxRuntime(1.0), workers=1)
+    assert sorted(without.plan.sequence) == sorted(m.id for m in mine if m.id[1] == "O")
+    assert "no chain of collision-free local paths" in without.plan.summary.inaccessible["LI0"]
+
+
+def test_the_assigned_split_measures_one_sides_inner_faces_across_the_body() -> None:
+    """The left arm reaches across the cabin to the right side's inner faces in zones of
+    its own; the right arm's reach to the left side's meets it at the same places along
+    the car and is left out, naming why. Each program replays clean against its own region
+    and the two keep cell.arm_gap apart."""
+    result = plan(Problem(SCENE, MPS), ASSIGNED, stop=MaxRuntime(1.0), workers=1)
+    assert result.arm_distance is not None and result.arm_distance["distance"] >= 10.0
+    left, right = result.machines
+    assert left.result is not None and right.result is not None
+    assert {"RI0", "RI1", "RI2"} <= set(left.result.plan.sequence)
+    assert sum(m.measured for m in result.machines) >= 20  # 18 on the plane split
+    for m in (left, right):
+        assert not m.result.verification["contacts"]  # type: ignore[union-attr]
+        assert m.config.machine.keep_out is not None
+    assert any("meets the other arm's" in n for n in result.notes)
