@@ -236,7 +236,7 @@ class CellConfig(_Model):
         "short as it gets (the makespan); plane: the MPs split at plane_offset; assigned: "
         "each MP to the machine that can measure it, the far one reaching across the body "
         "in zones along the car where only it can, the plane elsewhere")
-    zone_margin: float = Field(30.0, ge=0, description="assigned: how far a zone reaches "
+    zone_margin: float = Field(10.0, ge=0, description="assigned: how far a zone reaches "
                                "beyond its MPs' poses along the car and in height, mm (room "
                                "for the moves into it)")
     balance_rounds: int = Field(2, ge=0, le=10, description="balanced: plane moves tried")

@@ -1,76 +1,95 @@
-"""A keep-out made of pieces: the other machine's side of a cell whose boundary steps.
+"""A keep-out for a cell's machine whose other side of the plane has openings: where the
+machine reaches across the body, and blocks: where the other machine reaches across.
 
 A cell's plane gives each machine one half-space to keep out of (:class:`KeepOut` in
-:mod:`planner.config`). A machine that reaches across the body to the far side's inner faces
-needs the boundary moved there, but only where it crosses: a :class:`Region` is a union of
-pieces, each the points of a box across the plane (a range along the car, a range of
-heights) beyond an offset along the normal. In the region's frame (``axis`` along the car,
-``unit`` the normal, z up) every piece is an axis-aligned box, clipped at
-:data:`REGION_EXTENT` where it is unbounded; one piece over the whole frame is the plane.
+:mod:`planner.config`). A machine that reaches across the body to the far side's inner
+faces may enter that half-space, but only inside the boxes its own poses need there (its
+``openings``), and the other machine then keeps out of those boxes grown by the gap (its
+``blocks``). In the region's frame (``axis`` along the car, ``unit`` the normal, z up) every
+box is axis-aligned, clipped at :data:`REGION_EXTENT` where it is unbounded. The solid a
+machine may not enter is
 
-The checks here are conservative: a segment or part is clear of a piece when one of the
-box's faces has it wholly beyond it by the margin (exact away from the box's edges, and on
-the safe side at them). Written here, not taken from a library: FCL answers for the solids
-(:meth:`Region.boxes`), but the node test and the home check need these few planes.
+    blocks  U  (half-space \\ openings),
+
+and a part entering the half-space must lie wholly inside one opening (a part partly in
+two is refused: the test stays convex and cheap). Without openings and blocks this is the
+plane's half-space.
+
+The checks here are conservative: a segment or part is clear of a box when one of the box's
+faces has it wholly beyond it by the margin, and inside an opening when it is inside the
+box shrunk by the margin. Written here, not taken from a library: FCL answers for the
+solids (:meth:`Region.boxes`), but the node test and the home check need these few planes.
 """
 
 from __future__ import annotations
 
+from functools import cached_property
 from typing import Self
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import Field, model_validator
 
 from planner.arrays import FloatArray
 from planner.probe_config import FrozenModel
 
 REGION_EXTENT = 1e5
-"""mm: how far a piece reaches where it is unbounded (beyond any body and machine)."""
+"""mm: how far a box reaches where it is unbounded (beyond any body and machine)."""
 
-__all__ = ["REGION_EXTENT", "Region", "RegionPiece"]
+_FULL = (-REGION_EXTENT, REGION_EXTENT)
+
+__all__ = ["REGION_EXTENT", "Region", "RegionBox"]
 
 
-class RegionPiece(FrozenModel):
-    """The points with ``along`` in its range along the region's axis, z in ``height`` and
-    ``unit . x > offset``."""
+class RegionBox(FrozenModel):
+    """A box in a region's frame: ranges along the car, across (along the normal) and in z,
+    mm."""
 
-    along: tuple[float, float] = Field((-REGION_EXTENT, REGION_EXTENT),
-                                       description="mm along the region's axis (the car)")
-    height: tuple[float, float] = Field((-REGION_EXTENT, REGION_EXTENT),
-                                        description="mm in z")
-    offset: float = Field(description="mm along the region's unit normal")
+    along: tuple[float, float] = _FULL
+    across: tuple[float, float] = _FULL
+    height: tuple[float, float] = _FULL
 
     @model_validator(mode="after")
     def _ordered(self) -> Self:
-        for name, (lo, hi) in (("along", self.along), ("height", self.height)):
+        for name, (lo, hi) in (("along", self.along), ("across", self.across),
+                               ("height", self.height)):
             if hi <= lo:
                 raise ValueError(f"{name}: the end is not beyond the start")
             if max(abs(lo), abs(hi)) > REGION_EXTENT:
                 raise ValueError(f"{name}: beyond {REGION_EXTENT:g} mm")
-        if abs(self.offset) > REGION_EXTENT:
-            raise ValueError(f"offset: beyond {REGION_EXTENT:g} mm")
         return self
+
+    @property
+    def corners(self) -> FloatArray:
+        """(2, 3) float: the low and high corners (along, across, z)."""
+        return np.array([[self.along[0], self.across[0], self.height[0]],
+                         [self.along[1], self.across[1], self.height[1]]])
 
 
 class Region(FrozenModel):
-    """A keep-out that is a union of pieces across a vertical plane's normal.
+    """What a cell's machine may not enter: its half-space beyond ``offset`` along the unit
+    normal, but for its openings, and its blocks.
 
     Examples
     --------
-    >>> r = Region(normal=(0.0, 1.0, 0.0), pieces=[RegionPiece(along=(0.0, 100.0),
-    ...            offset=10.0)])
+    >>> r = Region(normal=(0.0, 1.0, 0.0), offset=0.0,
+    ...            openings=[RegionBox(along=(0.0, 100.0), across=(-300.0, 1e5))])
     >>> r.axis.tolist()
     [1.0, 0.0, 0.0]
-    >>> r.segments_clear(np.array([[50.0, 0.0, 0.0]]), np.array([[150.0, 20.0, 0.0]]),
-    ...                  1.0).tolist()
-    [False]
-    >>> r.segments_clear(np.array([[150.0, 20.0, 0.0]]), np.array([[250.0, 20.0, 0.0]]),
+    >>> r.segments_clear(np.array([[50.0, -10.0, 0.0]]), np.array([[50.0, 200.0, 0.0]]),
     ...                  1.0).tolist()
     [True]
+    >>> r.segments_clear(np.array([[50.0, -10.0, 0.0]]), np.array([[150.0, 200.0, 0.0]]),
+    ...                  1.0).tolist()
+    [False]
     """
 
     normal: tuple[float, float, float] = Field(description="horizontal; need not be unit")
-    pieces: list[RegionPiece] = Field(min_length=1)
+    offset: float = Field(description="the half-space's plane along the unit normal, mm")
+    openings: list[RegionBox] = Field(default_factory=list, description="boxes inside "
+                                      "which the half-space may be entered")
+    blocks: list[RegionBox] = Field(default_factory=list, description="boxes kept out of "
+                                    "wherever they are")
 
     @model_validator(mode="after")
     def _horizontal(self) -> Self:
@@ -80,6 +99,8 @@ class Region(FrozenModel):
             raise ValueError("normal is zero")
         if abs(n[2]) > 1e-9 * size:
             raise ValueError("normal: a region's normal is horizontal (z = 0)")
+        if abs(self.offset) > REGION_EXTENT:
+            raise ValueError(f"offset: beyond {REGION_EXTENT:g} mm")
         return self
 
     @property
@@ -105,22 +126,29 @@ class Region(FrozenModel):
         out: FloatArray = np.atleast_2d(np.asarray(points, dtype=np.float64)) @ self.frame
         return out
 
-    def bounds(self) -> FloatArray:
-        """(k, 2, 3) float: each piece's box in the region's frame, low and high corners."""
-        return np.array([[[p.along[0], p.offset, p.height[0]],
-                          [p.along[1], 2 * REGION_EXTENT, p.height[1]]]
-                         for p in self.pieces])
+    def corners(self, which: str) -> FloatArray:
+        """(k, 2, 3) float: the ``"openings"``' or ``"blocks"``' low and high corners."""
+        return self._opening_corners if which == "openings" else self._block_corners
 
-    def boxes(self) -> list[tuple[FloatArray, FloatArray, FloatArray]]:
-        """Each piece as a solid: (centre (3,), rotation (3, 3), sides (3,)) in the machine
-        frame (the rotation's columns the box's axes)."""
+    @cached_property
+    def _opening_corners(self) -> FloatArray:
+        return _corners(self.openings)
+
+    @cached_property
+    def _block_corners(self) -> FloatArray:
+        return _corners(self.blocks)
+
+    def solids(self, which: str) -> list[tuple[FloatArray, FloatArray, FloatArray]]:
+        """Each opening or block as a solid: (centre (3,), rotation (3, 3), sides (3,)) in
+        the machine frame (the rotation's columns the box's axes)."""
         frame = self.frame
-        return [(frame @ ((lo + hi) / 2), frame, hi - lo) for lo, hi in self.bounds()]
+        return [(frame @ ((lo + hi) / 2), frame, hi - lo) for lo, hi in self.corners(which)]
 
     def segments_clear(self, a: FloatArray, b: FloatArray, margin: float
-                       ) -> np.ndarray:
-        """(m,) bool: which segments a[k] b[k] keep ``margin`` from every piece (some face of
-        each piece's box has both ends beyond it by the margin).
+                       ) -> npt.NDArray[np.bool_]:
+        """(m,) bool: which segments a[k] b[k] keep ``margin`` from what the machine may not
+        enter: from every block (some face has both ends beyond it), and from the
+        half-space or else inside one opening (both ends inside it shrunk by the margin).
 
         Parameters
         ----------
@@ -129,19 +157,32 @@ class Region(FrozenModel):
             mm.
         """
         la, lb = self.local(a), self.local(b)
-        lo_end, hi_end = np.minimum(la, lb), np.maximum(la, lb)
-        ok = np.ones(len(la), dtype=bool)
-        for lo, hi in self.bounds():
-            ok &= ((hi_end <= lo - margin) | (lo_end >= hi + margin)).any(axis=1)
+        return self.extents_clear(np.minimum(la, lb), np.maximum(la, lb), margin)
+
+    def extents_clear(self, low: FloatArray, high: FloatArray, margin: float
+                      ) -> npt.NDArray[np.bool_]:
+        """(m,) bool: as :meth:`segments_clear` for boxes ``low[k]``..``high[k]`` (region
+        frame, (m, 3) each)."""
+        low, high = np.atleast_2d(low), np.atleast_2d(high)
+        ok: npt.NDArray[np.bool_] = np.asarray(high[:, 1] <= self.offset - margin)
+        inside = self.corners("openings")
+        if len(inside) and not ok.all():
+            within = (np.all(low[:, None, :] >= inside[None, :, 0] + margin, axis=2)
+                      & np.all(high[:, None, :] <= inside[None, :, 1] - margin, axis=2))
+            ok |= within.any(axis=1)
+        blocks = self.corners("blocks")
+        if len(blocks):
+            apart: npt.NDArray[np.bool_] = np.any(
+                (high[:, None, :] <= blocks[None, :, 0] - margin)
+                | (low[:, None, :] >= blocks[None, :, 1] + margin), axis=2)
+            ok &= np.all(apart, axis=1)
         return ok
 
-    def extent_clear(self, low: FloatArray, high: FloatArray, margin: float) -> bool:
-        """True when the box ``low``..``high`` (region frame) keeps ``margin`` from every
-        piece (some face separates them)."""
-        return all(bool(((high <= lo - margin) | (low >= hi + margin)).any())
-                   for lo, hi in self.bounds())
+
+def _corners(boxes: list[RegionBox]) -> FloatArray:
+    return np.array([b.corners for b in boxes]) if boxes else np.empty((0, 2, 3))
 
 
 def plane_region(normal: tuple[float, float, float], offset: float) -> Region:
-    """The half-space ``unit . x > offset`` as a one-piece region."""
-    return Region(normal=normal, pieces=[RegionPiece(offset=offset)])
+    """The half-space ``unit . x > offset`` as a region without openings or blocks."""
+    return Region(normal=normal, offset=offset)

@@ -115,14 +115,14 @@ def sides(positions: FloatArray, cell: CellConfig, offset: float) -> FloatArray:
 def home_keeps_out(config: PlanConfig, machine: CellMachine, limit: KeepOut | Region
                    ) -> bool:
     """True when the machine's whole assembly at its home (tip at ``home``, head at
-    ``home_angles``) keeps every part's clearance from the keep-out (each piece of a
-    region: some face of it has the part beyond it)."""
+    ``home_angles``) keeps every part's clearance from the keep-out (a region's:
+    :meth:`planner.region.Region.extents_clear`)."""
     cfg = machine_config(config, machine, limit)
     frame = head_frame(cfg.machine)
     tip = np.asarray(machine.home, dtype=np.float64)
     parts = place_parts(tip, frame.stylus(np.asarray(machine.home_angles)), frame, cfg)
     if isinstance(limit, Region):
-        return all(limit.extent_clear(*part_extent(p, limit.frame), p.clearance)
+        return all(bool(limit.extents_clear(*part_extent(p, limit.frame), p.clearance)[0])
                    for p in parts)
     n = np.asarray(limit.unit, dtype=np.float64)
     return all(farthest_along(p, n) + p.clearance <= limit.offset for p in parts)

@@ -349,9 +349,10 @@ class CellResult(JsonFile):
         kept = ", ".join(f"{m.name} keeps {d:.1f} mm"
                          for m, d in zip(self.machines, least, strict=True))
         if any(isinstance(m.config.machine.keep_out, Region) for m in self.machines):
-            return (f"separation (verifier): {kept} from its region (the zones' steps about "
-                    f"the gap): the swept volumes stay at least {self.cell.plane_gap:.1f} mm "
-                    f"apart")
+            least_gap = min(self.cell.plane_gap, self.cell.arm_gap)
+            return (f"separation (verifier): {kept} from its region (the plane's gap and the "
+                    f"far arm's reach across the body): the swept volumes stay at least "
+                    f"{least_gap:.1f} mm apart")
         apart = sum(d for d in least if d is not None) + self.cell.plane_gap
         return (f"separation (verifier): {kept} from its side of the gap: the swept volumes "
                 f"stay {apart:.1f} mm apart")

@@ -93,8 +93,8 @@ def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | No
         assignment = assigned_split(checker.bvh, problem.mps, config, cell, machines,
                                     cell.plane_offset, cell.zone_margin)
         notes += assignment.notes
-        notes.append(f"assigned: {assignment.across} MPs in {len(assignment.zones)} zones "
-                     f"measured across the body by the far arm")
+        notes.append(f"assigned: {assignment.across} MPs given to the far arm across the "
+                     f"body")
         seconds["assign"] = time.perf_counter() - t
     t = time.perf_counter()
     trials = [splits.at(cell.plane_offset, assignment)]

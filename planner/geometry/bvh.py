@@ -17,7 +17,7 @@ from planner.arrays import FloatArray
 from planner.config import KeepOut
 from planner.geometry.body import Body
 from planner.geometry.scene import Scene, Table, as_scene
-from planner.region import Region
+from planner.region import REGION_EXTENT, Region
 from planner.tolerances import tol
 
 KeepOutSpec = tuple[tuple[float, float, float], float] | Region
@@ -46,30 +46,74 @@ def bvh_keep_out(keep: KeepOut | Region | None) -> KeepOutSpec | None:
     return (keep.unit, float(keep.offset))
 
 
-class _Pieces:
-    """A region's boxes in a broad-phase tree (which keeps no reference to them)."""
+class _RegionSolids:
+    """A region as FCL solids: its half-space, its blocks in a broad-phase tree (most
+    queries are far from all), and each opening's corners and outer half-spaces."""
 
-    def __init__(self, boxes: list[fcl.CollisionObject]) -> None:
-        self.boxes = boxes
-        self.tree = fcl.DynamicAABBTreeCollisionManager()
-        self.tree.registerObjects(boxes)
-        self.tree.setup()
+    def __init__(self, region: Region) -> None:
+        self.half = fcl.CollisionObject(fcl.Halfspace(-region.unit, -float(region.offset)),
+                                        fcl.Transform())
+        self.blocks = _tree(region.solids("blocks"))
+        self.frame = region.frame
+        self.corners = region.corners("openings")
+        frame = region.frame
+        self.outside: list[list[fcl.CollisionObject]] = []
+        for lo, hi in self.corners:
+            faces = []
+            for k in range(3):  # beyond each face that is not at the region's extent
+                # a contiguous copy: python-fcl reads a column view's memory as a row
+                e = np.ascontiguousarray(frame[:, k])
+                if lo[k] > -REGION_EXTENT:
+                    faces.append(fcl.Halfspace(e, float(lo[k])))
+                if hi[k] < REGION_EXTENT:
+                    faces.append(fcl.Halfspace(-e, -float(hi[k])))
+            self.outside.append([fcl.CollisionObject(f, fcl.Transform()) for f in faces])
+        self._request = fcl.CollisionRequest()
 
     def collide(self, obj: fcl.CollisionObject) -> bool:
-        data = fcl.CollisionData()
-        self.tree.collide(obj, data, fcl.defaultCollisionCallback)
-        return bool(data.result.is_collision)
+        """True when the solid enters a block, or the half-space other than wholly inside
+        one opening (tried among those holding its centre, the deepest first)."""
+        if self.blocks is not None:
+            data = fcl.CollisionData()
+            self.blocks[0].collide(obj, data, fcl.defaultCollisionCallback)
+            if data.result.is_collision:
+                return True
+        if fcl.collide(obj, self.half, self._request, fcl.CollisionResult()) == 0:
+            return False
+        if not len(self.corners):
+            return True
+        c = obj.getTranslation() @ self.frame
+        depth = np.minimum(c - self.corners[:, 0], self.corners[:, 1] - c).min(axis=1)
+        for k in np.argsort(-depth).tolist():
+            if depth[k] < 0:
+                break
+            if not any(fcl.collide(obj, f, self._request, fcl.CollisionResult()) > 0
+                       for f in self.outside[k]):
+                return False  # wholly inside this opening
+        return True
 
 
-def _half_space(keep_out: KeepOutSpec | None) -> fcl.CollisionObject | _Pieces | None:
+def _tree(solids: list[tuple[FloatArray, FloatArray, FloatArray]]
+          ) -> tuple[fcl.DynamicAABBTreeCollisionManager, list[fcl.CollisionObject]] | None:
+    """Boxes in a broad-phase tree, with the list that keeps them alive (None: no boxes)."""
+    if not solids:
+        return None
+    boxes = [fcl.CollisionObject(fcl.Box(*sides.tolist()), fcl.Transform(rotation, centre))
+             for centre, rotation, sides in solids]
+    tree = fcl.DynamicAABBTreeCollisionManager()
+    tree.registerObjects(boxes)
+    tree.setup()
+    return tree, boxes
+
+
+def _half_space(keep_out: KeepOutSpec | None
+                ) -> fcl.CollisionObject | _RegionSolids | None:
     """The keep-out as FCL solids: n . x > c as a half-space (FCL's is n . x <= d: its flip);
-    a region's pieces as boxes in a broad-phase tree (most queries are far from all)."""
+    a region as :class:`_RegionSolids`."""
     if keep_out is None:
         return None
     if isinstance(keep_out, Region):
-        return _Pieces([fcl.CollisionObject(fcl.Box(*sides.tolist()),
-                                            fcl.Transform(rotation, centre))
-                        for centre, rotation, sides in keep_out.boxes()])
+        return _RegionSolids(keep_out)
     return fcl.CollisionObject(fcl.Halfspace(-np.asarray(keep_out[0], dtype=np.float64),
                                              -float(keep_out[1])), fcl.Transform())
 
@@ -159,7 +203,7 @@ class BodyBVH:
         return all(self.segment_is_free(points[i], points[i + 1]) for i in range(len(points) - 1))
 
     def _collides(self, obj: fcl.CollisionObject) -> bool:
-        if isinstance(self._beyond, _Pieces):
+        if isinstance(self._beyond, _RegionSolids):
             if self._beyond.collide(obj):
                 return True
         elif self._beyond is not None and fcl.collide(obj, self._beyond, self._request,

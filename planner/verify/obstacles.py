@@ -4,6 +4,8 @@ distances from each part (it shares no collision code with the planner)."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import fcl
 import numpy as np
 
@@ -12,7 +14,7 @@ from planner.config import PlanConfig
 from planner.geometry.body import Body
 from planner.geometry.scene import Scene, as_scene
 from planner.machine.model import Part, PartShape, head_frame, place_parts
-from planner.region import REGION_EXTENT, Region
+from planner.region import Region
 
 
 class ObstacleScene:
@@ -38,9 +40,10 @@ class ObstacleScene:
         self._source = body
         keep = config.machine.keep_out
         self.plane = None
-        self.pieces: list[tuple[FloatArray, FloatArray, fcl.CollisionObject]] = []
+        self.region: _RegionModel | None = None
         if isinstance(keep, Region):
-            self.pieces = _pieces(keep)
+            self.region = _RegionModel(keep)
+            self.plane = (self.region.frame[:, 1], float(keep.offset))
         elif keep is not None:
             self.plane = (np.asarray(keep.unit), float(keep.offset))
         # every build's parts' own clearances (the builds differ in their parts, not these)
@@ -103,50 +106,75 @@ class ObstacleScene:
         return best, name
 
     def plane_distance(self, part: Part) -> float:
-        """How far the part's farthest point along the keep-out's normal stays short of its
-        plane, mm (negative: the part reaches across); inf without a keep-out."""
-        if self.pieces:
-            return min(self._piece_distance(part, *piece) for piece in self.pieces)
+        """How far the part stays from what its machine may not enter, mm (negative: it
+        reaches in); inf without a keep-out. For the plane: its farthest point along the
+        normal short of the plane. For a region: the least of its distance from each block
+        and its distance from the half-space or, beyond it, how deep inside an opening it
+        lies (the deepest of them)."""
         if self.plane is None:
             return float("inf")
         n, offset = self.plane
-        return offset - _farthest(part, n)
+        short = offset - _farthest(part, n)
+        if self.region is None:
+            return short
+        low, high = self._extent(part)
+        return min(self.region.block_distance(part, low, high, self._solid),
+                   max(short, self.region.depth_inside(low, high)))
 
-    def _piece_distance(self, part: Part, frame: FloatArray, box: FloatArray,
-                        solid: fcl.CollisionObject) -> float:
-        """The part's distance from one piece of a region (negative inside it): the most
-        any face of the box has the part beyond it, and where that is under
-        :data:`EXACT_WITHIN`, FCL's exact distance (larger at the box's edges)."""
-        beyond = max(max(float(box[0, k]) - _farthest(part, frame[:, k]),
-                         -float(box[1, k]) - _farthest(part, -frame[:, k])) for k in range(3))
-        if beyond >= EXACT_WITHIN:
-            return beyond
-        if fcl.collide(self._solid(part), solid, fcl.CollisionRequest(),
-                       fcl.CollisionResult()) > 0:
-            return min(beyond, -1e-9)
-        d = float(fcl.distance(self._solid(part), solid, fcl.DistanceRequest(),
-                               fcl.DistanceResult()))
-        return max(beyond, d)
+    def _extent(self, part: Part) -> tuple[FloatArray, FloatArray]:
+        frame = self.region.frame if self.region is not None else np.eye(3)
+        high = np.array([_farthest(part, frame[:, k]) for k in range(3)])
+        low = -np.array([_farthest(part, -frame[:, k]) for k in range(3)])
+        return low, high
 
 
 EXACT_WITHIN = 50.0
-"""mm: nearer a region's piece than this (by its faces), a part's distance is FCL's."""
+"""mm: nearer a region's block than this (by its faces), a part's distance is FCL's."""
 
 
-def _pieces(region: Region) -> list[tuple[FloatArray, FloatArray, fcl.CollisionObject]]:
-    """Each piece of the region: its frame (columns along, across, z), its box there (low
-    and high corners, (2, 3)) and the box as the verifier's own FCL solid."""
-    n = np.asarray(region.normal, dtype=np.float64)
-    n = n / np.linalg.norm(n)
-    frame = np.column_stack([np.cross(n, [0.0, 0.0, 1.0]), n, [0.0, 0.0, 1.0]])
-    out = []
-    for p in region.pieces:
-        box = np.array([[p.along[0], p.offset, p.height[0]],
-                        [p.along[1], 2 * REGION_EXTENT, p.height[1]]])
-        solid = fcl.CollisionObject(fcl.Box(*(box[1] - box[0]).tolist()),
-                                    fcl.Transform(frame, frame @ box.mean(axis=0)))
-        out.append((frame, box, solid))
-    return out
+class _RegionModel:
+    """The verifier's own model of a region: its frame, its openings' and blocks' corners
+    and the blocks as FCL solids."""
+
+    def __init__(self, region: Region) -> None:
+        n = np.asarray(region.normal, dtype=np.float64)
+        n = n / np.linalg.norm(n)
+        self.frame = np.column_stack([np.cross(n, [0.0, 0.0, 1.0]), n, [0.0, 0.0, 1.0]])
+        self.openings = np.array([[[b.along[0], b.across[0], b.height[0]],
+                                   [b.along[1], b.across[1], b.height[1]]]
+                                  for b in region.openings]).reshape(-1, 2, 3)
+        self.blocks = np.array([[[b.along[0], b.across[0], b.height[0]],
+                                 [b.along[1], b.across[1], b.height[1]]]
+                                for b in region.blocks]).reshape(-1, 2, 3)
+        self.solids = [fcl.CollisionObject(fcl.Box(*(hi - lo).tolist()),
+                                           fcl.Transform(self.frame, self.frame @ ((lo + hi) / 2)))
+                       for lo, hi in self.blocks]
+
+    def depth_inside(self, low: FloatArray, high: FloatArray) -> float:
+        """How far inside its deepest opening the box low..high lies (-inf without one)."""
+        if not len(self.openings):
+            return float("-inf")
+        depth = np.minimum((low - self.openings[:, 0]).min(axis=1),
+                           (self.openings[:, 1] - high).min(axis=1))
+        return float(depth.max())
+
+    def block_distance(self, part: Part, low: FloatArray, high: FloatArray,
+                       solid_of: Callable[[Part], fcl.CollisionObject]) -> float:
+        """The part's distance from the nearest block (negative inside one; inf without):
+        the faces' bound, FCL's exact distance where that is under :data:`EXACT_WITHIN`."""
+        if not len(self.blocks):
+            return float("inf")
+        bound = np.maximum(self.blocks[:, 0] - high, low - self.blocks[:, 1]).max(axis=1)
+        distance = bound.copy()
+        for k in np.flatnonzero(bound < EXACT_WITHIN).tolist():
+            solid = solid_of(part)
+            if fcl.collide(solid, self.solids[k], fcl.CollisionRequest(),
+                           fcl.CollisionResult()) > 0:
+                distance[k] = min(float(bound[k]), -1e-9)
+            else:
+                distance[k] = max(float(bound[k]), float(fcl.distance(
+                    solid, self.solids[k], fcl.DistanceRequest(), fcl.DistanceResult())))
+        return float(distance.min())
 
 
 def _farthest(part: Part, n: FloatArray) -> float:

@@ -83,15 +83,17 @@ def test_the_far_arm_gets_into_the_cabin_only_by_its_way_out_along_the_ram() -> 
 
 
 def test_the_assigned_split_measures_one_sides_inner_faces_across_the_body() -> None:
-    """The left arm reaches across the cabin to the right side's inner faces in zones of
-    its own; the right arm's reach to the left side's meets it at the same places along
-    the car and is left out, naming why. Each program replays clean against its own region
-    and the two keep cell.arm_gap apart."""
+    """The left arm reaches across the cabin to the right side's inner faces beside the
+    opening (the one on the sill is 25 mm above the right arm's outer MP there, and would
+    cost it); the right arm's reach to the left side's meets the left arm's at the same
+    places along the car and is left out, naming why. Each program replays clean against
+    its own region and the two keep cell.arm_gap apart."""
     result = plan(Problem(SCENE, MPS), ASSIGNED, stop=MaxRuntime(1.0), workers=1)
     assert result.arm_distance is not None and result.arm_distance["distance"] >= 10.0
     left, right = result.machines
     assert left.result is not None and right.result is not None
-    assert {"RI0", "RI1", "RI2"} <= set(left.result.plan.sequence)
+    assert {"RI0", "RI1"} <= set(left.result.plan.sequence)
+    assert "RO2" in right.result.plan.sequence
     assert sum(m.measured for m in result.machines) >= 20  # 18 on the plane split
     for m in (left, right):
         assert not m.result.verification["contacts"]  # type: ignore[union-attr]

@@ -1,5 +1,6 @@
-"""A keep-out region of pieces: one piece is the plane's half-space, a box keeps out only
-across its own stretch, and the planner's tests and the verifier's agree on it."""
+"""A keep-out region: its half-space but for openings, and blocks. With neither it is the
+plane's half-space; a machine may enter the half-space only wholly inside an opening and
+never a block; the planner's tests and the verifier's agree on it."""
 
 from __future__ import annotations
 
@@ -13,15 +14,16 @@ from planner.config import KeepOut, MachineConfig, PlanConfig
 from planner.geometry.bvh import BodyBVH, bvh_keep_out
 from planner.geometry.collision import CollisionChecker
 from planner.machine.model import Part, PartShape
-from planner.region import Region, RegionPiece, plane_region
+from planner.region import Region, RegionBox, plane_region
 from planner.verify.obstacles import ObstacleScene
 from tests.scenes import sheet
 
 D0 = 4.0
-# a step: beyond y > 0 for x < 0, beyond y > 200 for x >= 0 (the second arm crossing there)
-STEP = Region(normal=(0.0, 1.0, 0.0), pieces=[
-    RegionPiece(along=(-1e5, 0.0), offset=0.0),
-    RegionPiece(along=(0.0, 1e5), offset=200.0)])
+# beyond y > 0 but inside x in [0, 100], y from -300 on (where the machine reaches across),
+# and a block x in [300, 400], y in [-200, -100] (where the other one does)
+STEP = Region(normal=(0.0, 1.0, 0.0), offset=0.0,
+              openings=[RegionBox(along=(0.0, 100.0), across=(-1e5, 300.0))],
+              blocks=[RegionBox(along=(300.0, 400.0), across=(-200.0, -100.0))])
 
 
 def _far_sheet() -> BodyBVH:
@@ -31,9 +33,9 @@ def _far_sheet() -> BodyBVH:
     return BodyBVH(body, D0)
 
 
-def test_a_one_piece_region_keeps_out_exactly_what_its_plane_does() -> None:
-    """On random segments, the capsule test, the node test's solids check and the verifier
-    say the same of a one-piece region as of the plane it stands for."""
+def test_a_region_without_openings_or_blocks_keeps_out_exactly_what_its_plane_does() -> None:
+    """On random segments, the capsule test and the node test's solids check say the same
+    of a bare region as of the plane it stands for."""
     plane = KeepOut(normal=(0.0, 2.0, 0.0), offset=50.0)
     region = plane_region(plane.normal, 50.0)
     base = _far_sheet()
@@ -49,32 +51,33 @@ def test_a_one_piece_region_keeps_out_exactly_what_its_plane_does() -> None:
     np.testing.assert_array_equal(region.segments_clear(a, b, D0), exact)
 
 
-def test_a_step_keeps_out_the_near_side_only_beyond_its_own_offset() -> None:
-    """Across the step's second stretch the machine may go to y = 200 - D0, across the
-    first only to -D0; a move from one to the other at y = 100 is refused."""
+@pytest.mark.parametrize("a, b, free", [
+    ((50.0, -100.0, 0.0), (50.0, 250.0, 0.0), True),     # across, inside the opening
+    ((50.0, -100.0, 0.0), (50.0, 299.0, 0.0), False),    # to the opening's far face
+    ((50.0, 100.0, 0.0), (150.0, 100.0, 0.0), False),    # out of its side
+    ((-50.0, -10.0, 0.0), (-50.0, 10.0, 0.0), False),    # across beside it
+    ((250.0, -150.0, 0.0), (450.0, -150.0, 0.0), False),  # through the block
+    ((250.0, -250.0, 0.0), (450.0, -250.0, 0.0), True),  # past it
+])
+def test_a_machine_enters_the_half_space_only_inside_an_opening_and_never_a_block(
+        a: tuple[float, ...], b: tuple[float, ...], free: bool) -> None:
+    """The capsule test and the node test's solids check agree on moves across, beside and
+    through the region's opening and block."""
     bvh = _far_sheet().with_keep_out(STEP)
-    assert bvh.segment_is_free(np.array([100.0, 150.0, 0.0]), np.array([300.0, 190.0, 0.0]))
-    assert not bvh.segment_is_free(np.array([100.0, 150.0, 0.0]),
-                                   np.array([100.0, 200.0, 0.0]))
-    assert not bvh.segment_is_free(np.array([-100.0, 100.0, 0.0]),
-                                   np.array([-50.0, 100.0, 0.0]))
-    assert not bvh.segment_is_free(np.array([-100.0, -10.0, 0.0]),
-                                   np.array([100.0, 100.0, 0.0]))
-    assert bvh.segment_is_free(np.array([-100.0, -10.0, 0.0]), np.array([100.0, -10.0, 0.0]))
-    a, b = np.array([[100.0, 150.0, 0.0], [-100.0, 100.0, 0.0]]), np.array(
-        [[300.0, 190.0, 0.0], [-50.0, 100.0, 0.0]])
-    assert STEP.segments_clear(a, b, D0).tolist() == [True, False]
+    pa, pb = np.array(a), np.array(b)
+    assert bvh.segment_is_free(pa, pb) is free
+    assert bool(STEP.segments_clear(pa[None], pb[None], D0)[0]) is free
 
 
-def test_the_node_test_mode_refuses_a_move_into_a_piece() -> None:
+def test_the_node_test_mode_refuses_a_move_into_the_half_space_outside_an_opening() -> None:
     """With the DSV test alone (whose nodes know no keep-out) the solids check still
-    refuses a move into the step's first piece and allows one across the second."""
+    refuses a move across beside the opening and allows one inside it."""
     cfg = PlanConfig(collision_mode="dsv", machine=MachineConfig(keep_out=STEP))
     checker = CollisionChecker(sheet(10.0), cfg)
     assert not checker.segment_is_free(np.array([-100.0, -50.0, 300.0]),
                                        np.array([-100.0, 50.0, 300.0]))
-    assert checker.segment_is_free(np.array([100.0, -50.0, 300.0]),
-                                   np.array([100.0, 150.0, 300.0]))
+    assert checker.segment_is_free(np.array([50.0, -50.0, 300.0]),
+                                   np.array([50.0, 150.0, 300.0]))
 
 
 def test_a_region_survives_pickling_with_its_bvh() -> None:
@@ -82,8 +85,8 @@ def test_a_region_survives_pickling_with_its_bvh() -> None:
     keeps out the same."""
     bvh = pickle.loads(pickle.dumps(_far_sheet().with_keep_out(STEP)))
     assert isinstance(bvh.keep_out, Region)
-    assert not bvh.segment_is_free(np.array([-100.0, 100.0, 0.0]),
-                                   np.array([-50.0, 100.0, 0.0]))
+    assert not bvh.segment_is_free(np.array([-50.0, -10.0, 0.0]), np.array([-50.0, 10.0, 0.0]))
+    assert bvh.segment_is_free(np.array([50.0, -100.0, 0.0]), np.array([50.0, 250.0, 0.0]))
 
 
 def _ball(x: float, y: float, radius: float = 5.0) -> Part:
@@ -91,35 +94,48 @@ def _ball(x: float, y: float, radius: float = 5.0) -> Part:
 
 
 @pytest.mark.parametrize("x, y, distance", [
-    (-100.0, -20.0, 15.0),   # short of the first piece's face
-    (100.0, 150.0, 45.0),    # across the second stretch, short of its face
-    (100.0, 10.0, 95.0),     # there too: the first piece is 95 mm off along x
-    (-100.0, 10.0, -1e-9),   # inside the first piece
+    (-100.0, -20.0, 15.0),   # short of the plane
+    (50.0, 150.0, 45.0),     # across, inside the opening: 45 mm from its sides
+    (50.0, 280.0, 15.0),     # deep in it: 15 mm from its far face
+    (-100.0, 10.0, -15.0),   # across beside it: 15 mm into the half-space
+    (350.0, -230.0, 25.0),   # short of the plane, 25 mm before the block
+    (350.0, -150.0, -1e-9),  # in the block
 ])
-def test_the_verifier_measures_a_part_from_the_nearest_piece(x: float, y: float,
-                                                             distance: float) -> None:
-    """The verifier's distance of a ball from the step: from the face it faces, negative
-    inside a piece."""
+def test_the_verifier_measures_a_part_from_the_region(x: float, y: float,
+                                                      distance: float) -> None:
+    """The verifier's distance of a ball from the region: from the plane, from inside an
+    opening, from a block; negative where it enters."""
     scene = ObstacleScene(sheet(10.0), PlanConfig(machine=MachineConfig(keep_out=STEP)))
     d = scene.plane_distance(_ball(x, y))
     if distance < 0:
-        assert d < 0
+        assert d <= distance + 1e-6
     else:
         assert d == pytest.approx(distance, abs=1e-6)
 
 
-def test_the_verifier_measures_exactly_at_a_pieces_edge() -> None:
-    """Near the step's corner the distance is the exact one (to the edge, not the faces'
+def test_the_verifier_measures_exactly_at_a_blocks_edge() -> None:
+    """Near a block's corner the distance is the exact one (to the edge, not the faces'
     lower bound)."""
-    box = Region(normal=(0.0, 1.0, 0.0), pieces=[RegionPiece(along=(0.0, 1e5), offset=200.0)])
-    scene = ObstacleScene(sheet(10.0), PlanConfig(machine=MachineConfig(keep_out=box)))
-    d = scene.plane_distance(_ball(-30.0, 160.0))  # 30 mm before the edge x = 0, 40 below it
+    d = ObstacleScene(sheet(10.0), PlanConfig(machine=MachineConfig(keep_out=STEP))
+                      ).plane_distance(_ball(270.0, -240.0))  # 30 and 40 mm off the corner
     assert d == pytest.approx(50.0 - 5.0, abs=1e-3)
 
 
 def test_a_region_refuses_a_sloping_normal_or_an_empty_range() -> None:
     """A region's normal is horizontal and its ranges run forwards: else the field is named."""
     with pytest.raises(ValidationError, match="horizontal"):
-        Region(normal=(0.0, 1.0, 1.0), pieces=[RegionPiece(offset=0.0)])
+        Region(normal=(0.0, 1.0, 1.0), offset=0.0)
     with pytest.raises(ValidationError, match="along"):
-        RegionPiece(along=(5.0, 5.0), offset=0.0)
+        RegionBox(along=(5.0, 5.0))
+
+
+def test_a_region_whose_axis_runs_backwards_keeps_out_the_same() -> None:
+    """A second machine's region (its normal and axis flipped) lets a ball across inside its
+    opening and not beside it, at heights where a face read from the wrong memory would
+    fail (python-fcl reads a column view as a row)."""
+    region = Region(normal=(0.0, -1.0, 0.0), offset=0.0, openings=[RegionBox(
+        along=(-50.0, 50.0), across=(-1e5, 300.0), height=(1200.0, 1400.0))])
+    bvh = _far_sheet().with_keep_out(region)
+    inside = region.frame @ np.array([0.0, 100.0, 1300.0])
+    beside = region.frame @ np.array([80.0, 100.0, 1300.0])
+    assert bvh.segment_is_free(inside, inside) and not bvh.segment_is_free(beside, beside)
