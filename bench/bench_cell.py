@@ -48,7 +48,7 @@ def main() -> None:
     ap.add_argument("--mps", type=int, default=300)
     ap.add_argument("--time-limit", type=float, default=10.0)
     ap.add_argument("--orientations", choices=["joint", "fixed"], default="joint")
-    ap.add_argument("--split", choices=["balanced", "plane"], default="balanced")
+    ap.add_argument("--split", choices=["balanced", "plane", "assigned"], default="balanced")
     ap.add_argument("--compare-arms", action="store_true",
                     help="the arms in turn, side by side, and the larger arm alone")
     ap.add_argument("--compare-reuse", action="store_true",
