@@ -231,14 +231,14 @@ class CellConfig(_Model):
     plane_offset: float = Field(0.0, description="the plane's offset along its unit normal, "
                                 "mm (the paper's split: 0, the XOZ plane)")
     plane_gap: float = Field(20.0, ge=0, description="room kept free about the plane, mm")
-    split: Literal["balanced", "plane", "assigned"] = Field(
-        "balanced", description="balanced: the plane moved so the longer program is as "
-        "short as it gets (the makespan); plane: the MPs split at plane_offset; assigned: "
-        "each MP to the machine that can measure it, the far one reaching across the body "
-        "in zones along the car where only it can, the plane elsewhere")
-    zone_margin: float = Field(10.0, ge=0, description="assigned: how far a zone reaches "
-                               "beyond its MPs' poses along the car and in height, mm (room "
-                               "for the moves into it)")
+    split: Literal["assigned", "balanced", "plane"] = Field(
+        "assigned", description="assigned: each MP to the machine that can measure it, the "
+        "far one reaching across the body where only it can (its claims), the plane "
+        "elsewhere; balanced: the plane moved so the longer program is as short as it gets "
+        "(the makespan); plane: the MPs split at plane_offset (the paper's rule)")
+    zone_margin: float = Field(10.0, ge=0, description="assigned: how far the far arm's "
+                               "claimed boxes reach beyond its parts along the car and in "
+                               "height, mm (room for the moves in them)")
     balance_rounds: int = Field(2, ge=0, le=10, description="balanced: plane moves tried")
     balance_tolerance: float = Field(0.02, ge=0, lt=1, description="balanced: programs "
                                      "within this share of the makespan count as balanced")

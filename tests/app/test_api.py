@@ -244,8 +244,8 @@ def test_a_job_whose_budgets_outlast_the_wall_clock_limit_is_refused_naming_time
     time limit (the solve, twice that for the joint search, half for the polish) plus 30 s
     of bounds, so 1,021 s is refused naming solver.time_limit and saying 1,020 s, and no
     job is stored; 1,020 s is queued, and 3,570 s with fixed orientations. A balanced
-    cell's three splits and a comparison of four solvers count too, and the most the
-    refusal names is itself accepted."""
+    cell's three splits (the default, assigned cell plans one) and a comparison of four
+    solvers count too, and the most the refusal names is itself accepted."""
     body = upload_body(client)
     mps = add_mps(client, body)
 
@@ -262,10 +262,12 @@ def test_a_job_whose_budgets_outlast_the_wall_clock_limit_is_refused_naming_time
     assert post(1020).status_code == 202
     assert post(3570, {"orientations": "fixed"}).status_code == 202
     assert post(3571, {"orientations": "fixed"}).status_code == 422
-    # (3600 - 3 * 30) / (3 * 3.5) = 334.2857... s for the cell's three splits
-    r = post(335, {"cell": "two-arms"})
+    # (3600 - 3 * 30) / (3 * 3.5) = 334.2857... s for the balanced cell's three splits
+    balanced = {"cell": {"preset": "two-arms", "split": "balanced"}}
+    r = post(335, balanced)
     assert r.status_code == 422 and "give at most 334.28 s" in r.json()["detail"]
-    assert post(334.28, {"cell": "two-arms"}).status_code == 202
+    assert post(334.28, balanced).status_code == 202
+    assert post(1021, {"cell": "two-arms"}).status_code == 422  # assigned: one split
     # (3600 - 30 - 4 * 600) / 3.5 = 334.2857... s beside a comparison of 600 s a solver
     r = post(335, compare_seconds=600)
     assert r.status_code == 422 and "give at most 334.28 s" in r.json()["detail"]

@@ -46,7 +46,10 @@ def _sides() -> list[dict[str, object]]:
 
 
 def _config(**cell: object) -> PlanConfig:
-    return PlanConfig.from_dict({"cell": {"preset": "two-arms", "standoff": 300.0, **cell}})
+    """The box's cell, balanced unless ``cell`` says otherwise (these tests pin the plane's
+    split and its balancing; the assigned split has tests of its own)."""
+    return PlanConfig.from_dict({"cell": {"preset": "two-arms", "standoff": 300.0,
+                                          "split": "balanced", **cell}})
 
 
 def _plan(mps: MPSet, **cell: object):  # type: ignore[no-untyped-def]
