@@ -22,6 +22,7 @@ import numpy as np
 from planner.arrays import FloatArray
 from planner.config import MachineKind, PlanConfig
 from planner.geometry.collision import CollisionChecker
+from planner.machine.model import ram_direction
 
 SIDE_STEP = 50.0
 """mm: the step of the sideways move."""
@@ -49,13 +50,9 @@ class WaysOut:
         """(3,) float: the unit direction from the head back along the ram (fixed by the
         configuration), or None."""
         machine = self.config.machine
-        if machine.ram_direction is not None:
-            r = np.asarray(machine.ram_direction, dtype=np.float64)
-            out: FloatArray = r / np.linalg.norm(r)
-            return out
-        if machine.kind == MachineKind.BRIDGE:
-            return np.array([0.0, 0.0, 1.0])
-        return None
+        if machine.ram_direction is None and machine.kind == MachineKind.HORIZONTAL_ARM:
+            return None  # its ram comes from the MPs' normals, which a pair does not know
+        return ram_direction(machine)
 
     def level(self, ram: FloatArray) -> float:
         """How far along the ram the body and the probe lie behind (beyond it nothing is)."""
