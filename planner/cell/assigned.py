@@ -38,12 +38,15 @@ class Assignment:
         What the far arms reach across the body with, MP by MP.
     notes : list of str
         What was given up, and why.
+    why : dict
+        MP index to why the far arm, the only one that measures it, was not given it.
     """
 
     owner: IntArray
     regions: tuple[Region, Region]
     claims: list[Claim]
     notes: list[str]
+    why: dict[int, str]
 
     @property
     def across(self) -> int:
@@ -93,7 +96,7 @@ def assigned_split(bvh: BodyBVH, mps: MPSet, config: PlanConfig, cell: CellConfi
             reasons[text] = reasons.get(text, 0) + 1
         notes.append("MPs only the far arm reaches, left out: " + "; ".join(
             f"{n} as {text}" for text, n in sorted(reasons.items())))
-    return Assignment(owner, limits, claims, notes)
+    return Assignment(owner, limits, claims, notes, why)
 
 
 def _near_claims(reach: Reach, claims: list[Claim], gap: float) -> IntArray:

@@ -99,6 +99,8 @@ def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | No
     t = time.perf_counter()
     trials = [splits.at(cell.plane_offset, assignment)]
     seconds["split 0"] = time.perf_counter() - t
+    if assignment is not None:
+        _say_why(trials[0], problem.mps, assignment.why)
     movable = None
     if cell.split == "balanced" and cell.balance_rounds and not _balanced(trials[0], cell):
         t = time.perf_counter()
@@ -117,6 +119,18 @@ def plan_cell(problem: Problem, config: PlanConfig, stop: StoppingCriterion | No
     report("done", 1.0)
     seconds["total"] = time.perf_counter() - started
     return CellResult(cell, trials, kept, seconds, movable, notes, apart)
+
+
+def _say_why(trial: CellTrial, mps: MPSet, why: dict[int, str]) -> None:
+    """Put first in each left-out MP's reason why the far arm was not given it."""
+    for m in trial.machines:
+        if m.result is None:
+            continue
+        left_out = m.result.plan.summary.inaccessible
+        for i, text in why.items():
+            mp_id = mps[i].id
+            if mp_id in left_out:
+                left_out[mp_id] = f"the far arm: {text}; {left_out[mp_id]}"
 
 
 def arms_apart(trial: CellTrial, mps: MPSet, cell: CellConfig) -> dict[str, Any] | None:

@@ -99,3 +99,5 @@ def test_the_assigned_split_measures_one_sides_inner_faces_across_the_body() -> 
         assert not m.result.verification["contacts"]  # type: ignore[union-attr]
         assert m.config.machine.keep_out is not None
     assert any("meets the other arm's" in n for n in result.notes)
+    assert left.inaccessible["LI0"].startswith(
+        "the far arm: its reach across the body meets the other arm's; straight: no head")
