@@ -23,7 +23,6 @@ solids (:meth:`Region.boxes`), but the node test and the home check need these f
 
 from __future__ import annotations
 
-from functools import cached_property
 from typing import Self
 
 import numpy as np
@@ -38,7 +37,7 @@ REGION_EXTENT = 1e5
 
 _FULL = (-REGION_EXTENT, REGION_EXTENT)
 
-__all__ = ["REGION_EXTENT", "Region", "RegionBox"]
+__all__ = ["REGION_EXTENT", "Region", "RegionBox", "RegionTest", "plane_region"]
 
 
 class RegionBox(FrozenModel):
@@ -86,10 +85,10 @@ class Region(FrozenModel):
 
     normal: tuple[float, float, float] = Field(description="horizontal; need not be unit")
     offset: float = Field(description="the half-space's plane along the unit normal, mm")
-    openings: list[RegionBox] = Field(default_factory=list, description="boxes inside "
-                                      "which the half-space may be entered")
-    blocks: list[RegionBox] = Field(default_factory=list, description="boxes kept out of "
-                                    "wherever they are")
+    openings: tuple[RegionBox, ...] = Field((), description="boxes inside which the "
+                                            "half-space may be entered")
+    blocks: tuple[RegionBox, ...] = Field((), description="boxes kept out of wherever "
+                                          "they are")
 
     @model_validator(mode="after")
     def _horizontal(self) -> Self:
@@ -127,22 +126,48 @@ class Region(FrozenModel):
         return out
 
     def corners(self, which: str) -> FloatArray:
-        """(k, 2, 3) float: the ``"openings"``' or ``"blocks"``' low and high corners."""
-        return self._opening_corners if which == "openings" else self._block_corners
+        """(k, 2, 3) float: the ``"openings"``' or ``"blocks"``' low and high corners (made
+        anew each call: a model holds no arrays, so copies and comparisons stay plain;
+        :meth:`test` keeps them for repeated checks)."""
+        return _corners(self.openings if which == "openings" else self.blocks)
 
-    @cached_property
-    def _opening_corners(self) -> FloatArray:
-        return _corners(self.openings)
-
-    @cached_property
-    def _block_corners(self) -> FloatArray:
-        return _corners(self.blocks)
+    def test(self) -> RegionTest:
+        """The region's arrays, made once, for many checks."""
+        return RegionTest(self.frame, float(self.offset), self.corners("openings"),
+                          self.corners("blocks"))
 
     def solids(self, which: str) -> list[tuple[FloatArray, FloatArray, FloatArray]]:
         """Each opening or block as a solid: (centre (3,), rotation (3, 3), sides (3,)) in
         the machine frame (the rotation's columns the box's axes)."""
         frame = self.frame
         return [(frame @ ((lo + hi) / 2), frame, hi - lo) for lo, hi in self.corners(which)]
+
+    def segments_clear(self, a: FloatArray, b: FloatArray, margin: float
+                       ) -> npt.NDArray[np.bool_]:
+        """(m,) bool: :meth:`RegionTest.segments_clear` (for a few checks)."""
+        return self.test().segments_clear(a, b, margin)
+
+    def extents_clear(self, low: FloatArray, high: FloatArray, margin: float
+                      ) -> npt.NDArray[np.bool_]:
+        """(m,) bool: :meth:`RegionTest.extents_clear` (for a few checks)."""
+        return self.test().extents_clear(low, high, margin)
+
+
+class RegionTest:
+    """A region's frame, offset and boxes as arrays, for many checks.
+
+    Parameters
+    ----------
+    frame : (3, 3) float
+    offset : float
+    openings, blocks : (k, 2, 3) float
+        Low and high corners in the frame.
+    """
+
+    def __init__(self, frame: FloatArray, offset: float, openings: FloatArray,
+                 blocks: FloatArray) -> None:
+        self.frame, self.offset = frame, offset
+        self.openings, self.blocks = openings, blocks
 
     def segments_clear(self, a: FloatArray, b: FloatArray, margin: float
                        ) -> npt.NDArray[np.bool_]:
@@ -156,7 +181,8 @@ class Region(FrozenModel):
         margin : float
             mm.
         """
-        la, lb = self.local(a), self.local(b)
+        la = np.atleast_2d(np.asarray(a, dtype=np.float64)) @ self.frame
+        lb = np.atleast_2d(np.asarray(b, dtype=np.float64)) @ self.frame
         return self.extents_clear(np.minimum(la, lb), np.maximum(la, lb), margin)
 
     def extents_clear(self, low: FloatArray, high: FloatArray, margin: float
@@ -165,12 +191,12 @@ class Region(FrozenModel):
         frame, (m, 3) each)."""
         low, high = np.atleast_2d(low), np.atleast_2d(high)
         ok: npt.NDArray[np.bool_] = np.asarray(high[:, 1] <= self.offset - margin)
-        inside = self.corners("openings")
+        inside = self.openings
         if len(inside) and not ok.all():
             within = (np.all(low[:, None, :] >= inside[None, :, 0] + margin, axis=2)
                       & np.all(high[:, None, :] <= inside[None, :, 1] - margin, axis=2))
             ok |= within.any(axis=1)
-        blocks = self.corners("blocks")
+        blocks = self.blocks
         if len(blocks):
             apart: npt.NDArray[np.bool_] = np.any(
                 (high[:, None, :] <= blocks[None, :, 0] - margin)
@@ -179,7 +205,7 @@ class Region(FrozenModel):
         return ok
 
 
-def _corners(boxes: list[RegionBox]) -> FloatArray:
+def _corners(boxes: tuple[RegionBox, ...]) -> FloatArray:
     return np.array([b.corners for b in boxes]) if boxes else np.empty((0, 2, 3))
 
 

@@ -1,5 +1,5 @@
 """The ``assigned`` split of a cell: each MP to the machine that can measure it, the far
-arm reaching across the body in zones (:mod:`planner.cell.zones`).
+arm reaching across the body where only it can (:mod:`planner.cell.zones`).
 
 Two screens of poses, each cheap beside planning: both machines with nothing kept out
 (who can measure what; the claims are chosen from it), then the MPs near a claim again with
@@ -57,7 +57,7 @@ class Assignment:
 def assigned_split(bvh: BodyBVH, mps: MPSet, config: PlanConfig, cell: CellConfig,
                    machines: tuple[CellMachine, CellMachine], offset: float,
                    margin: float) -> Assignment:
-    """The zones, regions and shares with the plane at ``offset`` elsewhere.
+    """The claims, regions and shares, with the plane at ``offset`` elsewhere.
 
     Parameters
     ----------

@@ -41,7 +41,8 @@ from planner.cell.layout import machine_config, part_extent
 from planner.config import CellConfig, CellMachine, PlanConfig
 from planner.geometry.bvh import BodyBVH, bvh_keep_out
 from planner.machine import head_frame
-from planner.machine.model import HeadFrame, place_parts
+from planner.machine.model import HeadFrame, Part, PartShape, place_parts
+from planner.machine.sweep import SLENDER
 from planner.paths.matrix import approach_points
 from planner.points import MPSet
 from planner.probe.pose import choose_poses
@@ -136,16 +137,35 @@ def screen(bvh: BodyBVH, mps: MPSet, config: PlanConfig, cell: CellConfig,
 
 def _boxes(tips: tuple[FloatArray, ...], stylus: FloatArray, head: HeadFrame,
            config: PlanConfig, frame: FloatArray) -> FloatArray:
-    """(k, 2, 3) float: each part's box in the cell frame, grown by its clearance, over the
-    tip at each of ``tips``."""
+    """(k, 2, 3) float: each part's box in the cell frame over the tip at each of ``tips``,
+    holding the planner's solid of it grown by its clearance
+    (:func:`planner.machine.sweep.grown_solid`: a turned cylinder's or box's grown solid
+    reaches further along an axis than the clearance)."""
     placed = [place_parts(tip, stylus, head, config) for tip in tips]
     out = []
     for k in range(len(placed[0])):
         extents = [part_extent(p[k], frame) for p in placed]
-        c = placed[0][k].clearance
-        out.append([np.min([e[0] for e in extents], axis=0) - c,
-                    np.max([e[1] for e in extents], axis=0) + c])
+        grow = _growth(placed[0][k], frame)
+        out.append([np.min([e[0] for e in extents], axis=0) - grow,
+                    np.max([e[1] for e in extents], axis=0) + grow])
     return np.array(out)
+
+
+def _growth(part: Part, frame: FloatArray) -> FloatArray:
+    """(3,) float: how much further along each of the frame's axes the part's grown solid
+    reaches than the part: its clearance times the grown dimensions' share of that axis."""
+    c = part.clearance
+    if part.shape == PartShape.SPHERE or (part.shape == PartShape.CYLINDER
+                                          and part.name in SLENDER):
+        full: FloatArray = np.full(3, c)  # a sphere, a capsule: the clearance all round
+        return full
+    axis = part.rotation[:, 2] @ frame
+    if part.shape == PartShape.CYLINDER:
+        out: FloatArray = c * (np.abs(axis) + np.sqrt(np.clip(1 - axis ** 2, 0.0, 1.0)))
+        return out
+    across = np.abs(part.rotation[:, 0] @ frame) + np.abs(part.rotation[:, 1] @ frame)
+    boxed: FloatArray = c * (np.abs(axis) + across)
+    return boxed
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ from planner.arrays import FloatArray
 from planner.config import KeepOut
 from planner.geometry.body import Body
 from planner.geometry.scene import Scene, Table, as_scene
-from planner.region import REGION_EXTENT, Region
+from planner.region import REGION_EXTENT, Region, RegionTest
 from planner.tolerances import tol
 
 KeepOutSpec = tuple[tuple[float, float, float], float] | Region
@@ -54,8 +54,9 @@ class _RegionSolids:
         self.half = fcl.CollisionObject(fcl.Halfspace(-region.unit, -float(region.offset)),
                                         fcl.Transform())
         self.blocks = _tree(region.solids("blocks"))
+        self.test = region.test()
         self.frame = region.frame
-        self.corners = region.corners("openings")
+        self.corners = self.test.openings
         frame = region.frame
         self.outside: list[list[fcl.CollisionObject]] = []
         for lo, hi in self.corners:
@@ -167,6 +168,12 @@ class BodyBVH:
         """Pickled as the body (or scene), D0 and the keep-out (FCL objects cannot be):
         rebuilt on loading."""
         return BodyBVH, (self._source, self.clearance, self.keep_out)
+
+    @property
+    def region_test(self) -> RegionTest | None:
+        """The keep-out region's arrays (None: no region), for the checks that are not
+        FCL's (the node test's solids, the tip's sweep)."""
+        return self._beyond.test if isinstance(self._beyond, _RegionSolids) else None
 
     @property
     def has_fixture(self) -> bool:

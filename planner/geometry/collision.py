@@ -184,9 +184,10 @@ class CollisionChecker:
         if table is not None:
             ok &= np.minimum(a[:, 2], b[:, 2]) >= table.z + self.clearance
         keep = self.bvh.keep_out
-        if isinstance(keep, Region):
-            ok &= keep.segments_clear(a, b, self.clearance)
-        elif keep is not None:
+        test = self.bvh.region_test
+        if test is not None:
+            ok &= test.segments_clear(a, b, self.clearance)
+        elif keep is not None and not isinstance(keep, Region):
             n, c = np.asarray(keep[0], dtype=np.float64), float(keep[1])
             ok &= np.maximum(a @ n, b @ n) <= c - self.clearance
         return ok

@@ -156,10 +156,11 @@ class AssemblySweep:
         start = self._placed(a, stylus)
         keep = self.bvh.keep_out
         tip = start["tip"]
-        if isinstance(keep, Region):  # the tip too keeps off the keep-out (as below)
-            if not keep.segments_clear(a[None], b[None], tip.radius + tip.clearance)[0]:
+        test = self.bvh.region_test
+        if test is not None:  # the tip too keeps off the keep-out (as below)
+            if not test.segments_clear(a[None], b[None], tip.radius + tip.clearance)[0]:
                 return False
-        elif keep is not None:  # the tip too keeps off the keep-out (the node test ignores it)
+        elif keep is not None and not isinstance(keep, Region):  # the tip keeps off it too
             n, c = np.asarray(keep[0], dtype=np.float64), float(keep[1])
             if max(float(a @ n), float(b @ n)) + tip.radius + tip.clearance > c:
                 return False

@@ -139,3 +139,16 @@ def test_a_region_whose_axis_runs_backwards_keeps_out_the_same() -> None:
     inside = region.frame @ np.array([0.0, 100.0, 1300.0])
     beside = region.frame @ np.array([80.0, 100.0, 1300.0])
     assert bvh.segment_is_free(inside, inside) and not bvh.segment_is_free(beside, beside)
+
+
+def test_a_copied_region_checks_its_own_boxes_and_equal_regions_compare_equal() -> None:
+    """A region used once and copied without its opening refuses what the opening allowed
+    (no array of the first is carried over), and two equal regions, both used, compare
+    equal (what the matrix memo asks of two configurations)."""
+    point = np.array([[50.0, 10.0, 0.0]])
+    assert STEP.segments_clear(point, point, 0.0).all()
+    bare = STEP.model_copy(update={"openings": ()})
+    assert not bare.segments_clear(point, point, 0.0).any()
+    twin = Region.model_validate(STEP.model_dump())
+    assert twin.segments_clear(point, point, 0.0).all()
+    assert twin == STEP
